@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+foreach(b IN ITEMS)
+endforeach()
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/bench_sph.cpp)
+  add_executable(bench_sph bench_sph.cpp)
+  target_link_libraries(bench_sph PRIVATE foisph_cases benchmark::benchmark)
+endif()

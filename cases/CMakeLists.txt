@@ -1,0 +1,2 @@
+add_library(foisph_cases INTERFACE)
+target_link_libraries(foisph_cases INTERFACE foisph_contact)

@@ -1,0 +1,2 @@
+add_library(foisph_contact INTERFACE)
+target_link_libraries(foisph_contact INTERFACE foisph_sph)

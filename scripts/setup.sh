@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs every Debian 12 package foisph needs to build, test and plot.
+set -euo pipefail
+packages=(
+  cmake g++ make pkg-config git
+  libeigen3-dev libfftw3-dev libhdf5-dev libopenvdb-dev libboost-iostreams-dev
+  libtbb-dev libgsl-dev libtomlplusplus-dev libgtest-dev libgmock-dev
+  libbenchmark-dev python3-matplotlib python3-h5py python3-numpy
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

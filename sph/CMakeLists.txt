@@ -1,0 +1,5 @@
+add_library(foisph_sph
+  cell_list.cpp
+)
+target_include_directories(foisph_sph PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_sph PUBLIC foisph_eos Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -1,0 +1,48 @@
+#include "sph/cell_list.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace foisph::sph {
+
+void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size) {
+  if (!(cell_size > 0.0)) throw std::invalid_argument("CellList: cell size must be > 0");
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(0.0), hi = lo;
+  if (!x.empty()) {
+    lo = hi = x[0];
+    for (const auto& p : x) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+  }
+  // Cap the grid at a few cells per point (and at least 2^20), growing the
+  // cell until the box fits.
+  const double max_cells = std::max<double>(1 << 20, 4.0 * static_cast<double>(x.size()));
+  const Eigen::Vector3d extent = hi - lo;
+  double size = cell_size;
+  auto count = [&](double s) {
+    return (std::floor(extent.x() / s) + 1) * (std::floor(extent.y() / s) + 1) *
+           (std::floor(extent.z() / s) + 1);
+  };
+  while (count(size) > max_cells) size *= 1.25;
+  cell_size_ = size;
+  origin_ = lo;
+  dims_ = (extent.array() / size).floor().cast<int>() + 1;
+
+  const std::size_t n_cells = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
+  std::vector<std::uint32_t> cell_of(x.size());
+  cell_start_.assign(n_cells + 1, 0);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    const Eigen::Array3i c = cell_coords(x[i]);
+    cell_of[i] = static_cast<std::uint32_t>(linear_index(c.x(), c.y(), c.z()));
+    ++cell_start_[cell_of[i] + 1];
+  }
+  for (std::size_t c = 0; c < n_cells; ++c) cell_start_[c + 1] += cell_start_[c];
+  // Counting sort, stable in point order.
+  std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
+  sorted_points_.resize(x.size());
+  for (std::size_t i = 0; i < x.size(); ++i) sorted_points_[fill[cell_of[i]]++] = static_cast<std::uint32_t>(i);
+}
+
+}  // namespace foisph::sph

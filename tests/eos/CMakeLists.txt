@@ -1,0 +1,1 @@
+foisph_test(test_eos SOURCES test_eos.cpp LIBS foisph_eos)
