@@ -1,2 +1,5 @@
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ingestion/CMakeLists.txt)
+  add_subdirectory(ingestion)
+endif()
 add_library(foisph_cases INTERFACE)
 target_link_libraries(foisph_cases INTERFACE foisph_contact)
