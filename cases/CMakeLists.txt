@@ -1,5 +1,6 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ingestion/CMakeLists.txt)
   add_subdirectory(ingestion)
 endif()
+include(scene_lib.cmake OPTIONAL)
 add_library(foisph_cases INTERFACE)
 target_link_libraries(foisph_cases INTERFACE foisph_contact)

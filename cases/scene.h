@@ -1,0 +1,99 @@
+#pragma once
+// What a scene file describes, after validation: plain data in SI units.
+// The loader (scene_loader.h) fills it from TOML; the simulation reads it.
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "eos/eos.h"
+
+namespace foisph::cases {
+
+struct RunSettings {
+  std::string name;              ///< run name (default: scene file stem)
+  double end_time = 0.0;         ///< s, > 0
+  double cfl = 0.3;              ///< Courant factor, (0, 1) (physics.md §2, Eq. 57)
+  std::string integrator = "leapfrog";  ///< "leapfrog" (kick-drift-kick) | "velocity_verlet"
+  double first_step_factor = 0.5;       ///< first dt = factor * CFL estimate, (0, 1]
+  double max_dt_growth = 1.2;           ///< dt_{n+1} <= growth * dt_n, (1, 2]
+  double min_dt_fraction = 1e-4;        ///< abort when dt < fraction * first dt (issue 7 guard)
+  double h_factor = 1.2;                ///< h0 = h_factor * pitch, [1, 2]
+  double h_min_ratio = 0.2;             ///< h bounded to [h_min_ratio, h_max_ratio] * h0
+  double h_max_ratio = 2.0;
+  double neighbour_skin = 0.1;          ///< Verlet skin as a fraction of h0 (0, 1]
+  std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
+  std::array<double, 3> domain_max{1e30, 1e30, 1e30};
+};
+
+struct OutputSettings {
+  double snapshot_interval = 0.0;  ///< s; 0 = only the final state
+  std::vector<std::string> fields{"velocity", "density", "pressure"};  ///< extra snapshot fields
+  int history_every = 1;           ///< write a history.csv row every N steps, >= 1
+  double filter_cutoff = 0.0;      ///< Hz; 0 = no filtered peak in the summary
+  double peak_window = 10e-6;      ///< s; window for the averaged peak force
+  bool plots = true;               ///< write PNG plots when matplotlib is present
+};
+
+struct ArtificialViscosity {
+  double a = 1.0;  ///< linear (Monaghan alpha), >= 0 (Eq. 54)
+  double b = 2.0;  ///< quadratic (Monaghan beta), >= 0
+};
+
+struct MaterialSpec {
+  std::string name;
+  double density = 0.0;          ///< kg/m^3, reference density rho0, > 0
+  double viscosity = 0.0;        ///< Pa s, Newtonian dynamic viscosity (Eq. 38-39), >= 0
+  double pressure_cutoff = 0.0;  ///< Pa, tension limit: p >= -pressure_cutoff, >= 0
+  double initial_energy = 0.0;   ///< J/kg, specific internal energy at t = 0
+  ArtificialViscosity av;
+  eos::Eos eos = eos::MieGruneisen{1000.0, 1480.0};
+};
+
+/// A particle body filled by a generator on a cubic lattice.
+struct BodySpec {
+  std::string name;
+  std::string material;
+  std::string shape;         ///< "cylinder" | "hemi_cylinder" | "sphere" | "box"
+  double pitch = 0.0;        ///< m, lattice spacing, > 0
+  double mass = 0.0;         ///< kg, total mass (exact after generation), > 0
+  /// Dimensions: for cylinders either (diameter, length) or aspect ratio
+  /// L/D with the size then following from mass and density; sphere:
+  /// diameter (or from mass); box: size xyz.
+  double diameter = 0.0;     ///< m, 0 = from mass, density and aspect ratio
+  double length = 0.0;       ///< m, 0 = from mass, density and aspect ratio
+  double aspect_ratio = 2.0; ///< L/D for cylinders
+  std::array<double, 3> box_size{0, 0, 0};  ///< m
+  std::array<double, 3> position{0, 0, 0};  ///< m, position of the leading point (nose) of the body
+  std::array<double, 3> direction{0, 0, -1};  ///< unit axis, the way the nose points
+  std::array<double, 3> velocity{0, 0, 0};  ///< m/s
+};
+
+/// A rigid plane wall (master surface for penalty contact).
+struct WallSpec {
+  std::string name;
+  std::array<double, 3> point{0, 0, 0};   ///< m, a point on the plane
+  std::array<double, 3> normal{0, 0, 1};  ///< unit normal, pointing to the side particles come from
+  double pressure_disc_radius = 0.0;      ///< m; centre-pressure probe disc radius around `point`, 0 = none
+};
+
+/// A contact pair: particle body (slave) against a master part.
+struct ContactSpec {
+  std::string slave;               ///< body name
+  std::string master;              ///< wall (or shell part) name
+  double penalty_scale = 0.1;      ///< SF in k = SF m / dt^2 (physics.md §7), (0, 1]
+  double offset_factor = 0.5;      ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
+  double friction = 0.0;           ///< Coulomb coefficient, >= 0
+};
+
+struct Scene {
+  std::string path;  ///< the file it came from
+  RunSettings run;
+  OutputSettings output;
+  std::vector<MaterialSpec> materials;
+  std::vector<BodySpec> bodies;
+  std::vector<WallSpec> walls;
+  std::vector<ContactSpec> contacts;
+};
+
+}  // namespace foisph::cases
