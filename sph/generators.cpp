@@ -1,0 +1,111 @@
+#include "sph/generators.h"
+
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+namespace foisph::sph {
+
+namespace {
+constexpr double pi = std::numbers::pi;
+
+/// Fills in D and L of the analytic shape from mass/density when not given.
+void size_body(const BodyGeometry& g, GeneratedBody& out) {
+  const double volume_from_mass = g.density > 0.0 ? g.mass / g.density : 0.0;
+  double D = g.diameter, L = g.length;
+  const double A = g.aspect_ratio;
+  switch (g.shape) {
+    case Shape::Cylinder:
+      if (D <= 0.0 && L > 0.0) D = std::sqrt(4.0 * volume_from_mass / (pi * L));
+      if (D <= 0.0) D = std::cbrt(4.0 * volume_from_mass / (pi * A));
+      if (L <= 0.0) L = A * D;
+      out.volume = pi * D * D * L / 4.0;
+      break;
+    case Shape::HemiCylinder:
+      if (D <= 0.0) D = std::cbrt(volume_from_mass / (pi * (1.0 / 6.0 + (A - 1.0) / 4.0)));
+      if (L <= 0.0) L = A * D;
+      if (L < D) throw std::invalid_argument("hemispherical-ended cylinder needs length >= diameter");
+      out.volume = pi * D * D * D / 6.0 + pi * D * D * (L - D) / 4.0;
+      break;
+    case Shape::Sphere:
+      if (D <= 0.0) D = std::cbrt(6.0 * volume_from_mass / pi);
+      L = D;
+      out.volume = pi * D * D * D / 6.0;
+      break;
+    case Shape::Box:
+      D = 0.0;
+      L = g.box_size.z();
+      out.volume = g.box_size.prod();
+      break;
+  }
+  out.diameter = D;
+  out.length = L;
+}
+
+/// Is the local point (lateral a, b; depth z behind the nose) inside?
+bool inside(const BodyGeometry& g, const GeneratedBody& body, double a, double b, double z) {
+  const double R = 0.5 * body.diameter;
+  const double r2 = a * a + b * b;
+  switch (g.shape) {
+    case Shape::Cylinder:
+      return z >= 0.0 && z <= body.length && r2 <= R * R;
+    case Shape::HemiCylinder: {
+      if (z < 0.0 || z > body.length) return false;
+      const double zc = std::clamp(z, R, body.length - R);  // nearest point on the core axis
+      return r2 + (z - zc) * (z - zc) <= R * R;
+    }
+    case Shape::Sphere:
+      return r2 + (z - R) * (z - R) <= R * R;
+    case Shape::Box:
+      return z >= 0.0 && z <= g.box_size.z() && std::abs(a) <= 0.5 * g.box_size.x() &&
+             std::abs(b) <= 0.5 * g.box_size.y();
+  }
+  return false;
+}
+}  // namespace
+
+const char* shape_name(Shape shape) {
+  switch (shape) {
+    case Shape::Cylinder: return "cylinder";
+    case Shape::HemiCylinder: return "hemi_cylinder";
+    case Shape::Sphere: return "sphere";
+    case Shape::Box: return "box";
+  }
+  return "?";
+}
+
+GeneratedBody generate_body(const BodyGeometry& g) {
+  if (!(g.pitch > 0.0)) throw std::invalid_argument("body pitch must be > 0");
+  if (!(g.mass > 0.0)) throw std::invalid_argument("body mass must be > 0");
+  if (g.shape == Shape::Box && !(g.box_size.minCoeff() > 0.0))
+    throw std::invalid_argument("box size must be > 0 in every direction");
+  if (g.shape != Shape::Box && g.diameter <= 0.0 && !(g.density > 0.0))
+    throw std::invalid_argument("body needs a diameter or a density to be sized");
+  GeneratedBody body;
+  size_body(g, body);
+
+  // Local frame: w along the direction (nose first), u and t across it.
+  const Vec3 w = g.direction.normalized();
+  const Vec3 helper = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  const Vec3 u = w.cross(helper).normalized();
+  const Vec3 t = w.cross(u);
+
+  const double half_width = g.shape == Shape::Box ? 0.5 * g.box_size.head<2>().maxCoeff() : 0.5 * body.diameter;
+  const int n_lateral = static_cast<int>(std::ceil(half_width / g.pitch));
+  const int n_depth = static_cast<int>(std::ceil(body.length / g.pitch));
+  for (int k = 0; k < n_depth; ++k) {
+    const double z = (k + 0.5) * g.pitch;  // depth behind the nose
+    for (int j = -n_lateral; j < n_lateral; ++j) {
+      const double b = (j + 0.5) * g.pitch;
+      for (int i = -n_lateral; i < n_lateral; ++i) {
+        const double a = (i + 0.5) * g.pitch;
+        if (inside(g, body, a, b, z)) body.x.push_back(g.nose - z * w + a * u + b * t);
+      }
+    }
+  }
+  if (body.x.empty()) throw std::invalid_argument("body is smaller than one pitch: no particle fits");
+  body.particle_mass = g.mass / static_cast<double>(body.x.size());
+  return body;
+}
+
+}  // namespace foisph::sph

@@ -1,0 +1,73 @@
+#include "sph/neighbour_list.h"
+
+#include <algorithm>
+
+#include "sph/kernel.h"
+
+namespace foisph::sph {
+
+namespace {
+double max_of(const std::vector<double>& values) {
+  double m = 0.0;
+  for (double v : values) m = std::max(m, v);
+  return m;
+}
+}  // namespace
+
+void NeighbourList::build(ParticleSet& particles, double skin) {
+  ++n_builds_;
+  skin_ = skin;
+  h_max_at_build_ = max_of(particles.h);
+  const double radius = Kernel3D::kSupport * h_max_at_build_ + skin;
+  const std::size_t n = particles.size();
+
+  cells_.build(particles.x, radius);
+  particles.permute(cells_.order());
+  cells_.build(particles.x, radius);  // rebin the sorted particles (now in cell order)
+
+  const double radius2 = radius * radius;
+  std::vector<std::uint32_t> counts(n, 0);
+  offsets_.assign(n + 1, 0);
+  // Two passes (count, fill) keep the list contiguous and its order fixed.
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = particles.x[i];
+    std::uint32_t count = 0;
+    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+      if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) ++count;
+    });
+    counts[i] = count;
+  }
+  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
+  indices_.resize(offsets_[n]);
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 xi = particles.x[i];
+    std::size_t k = offsets_[i];
+    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+      if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) indices_[k++] = j;
+    });
+    // Ascending neighbour order: memory-friendly and independent of cell walk.
+    std::sort(indices_.begin() + offsets_[i], indices_.begin() + offsets_[i + 1]);
+  }
+  x_at_build_ = particles.x;
+}
+
+bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {
+  if (offsets_.empty() || particles.size() + 1 != offsets_.size()) return true;
+  // |d_i - d_j| <= |d_i - d_ref| + |d_j - d_ref| for any d_ref: measuring
+  // displacements against the mean keeps a body in rigid flight from
+  // forcing rebuilds.
+  const std::size_t n = particles.size();
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < n; ++i) mean += particles.x[i] - x_at_build_[i];
+  if (n > 0) mean /= static_cast<double>(n);
+  double max_rel2 = 0.0;
+#pragma omp parallel for reduction(max : max_rel2) schedule(static)
+  for (std::size_t i = 0; i < n; ++i)
+    max_rel2 = std::max(max_rel2, (particles.x[i] - x_at_build_[i] - mean).squaredNorm());
+  const double h_growth = std::max(0.0, max_of(particles.h) - h_max_at_build_);
+  return 2.0 * std::sqrt(max_rel2) + Kernel3D::kSupport * h_growth >= skin_;
+}
+
+}  // namespace foisph::sph

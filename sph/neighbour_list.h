@@ -1,0 +1,42 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include "sph/cell_list.h"
+#include "sph/particles.h"
+
+namespace foisph::sph {
+
+/// Verlet neighbour list in compressed-row form, built from a cell list
+/// with a skin so it can be reused for several steps (architecture.md
+/// "The step", stage 1). Pairs are listed from both sides, so a gather
+/// loop over i writes only particle i (thread-count independent results).
+class NeighbourList {
+ public:
+  /// Sorts the particles by cell (permuting every array of `particles`),
+  /// then lists all pairs closer than 2 h_max + skin.
+  void build(ParticleSet& particles, double skin);
+
+  /// True when some pair may have come inside the kernel support without
+  /// being listed: relative displacement since the build plus the growth
+  /// of h_max has used up the skin.
+  bool needs_rebuild(const ParticleSet& particles) const;
+
+  std::span<const std::uint32_t> neighbours(std::size_t i) const {
+    return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
+  }
+  std::size_t n_pairs() const { return indices_.size(); }
+  std::size_t n_builds() const { return n_builds_; }
+  bool empty() const { return offsets_.empty(); }
+
+ private:
+  CellList cells_;
+  std::vector<std::size_t> offsets_;
+  std::vector<std::uint32_t> indices_;
+  std::vector<Vec3> x_at_build_;
+  double h_max_at_build_ = 0.0;
+  double skin_ = 0.0;
+  std::size_t n_builds_ = 0;
+};
+
+}  // namespace foisph::sph

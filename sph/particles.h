@@ -1,0 +1,58 @@
+#pragma once
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace foisph::sph {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+
+/// Structure-of-arrays particle set (architecture.md "Data"). The first
+/// block is what pair loops read, the second what they write, the third
+/// only the integrator and output touch. Optional fields stay empty unless
+/// a material in the scene needs them (no viscosity -> no stress array,
+/// no tabulated EOS -> no history array).
+struct ParticleSet {
+  // read by pair loops
+  std::vector<Vec3> x, v;
+  std::vector<double> m, rho, h, p, c;
+  std::vector<std::uint16_t> material;
+  std::vector<Mat3> S;  ///< deviatoric (viscous) stress, Pa; only with a viscous material
+
+  // written by pair loops
+  std::vector<Vec3> a;           ///< acceleration from SPH forces, m/s^2
+  std::vector<double> drho, de;  ///< density and specific-energy rates
+
+  // integrator, contact and output
+  std::vector<Vec3> f_ext;         ///< external (contact) force, N
+  std::vector<double> e;           ///< specific internal energy, J/kg
+  std::vector<double> h0;          ///< initial smoothing length (bounds for h)
+  std::vector<double> eps_min;     ///< tabulated-EOS peak volumetric strain; only with a tabulated EOS
+  std::vector<std::uint32_t> id;   ///< original particle id (stable across reordering)
+  std::vector<std::uint16_t> body; ///< body index
+
+  std::size_t size() const { return x.size(); }
+
+  /// Allocates n particles; the optional arrays only when asked for.
+  void resize(std::size_t n, bool with_stress, bool with_eos_history);
+
+  bool has_stress() const { return !S.empty(); }
+  bool has_eos_history() const { return !eps_min.empty(); }
+
+  /// Reorders every array: new slot k holds old particle order[k].
+  void permute(const std::vector<std::uint32_t>& order);
+
+  /// Keeps only particles with keep[i] != 0 (order preserved).
+  void compact(const std::vector<char>& keep);
+
+  /// Calls f on every array, so reorder/compact/append/IO cannot forget one.
+  template <class F>
+  void for_each_array(F&& f) {
+    f(x); f(v); f(m); f(rho); f(h); f(p); f(c); f(material); f(S);
+    f(a); f(drho); f(de); f(f_ext); f(e); f(h0); f(eps_min); f(id); f(body);
+  }
+};
+
+}  // namespace foisph::sph
