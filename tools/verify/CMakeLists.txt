@@ -1,0 +1,29 @@
+# Verification arithmetic (Simpson impulse, low-pass filter, L2, GCI, cost
+# law) and the `gci`, `filter` and `converge` subcommands that use it.
+# The arithmetic files do no I/O; history_csv, summary_json,
+# convergence_report and the *_command files do.
+find_package(nlohmann_json REQUIRED)
+
+add_library(foisph_verify
+  simpson.cpp
+  resample.cpp
+  filter.cpp
+  l2.cpp
+  gci.cpp
+  cost_law.cpp
+  convergence.cpp
+  history_csv.cpp
+  summary_json.cpp
+  convergence_report.cpp
+  args.cpp
+  gci_command.cpp
+  filter_command.cpp
+  converge_command.cpp
+)
+target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_verify
+  PUBLIC GSL::gsl PkgConfig::FFTW3
+  PRIVATE nlohmann_json::nlohmann_json)
+# converge runs the plot script from the source tree.
+target_compile_definitions(foisph_verify PRIVATE
+  FOISPH_PLOT_CONVERGENCE_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_convergence.py")
