@@ -162,6 +162,13 @@ std::size_t distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
+std::string ParameterSchema::suggest(const std::string& key) const {
+  if (key.size() <= 2) return "";
+  for (const auto& d : decls_)
+    if (distance(key, d.key) <= 2) return "; did you mean '" + d.key + "'?";
+  return "";
+}
+
 std::string ParameterSchema::document() const {
   std::string s = header_ + "\n";
   for (const auto& d : decls_) {
@@ -205,12 +212,7 @@ void ParameterReader::check_keys() const {
   for (auto&& [k, v] : table_) {
     const std::string key(k.str());
     if (schema_.find(key)) continue;
-    std::string hint;
-    for (const auto& d : schema_.decls())
-      if (distance(key, d.key) <= 2 && key.size() > 2) {
-        hint = "; did you mean '" + d.key + "'?";
-        break;
-      }
+    const std::string hint = schema_.suggest(key);
     std::string loc;
     if (auto it = source_.overrides.find(key_path(key)); it != source_.overrides.end())
       loc = source_.file + ": command line (--set " + it->second + ")";
@@ -325,10 +327,15 @@ std::int64_t ParameterReader::integer(const std::string& key) const {
   const toml::node* n = table_.get(key);
   if (!n) return std::get<std::int64_t>(d.default_value);
   auto i = n->as_integer();
-  if (!i) fail_value(key, "must be an integer" + (d.range.lo || d.range.hi ? ", " + d.range.describe() : ""));
+  std::string range;
+  if (d.range.lo || d.range.hi) {
+    range = d.range.lo && d.range.hi ? " in " : " ";
+    range += d.range.describe();
+  }
+  if (!i) fail_value(key, "must be an integer" + range);
   const std::int64_t v = i->get();
   if (!d.range.contains(static_cast<double>(v)))
-    fail_value(key, "must be " + std::string(d.range.lo && d.range.hi ? "in " : "") + d.range.describe());
+    fail_value(key, "must be an integer" + range);
   return v;
 }
 

@@ -90,6 +90,8 @@ class ParameterSchema {
   const std::string& header() const { return header_; }
   /// "name, material, shape, ..."
   std::string key_list() const;
+  /// "; did you mean 'material'?" for a near miss of a declared key, else "".
+  std::string suggest(const std::string& key) const;
   /// One line per key: key, type/unit, default or "required", range, doc.
   std::string document() const;
 

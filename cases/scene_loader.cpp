@@ -62,7 +62,7 @@ const ParameterSchema& output_schema() {
     p.real("snapshot_interval", D::time, d.snapshot_interval, Range::non_negative(),
            "time between particle snapshots; 0 = only the final state")
         .string_list("fields", d.fields, kSnapshotFields, "particle fields written to snapshots")
-        .integer("history_every", d.history_every, Range::at_least(1), "write a history.csv row every N steps")
+        .integer("history_every", d.history_every, Range::closed(1, 1e9), "write a history.csv row every N steps")
         .real("filter_cutoff", D::frequency, d.filter_cutoff, Range::non_negative(),
               "low-pass cutoff for the filtered peak force; 0 = none")
         .real("peak_window", D::time, d.peak_window, Range::positive(), "window for the averaged peak force")
@@ -288,7 +288,8 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     key = seg[1];
     const ParamDecl* d = top->schema().find(key);
     if (!d || d->type == ParamType::table)
-      fail("unknown key '" + key + "' in [" + seg[0] + "] (allowed: " + top->schema().key_list() + ")");
+      fail("unknown key '" + key + "' in [" + seg[0] + "] (allowed: " + top->schema().key_list() + ")" +
+           top->schema().suggest(key));
     if (!root.contains(seg[0])) root.insert(seg[0], toml::table{});
     target = root[seg[0]].as_table();
     if (!target) fail("'" + seg[0] + "' in the scene file is not a table");
@@ -309,9 +310,10 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     const ParameterSchema& schema = top->schema();
     if (seg.size() == 3) {
       key = seg[2];
-      const ParamDecl* d = schema.find(key);
-      if (!d || d->type == ParamType::table)
-        fail("unknown key '" + key + "' in [[" + seg[0] + "]] (allowed: " + schema.key_list() + ")");
+      // A whole sub-table may be replaced too: material.bird.eos={type="ideal_gas", gamma=1.4}.
+      if (!schema.find(key))
+        fail("unknown key '" + key + "' in [[" + seg[0] + "]] (allowed: " + schema.key_list() + ")" +
+             schema.suggest(key));
     } else {
       const ParamDecl* d = schema.find(seg[2]);
       if (!d || d->type != ParamType::table)
@@ -340,8 +342,8 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     parsed = toml::parse("v = " + value, std::string_view("command line"));
   } catch (const toml::parse_error& e) {
     fail("value '" + value + "' is not a TOML value (" + std::string(e.description()) +
-         "); write numbers bare (4e-3), values with a unit as a quoted string (" + path + "='\"1 ms\"'), "
-         "arrays as [x, y, z], text in quotes");
+         "); write numbers bare (" + path + "=4e-3), a value with a unit as a quoted TOML string "
+         "(--set '" + path + "=\"1 ms\"'), arrays as [x, y, z], text in quotes");
   }
   if (parsed.size() != 1 || !parsed.contains("v")) fail("value '" + value + "' is not a single TOML value");
   toml::node* node = parsed.get("v");
@@ -361,11 +363,13 @@ Vec3 unit_vector(const ParameterReader& r, const std::string& key) {
   return v;
 }
 
-void check_name(const ParameterReader& r, const std::string& key, const std::string& name) {
+// Names appear in --set key paths (so no '.') and in file names.
+void check_name(const ParameterReader& r, const std::string& key, const std::string& name, bool allow_dot = false) {
   if (name.empty()) r.fail_value(key, "must not be empty");
   for (char c : name)
-    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-'))
-      r.fail_value(key, "may hold only letters, digits, '_' and '-' (it is used in key paths and file names)");
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || (allow_dot && c == '.')))
+      r.fail_value(key, std::string("may hold only letters, digits, '_', '-'") + (allow_dot ? ", '.'" : "") +
+                            " (names are used in --set key paths and file names)");
 }
 
 RunSettings read_run(const toml::table& t, const SceneSource& src, const std::string& path) {
@@ -374,7 +378,7 @@ RunSettings read_run(const toml::table& t, const SceneSource& src, const std::st
   RunSettings s;
   const auto name = r.optional_string("name");
   s.name = name ? *name : std::filesystem::path(path).stem().string();
-  if (name) check_name(r, "name", s.name);
+  if (name) check_name(r, "name", s.name, /*allow_dot=*/true);
   s.end_time = r.real("end_time");
   s.cfl = r.real("cfl");
   s.integrator = r.string("integrator");
@@ -410,6 +414,8 @@ OutputSettings read_output(const toml::table& t, const SceneSource& src) {
 eos::Eos read_eos(const toml::table& t, const SceneSource& src, const std::string& path, const std::string& what,
                   double rho0) {
   const ParameterReader type_reader(t, eos_type_schema(), src, path, what);
+  if (!t.contains("type"))
+    type_reader.fail_table("missing key 'type' in " + what + " (one of \"gruneisen\", \"tabulated\", \"polynomial\", \"ideal_gas\")");
   const std::string type = type_reader.string("type");
   ParameterReader r(t, eos_schema(type), src, path, what + " (type \"" + type + "\")");
   r.check_keys();

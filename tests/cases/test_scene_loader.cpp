@@ -247,6 +247,50 @@ speed = 92
   EXPECT_TRUE(s.walls.empty());
 }
 
+TEST(SceneLoader, OverrideOfAWholeSubTable) {
+  const Scene s = load_scene_from_string(kMinimal, "minimal.toml",
+                                         {"material.bird.eos={type=\"ideal_gas\", gamma=1.4}",
+                                          "output.fields=[\"energy\"]", "contact.bird-plate.friction=0.1"});
+  const auto& gas = std::get<eos::Polynomial>(s.materials[0].eos);
+  expect_rel(gas.C4, 0.4);
+  EXPECT_EQ(s.output.fields, std::vector<std::string>{"energy"});
+  expect_rel(s.contacts[0].friction, 0.1);
+}
+
+TEST(SceneLoader, OverrideErrorsNameTheCommandLine) {
+  // Each override is refused with a message that names the file, the
+  // command line (not a line number) and what went wrong.
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"run.cfl", "expected key.path=value"},
+      {"=3", "expected key.path=value"},
+      {"run=1", "must be run.<key>"},
+      {"body.bird=1", "must be body.<name>.<key>"},
+      {"run.ctl=0.2", "unknown key 'ctl' in [run] (allowed: name, end_time, cfl,"},
+      {"body..pitch=1", "empty segment"},
+      {"material.bird.eos.S9=1", "unknown key 'S9' in [material.eos]"},
+      {"material.bird.foo.a=1", "'foo' is not a sub-table of [[material]]"},
+      {"contact.plate-bird.friction=0.1", "no [[contact]] named 'plate-bird' (defined: bird-plate)"},
+      {"wall.plate.normal=[0, 0]", "wall.plate.normal = [ 0, 0 ]: must be an array of 3 numbers"},
+      {"body.bird.box_size=[1, 1, 1]", "key 'box_size' does not apply to shape \"cylinder\""},
+      {"body.bird.pitch=\"8 kg\"", "unit 'kg' is a mass, expected a length"},
+      {"run.end_time=1 ms", "is not a TOML value"},
+      {"material.bird.eos.C=-1", "material.bird.eos.C = -1 m/s: must be > 0 m/s"},
+      {"output.fields=[\"stress\"]", "'stress' is not allowed"},
+      {"body.bird.direction=[0, 0, 0]", "must be a non-zero vector"},
+  };
+  for (const auto& [set, fragment] : cases) {
+    SCOPED_TRACE(set);
+    try {
+      load_scene_from_string(kMinimal, "minimal.toml", {set});
+      ADD_FAILURE() << "accepted";
+    } catch (const SceneError& e) {
+      const std::string what = e.what();
+      EXPECT_EQ(what.rfind("minimal.toml: command line (--set " + set + ")", 0), 0u) << what;
+      EXPECT_NE(what.find(fragment), std::string::npos) << what;
+    }
+  }
+}
+
 TEST(SceneLoader, ReferenceListsEveryTable) {
   const std::string ref = scene_reference();
   for (const char* t : {"[run]", "[output]", "[[material]]", "[[body]]", "[[wall]]", "[[contact]]",
