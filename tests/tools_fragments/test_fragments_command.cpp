@@ -1,0 +1,194 @@
+// `foisph fragments RUNDIR` on a synthetic run directory: exit code 0 and
+// fragments.csv with exactly the expected rows (ids, parents, masses,
+// particle counts); the .vdb of the last snapshot holds the fragment and
+// spray mass (1e-6 relative, float voxels); bad input returns 2.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+#include <openvdb/io/File.h>
+#include <openvdb/openvdb.h>
+
+#include "run_dir_writer.h"
+#include "tools/fragments/commands.h"
+
+namespace fs = std::filesystem;
+using foisph::fragments::fragments_command;
+using foisph::test::SyntheticSnapshot;
+using Eigen::Vector3d;
+
+namespace {
+
+constexpr double pitch = 1.0e-3, rho = 1000.0;
+const double m0 = rho * pitch * pitch * pitch;  // (m/rho)^(1/3) = pitch
+
+void add_blob(SyntheticSnapshot& s, std::uint32_t first_id, const Vector3d& corner, int n, const Vector3d& v,
+              std::uint32_t skip_id = UINT32_MAX) {
+  std::uint32_t k = first_id;
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j)
+      for (int l = 0; l < n; ++l, ++k) {
+        if (k == skip_id) continue;
+        s.id.push_back(k);
+        s.position.push_back(corner + pitch * Vector3d(i, j, l));
+        s.velocity.push_back(v);
+        s.mass.push_back(m0);
+        s.density.push_back(rho);
+        s.material.push_back(0);
+      }
+}
+
+void add_particle(SyntheticSnapshot& s, std::uint32_t id, const Vector3d& x) {
+  s.id.push_back(id);
+  s.position.push_back(x);
+  s.velocity.push_back(Vector3d::Zero());
+  s.mass.push_back(m0);
+  s.density.push_back(rho);
+  s.material.push_back(1);
+}
+
+// Snapshot 0: two touching 4^3 halves (one fragment, id 0) and two spray
+// particles. Snapshot 1: the halves apart (fragments 0 and 64), particle 5
+// removed, the spray still spray.
+fs::path make_run_dir(const std::string& tag) {
+  const fs::path dir = fs::temp_directory_path() / ("foisph_fragcmd_" + tag + "_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  SyntheticSnapshot s0, s1;
+  s0.time = 0.0;
+  s1.time = 2e-4;
+  s1.step = 100;
+  add_blob(s0, 0, Vector3d::Zero(), 4, Vector3d(-10, 0, 0));
+  add_blob(s0, 64, Vector3d(4 * pitch, 0, 0), 4, Vector3d(10, 0, 0));
+  add_particle(s0, 200, Vector3d(0, 0.05, 0));
+  add_particle(s0, 201, Vector3d(0, -0.05, 0));
+  add_blob(s1, 0, Vector3d(-2e-3, 0, 0), 4, Vector3d(-10, 0, 0), /*skip_id=*/5);
+  add_blob(s1, 64, Vector3d(6e-3, 0, 0), 4, Vector3d(10, 0, 0));
+  add_particle(s1, 200, Vector3d(0, 0.05, 0));
+  add_particle(s1, 201, Vector3d(0, -0.05, 0));
+  foisph::test::write_particles_h5((dir / "particles.h5").string(), {s0, s1});
+  return dir;
+}
+
+std::vector<std::vector<std::string>> read_csv(const fs::path& p) {
+  std::ifstream f(p);
+  std::vector<std::vector<std::string>> rows;
+  for (std::string line; std::getline(f, line);) {
+    std::vector<std::string> cells;
+    std::stringstream ss(line);
+    for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+    if (!line.empty() && line.back() == ',') cells.push_back("");
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+}  // namespace
+
+TEST(FragmentsCommand, SyntheticRunDirectory) {
+  const fs::path dir = make_run_dir("ok");
+  // Link length from the pitch (m/rho)^(1/3) = 1 mm: 1.5 mm.
+  ASSERT_EQ(fragments_command({dir.string(), "--min-particles", "5", "--voxel=2e-3", "--no-plot"}), 0);
+
+  const auto rows = read_csv(dir / "fragments.csv");
+  ASSERT_EQ(rows.size(), 4u);  // header + 1 + 2
+  const auto& head = rows[0];
+  auto col = [&](const std::string& name) {
+    return static_cast<std::size_t>(std::find(head.begin(), head.end(), name) - head.begin());
+  };
+  ASSERT_LT(col("n_particles"), head.size());
+  ASSERT_LT(col("parent_ids"), head.size());
+  struct Expected {
+    std::string snapshot, id, parents;
+    std::size_t n;
+  };
+  const std::vector<Expected> expected = {{"0", "0", "", 128}, {"1", "0", "0", 63}, {"1", "64", "0", 64}};
+  for (std::size_t k = 0; k < expected.size(); ++k) {
+    const auto& r = rows[k + 1];
+    ASSERT_EQ(r.size(), head.size()) << "row " << k + 1;
+    EXPECT_EQ(r[col("snapshot")], expected[k].snapshot);
+    EXPECT_EQ(r[col("fragment_id")], expected[k].id);
+    EXPECT_EQ(r[col("parent_ids")], expected[k].parents);
+    EXPECT_EQ(std::stoul(r[col("n_particles")]), expected[k].n);
+    EXPECT_NEAR(std::stod(r[col("mass_kg")]), expected[k].n * m0, 1e-12 * expected[k].n * m0);
+  }
+  EXPECT_NEAR(std::stod(rows[3][col("velocity_x_m_s")]), 10.0, 1e-12);
+
+  std::ifstream js(dir / "fragments_summary.json");
+  const auto summary = nlohmann::json::parse(js);
+  EXPECT_EQ(summary["n_fragments"], 2);
+  EXPECT_NEAR(summary["link_length_m"].get<double>(), 1.5e-3, 1e-15);
+  EXPECT_NEAR(summary["spray_mass_kg"].get<double>(), 2 * m0, 1e-15);
+  EXPECT_NEAR(summary["removed_mass_kg"].get<double>(), m0, 1e-15);
+  EXPECT_LT(summary["max_balance_rel_error"].get<double>(), 1e-12);
+
+  EXPECT_TRUE(fs::exists(dir / "fragment_trajectories.vtk"));
+  EXPECT_TRUE(fs::exists(dir / "fragments_snapshots.csv"));
+  const fs::path vdb = dir / "fragments_000001.vdb";
+  ASSERT_TRUE(fs::exists(vdb));
+  EXPECT_FALSE(fs::exists(dir / "fragments_000000.vdb"));  // default: the last snapshot only
+  openvdb::initialize();
+  openvdb::io::File file(vdb.string());
+  file.open();
+  auto frag = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("fragment_mass_density"));
+  auto spray = openvdb::gridPtrCast<openvdb::FloatGrid>(file.readGrid("spray_mass_density"));
+  file.close();
+  ASSERT_TRUE(frag && spray);
+  EXPECT_NEAR(frag->metaValue<double>("total_mass_kg"), 127 * m0, 1e-12 * 127 * m0);
+  EXPECT_NEAR(spray->metaValue<double>("total_mass_kg"), 2 * m0, 1e-15);
+  double sum = 0.0;
+  for (auto it = frag->cbeginValueOn(); it; ++it) sum += *it;
+  EXPECT_NEAR(sum * 8e-9, 127 * m0, 1e-6 * 127 * m0);  // density x voxel volume
+  fs::remove_all(dir);
+}
+
+TEST(FragmentsCommand, VdbForEverySnapshotAndExplicitLinkLength) {
+  const fs::path dir = make_run_dir("all");
+  // 1.5 mm given explicitly: the halves of snapshot 1 (facing layers 5 mm
+  // apart) stay split.
+  ASSERT_EQ(fragments_command({dir.string(), "--link-length", "1.5e-3", "--vdb", "all", "--no-plot"}), 0);
+  EXPECT_TRUE(fs::exists(dir / "fragments_000000.vdb"));
+  EXPECT_TRUE(fs::exists(dir / "fragments_000001.vdb"));
+  EXPECT_EQ(read_csv(dir / "fragments.csv").size(), 4u);
+  // A link length of 6 mm joins the halves of snapshot 1 again (5 mm apart).
+  ASSERT_EQ(fragments_command({dir.string(), "--link-length", "6e-3", "--no-plot"}), 0);
+  EXPECT_EQ(read_csv(dir / "fragments.csv").size(), 3u);
+  fs::remove_all(dir);
+}
+
+// Bad input: exit code 2, the option is named in the message.
+TEST(FragmentsCommand, BadInputReturnsTwo) {
+  const fs::path missing = fs::temp_directory_path() / "foisph_no_such_run_dir";
+  fs::remove_all(missing);
+  EXPECT_EQ(fragments_command({missing.string()}), 2);
+  EXPECT_EQ(fragments_command({}), 2);
+
+  const fs::path empty = fs::temp_directory_path() / ("foisph_fragcmd_empty_" + std::to_string(::getpid()));
+  fs::create_directories(empty);
+  EXPECT_EQ(fragments_command({empty.string()}), 2);  // no particles.h5
+  { std::ofstream(empty / "particles.h5") << "not hdf5"; }
+  EXPECT_EQ(fragments_command({empty.string()}), 2);
+  fs::remove_all(empty);
+
+  const fs::path dir = make_run_dir("bad");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(fragments_command({dir.string(), "--min-particles", "0"}), 2);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("--min-particles"), std::string::npos) << err;
+  EXPECT_NE(err.find(">= 1"), std::string::npos) << err;
+  EXPECT_EQ(fragments_command({dir.string(), "--link-length", "-1"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), "--link-length", "abc"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), "--voxel"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), "--frobnicate"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), "--vdb", "sometimes"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), dir.string()}), 2);
+  EXPECT_EQ(fragments_command({"--help"}), 0);
+  fs::remove_all(dir);
+}

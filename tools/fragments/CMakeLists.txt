@@ -1,0 +1,14 @@
+# Fragment identification, trajectories and the `foisph fragments` command.
+find_package(nlohmann_json REQUIRED)
+add_library(foisph_fragments
+  fragments.cpp
+  trajectories.cpp
+  particles_h5.cpp
+  commands.cpp
+)
+target_include_directories(foisph_fragments PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_fragments
+  PUBLIC foisph_sph foisph_ingestion Eigen3::Eigen
+  PRIVATE HDF5::HDF5 nlohmann_json::nlohmann_json)
+target_compile_definitions(foisph_fragments PRIVATE
+  FOISPH_PLOT_FRAGMENTS_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_fragments.py")

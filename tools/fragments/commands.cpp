@@ -1,0 +1,349 @@
+#include "tools/fragments/commands.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <optional>
+#include <set>
+#include <sstream>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/ingestion/mass_grid.h"
+#include "sph/cell_list.h"
+#include "tools/fragments/fragments.h"
+#include "tools/fragments/particles_h5.h"
+#include "tools/fragments/trajectories.h"
+
+#ifndef FOISPH_PLOT_FRAGMENTS_SCRIPT
+#define FOISPH_PLOT_FRAGMENTS_SCRIPT "tools/plot_fragments.py"
+#endif
+
+namespace foisph::fragments {
+
+namespace fs = std::filesystem;
+
+namespace {
+
+// Bad input: reported with exit code 2.
+struct InputError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct Options {
+  fs::path run_dir;
+  std::optional<double> link_length, pitch, voxel;
+  std::size_t min_particles = 5;
+  std::string vdb = "last";  // last | all | comma-separated snapshot indices
+  bool plot = true;
+};
+
+double parse_length(const std::string& option, const std::string& text) {
+  double v = 0.0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) || !(v > 0.0))
+    throw InputError(option + " '" + text + "': expected a length in m, finite and > 0");
+  return v;
+}
+
+std::size_t parse_count(const std::string& option, const std::string& text) {
+  unsigned long long v = 0;
+  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
+  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 1)
+    throw InputError(option + " '" + text + "': expected an integer >= 1");
+  return static_cast<std::size_t>(v);
+}
+
+Options parse(const std::vector<std::string>& args) {
+  Options o;
+  bool have_dir = false;
+  for (std::size_t k = 0; k < args.size(); ++k) {
+    std::string a = args[k], value;
+    const bool is_option = a.size() > 2 && a.compare(0, 2, "--") == 0;
+    bool has_inline = false;
+    if (is_option && a.find('=') != std::string::npos) {
+      value = a.substr(a.find('=') + 1);
+      a = a.substr(0, a.find('='));
+      has_inline = true;
+    }
+    auto next = [&]() -> std::string {
+      if (has_inline) return value;
+      if (k + 1 >= args.size()) throw InputError(a + ": missing value");
+      return args[++k];
+    };
+    if (a == "--link-length") o.link_length = parse_length(a, next());
+    else if (a == "--pitch") o.pitch = parse_length(a, next());
+    else if (a == "--voxel") o.voxel = parse_length(a, next());
+    else if (a == "--min-particles") o.min_particles = parse_count(a, next());
+    else if (a == "--vdb") {
+      o.vdb = next();
+      if (o.vdb != "last" && o.vdb != "all" &&
+          (o.vdb.empty() || o.vdb.find_first_not_of("0123456789,") != std::string::npos))
+        throw InputError("--vdb '" + o.vdb + "': expected last, all or comma-separated snapshot indices");
+    } else if (a == "--no-plot" && !has_inline) o.plot = false;
+    else if (is_option || (a.size() > 1 && a[0] == '-')) throw InputError("unknown option '" + args[k] + "'");
+    else if (have_dir) throw InputError("more than one RUNDIR given ('" + a + "')");
+    else {
+      o.run_dir = a;
+      have_dir = true;
+    }
+  }
+  if (!have_dir) throw InputError("RUNDIR missing");
+  return o;
+}
+
+// Pitch from summary.json ("pitch_m") when the run wrote one, else from the
+// first non-empty snapshot: the median of (m/rho)^(1/3) (lattice spacing
+// of a particle's volume) or, without density, the median nearest-
+// neighbour distance.
+double estimate_pitch(const fs::path& run_dir, const ParticleSnapshot& s, std::string& how) {
+  std::ifstream summary(run_dir / "summary.json");
+  if (summary) {
+    try {
+      const nlohmann::json j = nlohmann::json::parse(summary);
+      if (j.contains("pitch_m") && j["pitch_m"].is_number() && j["pitch_m"].get<double>() > 0.0) {
+        how = "summary.json pitch_m";
+        return j["pitch_m"].get<double>();
+      }
+    } catch (const nlohmann::json::exception&) {
+      // an unreadable summary does not stop post-processing
+    }
+  }
+  std::vector<double> sample;
+  if (s.density.size() == s.mass.size()) {
+    for (std::size_t i = 0; i < s.mass.size(); ++i)
+      if (s.density[i] > 0.0 && s.mass[i] > 0.0) sample.push_back(std::cbrt(s.mass[i] / s.density[i]));
+    how = "median (m/rho)^(1/3) of snapshot " + std::to_string(s.index);
+  }
+  if (sample.empty() && s.position.size() >= 2) {
+    Eigen::Vector3d lo = s.position[0], hi = lo;
+    for (const auto& x : s.position) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+    const Eigen::Vector3d e = (hi - lo).cwiseMax(1e-12);
+    const double guess = std::cbrt(e.prod() / static_cast<double>(s.position.size()));
+    sph::CellList cells;
+    cells.build(s.position, guess);
+    for (std::uint32_t i = 0; i < s.position.size(); ++i) {
+      double best = INFINITY;
+      cells.for_each_candidate(s.position[i], [&](std::uint32_t j) {
+        if (j != i) best = std::min(best, (s.position[j] - s.position[i]).norm());
+      });
+      if (std::isfinite(best) && best > 0.0) sample.push_back(best);
+    }
+    how = "median nearest-neighbour distance of snapshot " + std::to_string(s.index);
+  }
+  if (sample.empty()) throw InputError("cannot estimate the particle pitch; give --link-length or --pitch");
+  std::nth_element(sample.begin(), sample.begin() + sample.size() / 2, sample.end());
+  return sample[sample.size() / 2];
+}
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.6g", v);
+  return buf;
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+int run(const Options& o) {
+  if (!fs::is_directory(o.run_dir)) throw InputError("RUNDIR '" + o.run_dir.string() + "' is not a directory");
+  const fs::path h5 = o.run_dir / "particles.h5";
+  if (!fs::is_regular_file(h5)) throw InputError("'" + h5.string() + "' not found");
+
+  std::optional<ParticleFile> file;
+  try {
+    file.emplace(h5.string());
+  } catch (const std::runtime_error& e) {
+    throw InputError(e.what());
+  }
+  const auto& names = file->snapshot_names();
+  if (names.empty()) throw InputError("'" + h5.string() + "' holds no snapshot_NNNNNN group");
+  auto read = [&](const std::string& name) {
+    try {
+      return file->read(name);
+    } catch (const std::runtime_error& e) {
+      throw InputError(e.what());
+    }
+  };
+
+  // Lengths: the pitch is needed only for defaults.
+  double pitch = o.pitch.value_or(0.0);
+  std::string pitch_how = o.pitch ? "--pitch" : "";
+  if (!o.link_length || !o.voxel) {
+    if (!o.pitch) {
+      for (const std::string& n : names) {
+        const ParticleSnapshot s = read(n);
+        if (s.id.empty()) continue;
+        pitch = estimate_pitch(o.run_dir, s, pitch_how);
+        break;
+      }
+      if (!(pitch > 0.0)) throw InputError("every snapshot is empty; give --link-length and --voxel");
+    }
+  }
+  FragmentOptions fopt;
+  fopt.link_length = o.link_length.value_or(1.5 * pitch);
+  fopt.min_particles = o.min_particles;
+  const double voxel = o.voxel.value_or(pitch);
+
+  std::set<std::size_t> vdb_snapshots;
+  const bool vdb_all = o.vdb == "all";
+  if (o.vdb == "last") {
+    vdb_snapshots.insert(std::stoull(names.back().substr(9)));
+  } else if (!vdb_all) {
+    std::stringstream ss(o.vdb);
+    std::string item;
+    while (std::getline(ss, item, ','))
+      if (!item.empty()) vdb_snapshots.insert(std::stoull(item));
+  }
+
+  FragmentHistory history(fopt.min_particles, /*keep_particle_ids=*/false);
+  std::vector<std::string> written;
+  double first_total = -1.0, worst_balance = 0.0;
+  for (const std::string& name : names) {
+    const ParticleSnapshot s = read(name);
+    ParticleView view{s.id, s.position, s.velocity, s.mass, s.material};
+    FragmentSet set = find_fragments(view, fopt);
+    if (first_total < 0.0) first_total = set.total_mass;
+    const double balance = std::abs(set.fragment_mass() + set.spray_mass - set.total_mass);
+    worst_balance = std::max(worst_balance, set.total_mass > 0.0 ? balance / set.total_mass : balance);
+
+    if (vdb_all || vdb_snapshots.count(s.index)) {
+      // Fragment and spray mass density, deposited particle by particle.
+      std::vector<char> is_spray(s.id.size(), 0);
+      {
+        std::vector<std::uint32_t> sorted = set.spray_ids;
+        for (std::size_t i = 0; i < s.id.size(); ++i)
+          is_spray[i] = std::binary_search(sorted.begin(), sorted.end(), s.id[i]);
+      }
+      ingestion::MassGrid fragment_grid(voxel, ingestion::Deposit::trilinear, "fragment_mass_density");
+      ingestion::MassGrid spray_grid(voxel, ingestion::Deposit::trilinear, "spray_mass_density");
+      for (std::size_t i = 0; i < s.id.size(); ++i)
+        (is_spray[i] ? spray_grid : fragment_grid).add(s.position[i], s.mass[i]);
+      char file_name[64];
+      std::snprintf(file_name, sizeof file_name, "fragments_%06zu.vdb", s.index);
+      ingestion::write_vdb((o.run_dir / file_name).string(), {&fragment_grid, &spray_grid},
+                           {{"time_s", fmt(s.time)},
+                            {"snapshot", std::to_string(s.index)},
+                            {"link_length_m", fmt(fopt.link_length)},
+                            {"min_particles", std::to_string(fopt.min_particles)},
+                            {"source", "foisph fragments"}},
+                           /*as_density=*/true);
+      written.push_back(file_name);
+    }
+    history.add(s.index, s.time, std::move(set));
+  }
+
+  history.write_csv((o.run_dir / "fragments.csv").string());
+  history.write_snapshot_csv((o.run_dir / "fragments_snapshots.csv").string());
+  history.write_vtk((o.run_dir / "fragment_trajectories.vtk").string());
+  written.insert(written.begin(), {"fragments.csv", "fragments_snapshots.csv", "fragment_trajectories.vtk"});
+
+  const SnapshotFragments& last = history.snapshots().back();
+  const Fragment* largest = nullptr;
+  for (const Fragment& g : last.set.fragments)
+    if (!largest || g.mass > largest->mass) largest = &g;
+  const double removed = first_total - last.set.total_mass;
+
+  nlohmann::json summary = {
+      {"n_snapshots", history.snapshots().size()},
+      {"link_length_m", fopt.link_length},
+      {"min_particles", fopt.min_particles},
+      {"voxel_m", voxel},
+      {"pitch_m", pitch > 0.0 ? nlohmann::json(pitch) : nlohmann::json(nullptr)},
+      {"pitch_source", pitch_how},
+      {"last_snapshot", last.snapshot},
+      {"last_time_s", last.time},
+      {"n_fragments", last.set.fragments.size()},
+      {"largest_fragment_kg", largest ? largest->mass : 0.0},
+      {"largest_fragment_id", largest ? nlohmann::json(largest->id) : nlohmann::json(nullptr)},
+      {"fragment_mass_kg", last.set.fragment_mass()},
+      {"spray_mass_kg", last.set.spray_mass},
+      {"n_spray_particles", last.set.n_spray_particles},
+      {"total_mass_kg", last.set.total_mass},
+      {"first_total_mass_kg", first_total},
+      {"removed_mass_kg", removed},
+      {"max_balance_rel_error", worst_balance},
+      {"n_trajectories", history.trajectories().size()},
+  };
+  {
+    const fs::path p = o.run_dir / "fragments_summary.json";
+    std::ofstream f(p);
+    f << summary.dump(2) << '\n';
+    if (!f) throw std::runtime_error("cannot write " + p.string());
+    written.push_back("fragments_summary.json");
+  }
+
+  bool plotted = false;
+  if (o.plot && std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
+    const std::string cmd = "python3 " + shell_quote(FOISPH_PLOT_FRAGMENTS_SCRIPT) + " " +
+                            shell_quote(o.run_dir.string());
+    plotted = std::system(cmd.c_str()) == 0;
+    if (plotted) written.push_back("fragments.png");
+    else std::cerr << "foisph fragments: plot failed (" << cmd << ")\n";
+  }
+
+  std::cout << "foisph fragments " << o.run_dir.string() << "\n"
+            << "  " << history.snapshots().size() << " snapshots (t = " << fmt(history.snapshots().front().time)
+            << " .. " << fmt(last.time) << " s); link length " << fmt(fopt.link_length) << " m";
+  if (pitch > 0.0) std::cout << " (pitch " << fmt(pitch) << " m from " << pitch_how << ")";
+  std::cout << ", min particles " << fopt.min_particles << ", voxel " << fmt(voxel) << " m\n"
+            << "  last snapshot " << last.snapshot << ": " << last.set.fragments.size() << " fragments, largest "
+            << fmt(largest ? largest->mass : 0.0) << " kg";
+  if (largest) std::cout << " (id " << largest->id << ", " << largest->n_particles << " particles)";
+  std::cout << ", spray " << fmt(last.set.spray_mass) << " kg (" << last.set.n_spray_particles << " particles)\n"
+            << "  mass balance: fragments + spray = " << fmt(last.set.fragment_mass() + last.set.spray_mass)
+            << " kg, total " << fmt(last.set.total_mass) << " kg (worst relative error over snapshots "
+            << fmt(worst_balance) << "); first snapshot " << fmt(first_total) << " kg, removed since "
+            << fmt(removed) << " kg\n"
+            << "  " << history.trajectories().size() << " trajectories; wrote";
+  for (const std::string& w : written) std::cout << ' ' << w;
+  std::cout << (o.plot && !plotted ? " (no plot: matplotlib not available)" : "") << '\n';
+  return 0;
+}
+
+}  // namespace
+
+std::string fragments_usage() {
+  return "usage: foisph fragments RUNDIR [--link-length L] [--pitch P] [--min-particles N] [--voxel V]\n"
+         "                             [--vdb last|all|I,J,...] [--no-plot]\n"
+         "  --link-length L   particles closer than L [m] belong to one fragment (> 0; default 1.5 x pitch)\n"
+         "  --pitch P         particle spacing [m] for defaults (> 0; default from summary.json pitch_m,\n"
+         "                    else median (m/rho)^(1/3) of the first snapshot)\n"
+         "  --min-particles N smaller components count as spray (integer >= 1; default 5)\n"
+         "  --voxel V         voxel of the fragment mass-density .vdb [m] (> 0; default pitch)\n"
+         "  --vdb WHICH       snapshots written as fragments_NNNNNN.vdb (default last)\n"
+         "  --no-plot         skip fragments.png\n";
+}
+
+int fragments_command(const std::vector<std::string>& args) {
+  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
+      std::find(args.begin(), args.end(), "-h") != args.end()) {
+    std::cout << fragments_usage();
+    return 0;
+  }
+  try {
+    return run(parse(args));
+  } catch (const InputError& e) {
+    const std::string usage = fragments_usage();
+    std::cerr << "foisph fragments: " << e.what() << "\n"
+              << usage.substr(0, usage.find('\n') + 1) << "(foisph fragments --help lists the options)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "foisph fragments: " << e.what() << '\n';
+    return 1;
+  }
+}
+
+}  // namespace foisph::fragments
