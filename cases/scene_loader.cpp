@@ -417,7 +417,7 @@ eos::Eos read_eos(const toml::table& t, const SceneSource& src, const std::strin
   if (!t.contains("type"))
     type_reader.fail_table("missing key 'type' in " + what + " (one of \"gruneisen\", \"tabulated\", \"polynomial\", \"ideal_gas\")");
   const std::string type = type_reader.string("type");
-  ParameterReader r(t, eos_schema(type), src, path, what + " (type \"" + type + "\")");
+  ParameterReader r(t, eos_schema(type), src, path, what + " with type \"" + type + "\"");
   r.check_keys();
   if (type == "gruneisen") {
     eos::MieGruneisen g{rho0, r.real("C")};
@@ -577,6 +577,23 @@ BodySpec read_body(const toml::table& t, const SceneSource& src, const std::stri
       const double d = std::cbrt(b.mass / (mat->density * volume_per_d3(b.shape, ar)));
       smallest = b.shape == "sphere" ? d : std::min(d, ar * d);
     }
+  }
+  // With the size fixed the mass still wins (the generator scales the
+  // particle mass); a large mismatch with the material density is almost
+  // always a unit slip, so it is refused.
+  if (b.shape == "box" || b.diameter > 0.0) {
+    constexpr double pi = std::numbers::pi;
+    double volume = 0.0;
+    if (b.shape == "box") volume = b.box_size[0] * b.box_size[1] * b.box_size[2];
+    else if (b.shape == "sphere") volume = pi * std::pow(b.diameter, 3) / 6.0;
+    else if (b.shape == "cylinder") volume = pi * b.diameter * b.diameter * b.length / 4.0;
+    else volume = pi * std::pow(b.diameter, 3) / 6.0 + pi * b.diameter * b.diameter * (b.length - b.diameter) / 4.0;
+    const double implied = b.mass / volume;
+    if (implied > 2.0 * mat->density || implied < 0.5 * mat->density)
+      r.fail_value("mass", "in the given size (" + format_number(volume) + " m^3) implies a density of " +
+                               format_number(implied) + " kg/m^3, more than a factor 2 from material '" + mat->name +
+                               "' (" + format_number(mat->density) +
+                               " kg/m^3); check the units of mass and size (the mass wins, the size is kept)");
   }
   if (b.pitch > 0.5 * smallest)
     r.fail_value("pitch", "must be at most half the body's smallest dimension (" + format_number(smallest) +

@@ -195,7 +195,7 @@ density = "1000 kg/m^3"
 eos = { type = "polynomial", C1 = "2.2 GPa", C4 = 0.4 }
 [[material]]
 name = "foam"
-density = 100
+density = 900
   [material.eos]
   type = "tabulated"
   rows = [[0.0, 0, "1 GPa"], [-0.1, "10 MPa", 2e9]]
@@ -220,7 +220,7 @@ direction = [1, 1, 0]
 speed = 10
 [[body]]
 name = "bird"
-material = "air"
+material = "foam"
 shape = "hemi_cylinder"
 diameter = 0.128
 pitch = 0.01
