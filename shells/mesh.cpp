@@ -1,0 +1,65 @@
+#include "shells/mesh.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+namespace foisph::shells {
+namespace {
+
+int divisions(double extent, double h) { return std::max(1, static_cast<int>(std::ceil(extent / h - 1e-9))); }
+
+/// Grid of (n1 + 1) x (n2 + 1) nodes, i along direction 1, j along 2.
+template <class Position>
+QuadMesh grid(int n1, int n2, Position pos, const char* s1min, const char* s1max, const char* s2min,
+              const char* s2max) {
+  QuadMesh m;
+  auto id = [&](int i, int j) { return j * (n1 + 1) + i; };
+  for (int j = 0; j <= n2; ++j)
+    for (int i = 0; i <= n1; ++i) m.x.push_back(pos(static_cast<double>(i) / n1, static_cast<double>(j) / n2));
+  for (int j = 0; j < n2; ++j)
+    for (int i = 0; i < n1; ++i) m.conn.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+  auto& all = m.node_sets["all"];
+  for (int k = 0; k < static_cast<int>(m.x.size()); ++k) all.push_back(k);
+  for (int j = 0; j <= n2; ++j) {
+    m.node_sets[s1min].push_back(id(0, j));
+    m.node_sets[s1max].push_back(id(n1, j));
+  }
+  for (int i = 0; i <= n1; ++i) {
+    m.node_sets[s2min].push_back(id(i, 0));
+    m.node_sets[s2max].push_back(id(i, n2));
+  }
+  return m;
+}
+
+}  // namespace
+
+QuadMesh generate_mesh(const Geometry& geometry) {
+  if (const auto* p = std::get_if<RectangularPlate>(&geometry)) {
+    const Eigen::Vector3d a = p->e_length.normalized();
+    const Eigen::Vector3d b = (p->e_width - p->e_width.dot(a) * a).normalized();
+    const int n1 = divisions(p->length, p->element_size), n2 = divisions(p->width, p->element_size);
+    return grid(
+        n1, n2, [&](double u, double v) -> Eigen::Vector3d { return p->origin + u * p->length * a + v * p->width * b; },
+        "x_min", "x_max", "y_min", "y_max");
+  }
+  const auto& bl = std::get<FanBlade>(geometry);
+  const Eigen::Vector3d ea = bl.e_axis.normalized();
+  const Eigen::Vector3d er = (bl.e_radial - bl.e_radial.dot(ea) * ea).normalized();
+  const Eigen::Vector3d et = ea.cross(er);
+  const double span = bl.r_tip - bl.r_root;
+  const int n1 = divisions(std::max(bl.chord_root, bl.chord_tip), bl.element_size);
+  const int n2 = divisions(span, bl.element_size);
+  const double deg = std::numbers::pi / 180.0;
+  return grid(
+      n1, n2,
+      [&](double u, double v) -> Eigen::Vector3d {
+        const double r = bl.r_root + v * span;
+        const double chord = bl.chord_root + v * (bl.chord_tip - bl.chord_root);
+        const double phi = deg * (bl.twist_root_deg + v * (bl.twist_tip_deg - bl.twist_root_deg));
+        return bl.hub_centre + r * er + (u - 0.5) * chord * (std::cos(phi) * ea + std::sin(phi) * et);
+      },
+      "leading_edge", "trailing_edge", "root", "tip");
+}
+
+}  // namespace foisph::shells

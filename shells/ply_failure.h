@@ -1,0 +1,115 @@
+#pragma once
+// Ply failure criteria and the stiffness a failed ply keeps (physics.md §5).
+#include <cmath>
+#include <cstdint>
+
+#include "shells/materials.h"
+
+namespace foisph::shells {
+
+/// Failure-mode bits of one integration point. The four ply modes are
+/// irreversible; `point_failed` marks an isotropic point that reached its
+/// failure strain (it then carries no stress).
+enum FailureBits : std::uint8_t {
+  fibre_tension = 1,
+  fibre_compression = 2,
+  matrix_tension = 4,
+  matrix_compression = 8,
+  point_failed = 16,
+};
+inline constexpr std::uint8_t fibre_failed_bits = fibre_tension | fibre_compression;
+inline constexpr std::uint8_t matrix_failed_bits = matrix_tension | matrix_compression;
+
+/// Stress of one ply point in its material frame: s11, s22, s12, s23, s13 (Pa).
+struct PlyStress {
+  double s11 = 0.0, s22 = 0.0, s12 = 0.0, s23 = 0.0, s13 = 0.0;
+};
+
+/// Chang-Chang (Eq. 24-27, matrix compression with the linear middle term of
+/// the original criterion and LS-DYNA MAT_054): the modes whose index e^2
+/// reaches 1 for this stress. Returns mode bits (possibly several).
+inline std::uint8_t chang_chang_modes(const OrthotropicPly& p, const PlyStress& s) {
+  std::uint8_t modes = 0;
+  const double t12 = s.s12 / p.Sc;
+  if (s.s11 >= 0.0) {
+    const double e2 = (s.s11 / p.Xt) * (s.s11 / p.Xt) + p.beta * t12 * t12;
+    if (e2 >= 1.0) modes |= fibre_tension;
+  } else {
+    const double e2 = (s.s11 / p.Xc) * (s.s11 / p.Xc);
+    if (e2 >= 1.0) modes |= fibre_compression;
+  }
+  if (s.s22 >= 0.0) {
+    const double e2 = (s.s22 / p.Yt) * (s.s22 / p.Yt) + t12 * t12;
+    if (e2 >= 1.0) modes |= matrix_tension;
+  } else {
+    const double r = p.Yc / (2.0 * p.Sc);
+    const double e2 = (s.s22 / (2.0 * p.Sc)) * (s.s22 / (2.0 * p.Sc)) +
+                      (r * r - 1.0) * s.s22 / p.Yc + t12 * t12;
+    if (e2 >= 1.0) modes |= matrix_compression;
+  }
+  return modes;
+}
+
+/// Tsai-Wu index (Eq. 28): F1 s1 + F2 s2 + F11 s1^2 + F22 s2^2 + F66 t12^2
+/// - sqrt(F11 F22) s1 s2.
+inline double tsai_wu_index(const OrthotropicPly& p, const PlyStress& s) {
+  const double F1 = 1.0 / p.Xt - 1.0 / p.Xc, F11 = 1.0 / (p.Xt * p.Xc);
+  const double F2 = 1.0 / p.Yt - 1.0 / p.Yc, F22 = 1.0 / (p.Yt * p.Yc);
+  const double F66 = 1.0 / (p.Sc * p.Sc);
+  return F1 * s.s11 + F2 * s.s22 + F11 * s.s11 * s.s11 + F22 * s.s22 * s.s22 +
+         F66 * s.s12 * s.s12 - std::sqrt(F11 * F22) * s.s11 * s.s22;
+}
+
+/// Tsai-Wu failure with the mode named by the larger normalised stress: the
+/// fibre mode when |s11|/X >= max(|s22|/Y, |s12|/Sc), else the matrix mode
+/// (tension or compression by the sign of s22).
+inline std::uint8_t tsai_wu_modes(const OrthotropicPly& p, const PlyStress& s) {
+  if (tsai_wu_index(p, s) < 1.0) return 0;
+  const double f = std::abs(s.s11) / (s.s11 >= 0.0 ? p.Xt : p.Xc);
+  const double mt = std::abs(s.s22) / (s.s22 >= 0.0 ? p.Yt : p.Yc);
+  const double sh = std::abs(s.s12) / p.Sc;
+  if (f >= mt && f >= sh) return s.s11 >= 0.0 ? fibre_tension : fibre_compression;
+  return s.s22 >= 0.0 ? matrix_tension : matrix_compression;
+}
+
+inline std::uint8_t ply_failure_modes(const OrthotropicPly& p, const PlyStress& s) {
+  return p.criterion == PlyCriterion::chang_chang ? chang_chang_modes(p, s) : tsai_wu_modes(p, s);
+}
+
+/// Reduced plane-stress stiffness of a ply in its material frame
+/// (s11 = Q11 e11 + Q12 e22, s22 = Q12 e11 + Q22 e22, s12 = Q66 g12) and its
+/// transverse shear moduli. Physics.md §5: fibre failure sets E1, E2, G12,
+/// nu to 0; matrix failure sets E2, G12, nu21 to 0. Transverse shear is lost
+/// with the fibres only.
+struct PlyStiffness {
+  double Q11 = 0.0, Q22 = 0.0, Q12 = 0.0, Q66 = 0.0, G13 = 0.0, G23 = 0.0;
+};
+
+inline PlyStiffness ply_stiffness(const OrthotropicPly& p, std::uint8_t flags) {
+  PlyStiffness q;
+  if (flags & fibre_failed_bits) return q;
+  q.G13 = p.g13();
+  q.G23 = p.G23;
+  if (flags & matrix_failed_bits) {
+    q.Q11 = p.E1;  // nu21 = 0 so 1 - nu12 nu21 = 1
+    return q;
+  }
+  const double d = 1.0 - p.nu12 * p.nu21();
+  q.Q11 = p.E1 / d;
+  q.Q22 = p.E2 / d;
+  q.Q12 = p.nu12 * p.E2 / d;
+  q.Q66 = p.G12;
+  return q;
+}
+
+/// Zero the stress components a newly failed mode can no longer carry.
+inline void release_failed_stress(std::uint8_t new_modes, PlyStress& s) {
+  if (new_modes & fibre_failed_bits) {
+    s = PlyStress{};
+  } else if (new_modes & matrix_failed_bits) {
+    s.s22 = 0.0;
+    s.s12 = 0.0;
+  }
+}
+
+}  // namespace foisph::shells

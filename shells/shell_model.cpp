@@ -1,0 +1,817 @@
+#include "shells/shell_model.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <stdexcept>
+
+#include "shells/mesh.h"
+
+namespace foisph::shells {
+namespace {
+
+using Eigen::Vector3d;
+
+constexpr double kXi[4] = {-1.0, 1.0, 1.0, -1.0};
+constexpr double kEta[4] = {-1.0, -1.0, 1.0, 1.0};
+constexpr double kHg[4] = {1.0, -1.0, 1.0, -1.0};
+
+/// Gauss-Lobatto points and weights on [-1, 1], n = 2..7.
+void lobatto(int n, std::vector<double>& z, std::vector<double>& w) {
+  const double s7 = std::sqrt(7.0), s15 = std::sqrt(15.0);
+  switch (n) {
+    case 2: z = {-1, 1}; w = {1, 1}; break;
+    case 3: z = {-1, 0, 1}; w = {1.0 / 3, 4.0 / 3, 1.0 / 3}; break;
+    case 4: {
+      const double a = std::sqrt(0.2);
+      z = {-1, -a, a, 1};
+      w = {1.0 / 6, 5.0 / 6, 5.0 / 6, 1.0 / 6};
+      break;
+    }
+    case 5: {
+      const double a = std::sqrt(3.0 / 7.0);
+      z = {-1, -a, 0, a, 1};
+      w = {0.1, 49.0 / 90, 32.0 / 45, 49.0 / 90, 0.1};
+      break;
+    }
+    case 6: {
+      const double a = std::sqrt(1.0 / 3 - 2 * s7 / 21), b = std::sqrt(1.0 / 3 + 2 * s7 / 21);
+      const double wa = (14 + s7) / 30, wb = (14 - s7) / 30;
+      z = {-1, -b, -a, a, b, 1};
+      w = {1.0 / 15, wb, wa, wa, wb, 1.0 / 15};
+      break;
+    }
+    default: {
+      const double a = std::sqrt(5.0 / 11 - 2.0 / 11 * std::sqrt(5.0 / 3)),
+                   b = std::sqrt(5.0 / 11 + 2.0 / 11 * std::sqrt(5.0 / 3));
+      const double wa = (124 + 7 * s15) / 350, wb = (124 - 7 * s15) / 350;
+      z = {-1, -b, -a, 0, a, b, 1};
+      w = {1.0 / 21, wb, wa, 256.0 / 525, wa, wb, 1.0 / 21};
+      break;
+    }
+  }
+}
+
+/// Co-rotational element frame (Belytschko-Lin-Tsay 1984): e3 normal to the
+/// diagonals, e1 along the mean of edges 1-2 and 4-3 projected on the plane.
+struct Frame {
+  Vector3d e1, e2, e3, centre;
+  double area;
+};
+
+Frame element_frame(const Vector3d X[4]) {
+  Frame fr;
+  const Vector3d n = (X[2] - X[0]).cross(X[3] - X[1]);
+  const double nn = n.norm();
+  fr.area = 0.5 * nn;
+  fr.e3 = n / nn;
+  const Vector3d a = X[1] + X[2] - X[0] - X[3];
+  fr.e1 = (a - a.dot(fr.e3) * fr.e3).normalized();
+  fr.e2 = fr.e3.cross(fr.e1);
+  fr.centre = 0.25 * (X[0] + X[1] + X[2] + X[3]);
+  return fr;
+}
+
+double effective_strain(double exx, double eyy, double gxy) {
+  return (2.0 / std::sqrt(3.0)) * std::sqrt(std::max(0.0, exx * exx + eyy * eyy + exx * eyy + 0.25 * gxy * gxy));
+}
+
+}  // namespace
+
+std::string mode_names(std::uint8_t modes) {
+  std::string s;
+  auto add = [&](std::uint8_t bit, const char* n) {
+    if (!(modes & bit)) return;
+    if (!s.empty()) s += ",";
+    s += n;
+  };
+  add(fibre_tension, "FT");
+  add(fibre_compression, "FC");
+  add(matrix_tension, "MT");
+  add(matrix_compression, "MC");
+  add(point_failed, "F");
+  return s;
+}
+
+// ---------------------------------------------------------------------------
+// Layer update: ply (rotate to the material frame) or metal (element frame).
+
+template <class Law>
+double ShellModel::update_layer(const Law& law, const Layer& L, PointState& st, const double de[5], double dt,
+                                double so[5]) const {
+  if constexpr (std::is_same_v<Law, LaminateLaw>) {
+    const double c = L.c, s = L.s, cc = c * c, ss = s * s, cs = c * s;
+    // engineering strain to the ply frame (1 = fibre at angle theta from e1)
+    const double dp[5] = {cc * de[0] + ss * de[1] + cs * de[2], ss * de[0] + cc * de[1] - cs * de[2],
+                          -2 * cs * de[0] + 2 * cs * de[1] + (cc - ss) * de[2], -s * de[4] + c * de[3],
+                          c * de[4] + s * de[3]};
+    const double w = update_ply_point(plies_[L.ply_material], st, dp);
+    const double* p = st.s;  // s11 s22 s12 s23 s13
+    so[0] = cc * p[0] + ss * p[1] - 2 * cs * p[2];
+    so[1] = ss * p[0] + cc * p[1] + 2 * cs * p[2];
+    so[2] = cs * p[0] - cs * p[1] + (cc - ss) * p[2];
+    so[3] = s * p[4] + c * p[3];  // syz
+    so[4] = c * p[4] - s * p[3];  // sxz
+    (void)law;
+    (void)dt;
+    return w;
+  } else {
+    const double w = update_metal_point(law, st, de, dt);
+    std::copy(st.s, st.s + 5, so);
+    return w;
+  }
+}
+
+// ---------------------------------------------------------------------------
+// One element: strain increments, stress update, nodal forces (local frame,
+// then rotated to global). kFull: 2x2 Gauss with MITC4 transverse shear
+// (Dvorkin & Bathe 1984); else one point with Belytschko-Tsay hourglass control.
+
+template <class Law, bool kFull>
+void ShellModel::element_forces(int e, double dt, const Law& law) {
+  const auto& cn = conn_[e];
+  Vector3d X[4];
+  for (int I = 0; I < 4; ++I) X[I] = x_[cn[I]];
+  const Frame fr = element_frame(X);
+  double xl[4], yl[4], vl[4][3], wl[4][2];
+  for (int I = 0; I < 4; ++I) {
+    const Vector3d d = X[I] - fr.centre;
+    xl[I] = d.dot(fr.e1);
+    yl[I] = d.dot(fr.e2);
+    const Vector3d& v = v_[cn[I]];
+    vl[I][0] = v.dot(fr.e1);
+    vl[I][1] = v.dot(fr.e2);
+    vl[I][2] = v.dot(fr.e3);
+    const Vector3d& w = w_[cn[I]];
+    wl[I][0] = w.dot(fr.e1);
+    wl[I][1] = w.dot(fr.e2);
+  }
+  double fl[4][3] = {}, ml[4][2] = {};
+  double dW_int = 0.0, dW_hg = 0.0;
+  double strain_inc[6] = {};
+
+  constexpr int n_gp = kFull ? 4 : 1;
+  const double g = 1.0 / std::sqrt(3.0);
+  double Bx0[4] = {}, By0[4] = {};  // at the centre, for the hourglass projection
+  for (int q = 0; q < n_gp; ++q) {
+    const double r = kFull ? g * kXi[q] : 0.0, s = kFull ? g * kEta[q] : 0.0;
+    const double wq = kFull ? 1.0 : 4.0;
+    double dNr[4], dNs[4], N[4];
+    for (int I = 0; I < 4; ++I) {
+      dNr[I] = 0.25 * kXi[I] * (1 + kEta[I] * s);
+      dNs[I] = 0.25 * kEta[I] * (1 + kXi[I] * r);
+      N[I] = 0.25 * (1 + kXi[I] * r) * (1 + kEta[I] * s);
+    }
+    double J[2][2] = {{0, 0}, {0, 0}};
+    for (int I = 0; I < 4; ++I) {
+      J[0][0] += dNr[I] * xl[I];
+      J[0][1] += dNr[I] * yl[I];
+      J[1][0] += dNs[I] * xl[I];
+      J[1][1] += dNs[I] * yl[I];
+    }
+    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
+    const double iJ[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
+    double Bx[4], By[4];
+    for (int I = 0; I < 4; ++I) {
+      Bx[I] = iJ[0][0] * dNr[I] + iJ[0][1] * dNs[I];
+      By[I] = iJ[1][0] * dNr[I] + iJ[1][1] * dNs[I];
+      if (!kFull) {
+        Bx0[I] = Bx[I];
+        By0[I] = By[I];
+      }
+    }
+    // transverse shear operator: gamma_xz, gamma_yz = Bs[row][I][w, tx, ty] . (w, tx, ty)_I
+    double Bs[2][4][3] = {};
+    if constexpr (kFull) {
+      // covariant shear at the edge midpoints A (s=-1, nodes 0-1), C (s=+1, 3-2),
+      // D (r=-1, 0-3), B (r=+1, 1-2): g = (w_b - w_a)/2 + (psi_a + psi_b)/2 . (x_b - x_a)/2,
+      // psi = (ty, -tx); interpolated linearly and mapped by J^-1.
+      double Gr[4][3] = {}, Gs[4][3] = {};
+      auto edge = [&](double G[4][3], int a, int b, double wgt) {
+        const double dx = 0.5 * (xl[b] - xl[a]), dy = 0.5 * (yl[b] - yl[a]);
+        G[a][0] += -0.5 * wgt;
+        G[b][0] += 0.5 * wgt;
+        for (int n : {a, b}) {
+          G[n][2] += 0.5 * dx * wgt;   // ty * dx
+          G[n][1] += -0.5 * dy * wgt;  // -tx * dy
+        }
+      };
+      edge(Gr, 0, 1, 0.5 * (1 - s));
+      edge(Gr, 3, 2, 0.5 * (1 + s));
+      edge(Gs, 0, 3, 0.5 * (1 - r));
+      edge(Gs, 1, 2, 0.5 * (1 + r));
+      for (int I = 0; I < 4; ++I)
+        for (int k = 0; k < 3; ++k) {
+          Bs[0][I][k] = iJ[0][0] * Gr[I][k] + iJ[0][1] * Gs[I][k];
+          Bs[1][I][k] = iJ[1][0] * Gr[I][k] + iJ[1][1] * Gs[I][k];
+        }
+    } else {
+      for (int I = 0; I < 4; ++I) {
+        Bs[0][I][0] = Bx[I];
+        Bs[0][I][2] = N[I];
+        Bs[1][I][0] = By[I];
+        Bs[1][I][1] = -N[I];
+      }
+    }
+    // strain increments of the mid-surface: membrane, curvature, shear
+    double em[3] = {}, kc[3] = {}, gs[2] = {};
+    for (int I = 0; I < 4; ++I) {
+      em[0] += Bx[I] * vl[I][0];
+      em[1] += By[I] * vl[I][1];
+      em[2] += By[I] * vl[I][0] + Bx[I] * vl[I][1];
+      kc[0] += Bx[I] * wl[I][1];
+      kc[1] -= By[I] * wl[I][0];
+      kc[2] += By[I] * wl[I][1] - Bx[I] * wl[I][0];
+      for (int rrow = 0; rrow < 2; ++rrow)
+        gs[rrow] += Bs[rrow][I][0] * vl[I][2] + Bs[rrow][I][1] * wl[I][0] + Bs[rrow][I][2] * wl[I][1];
+    }
+    for (int k = 0; k < 3; ++k) {
+      em[k] *= dt;
+      kc[k] *= dt;
+      strain_inc[k] += em[k] / n_gp;
+      strain_inc[3 + k] += kc[k] / n_gp;
+    }
+    gs[0] *= dt;
+    gs[1] *= dt;
+    // through-thickness integration -> resultants
+    double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
+    PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
+    double wz_energy = 0.0;
+    for (int k = 0; k < n_z_; ++k) {
+      const Layer& L = layers_[k];
+      const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
+      double so[5];
+      wz_energy += L.w * update_layer(law, L, pts[k], de, dt, so);
+      for (int c = 0; c < 3; ++c) {
+        Nr[c] += L.w * so[c];
+        Mr[c] += L.w * L.z * so[c];
+      }
+      Q[1] += L.w * so[3];
+      Q[0] += L.w * so[4];
+    }
+    const double W = wq * det;
+    dW_int += W * wz_energy;
+    for (int I = 0; I < 4; ++I) {
+      fl[I][0] += W * (Nr[0] * Bx[I] + Nr[2] * By[I]);
+      fl[I][1] += W * (Nr[1] * By[I] + Nr[2] * Bx[I]);
+      fl[I][2] += W * (Q[0] * Bs[0][I][0] + Q[1] * Bs[1][I][0]);
+      ml[I][0] += W * (-Mr[1] * By[I] - Mr[2] * Bx[I] + Q[0] * Bs[0][I][1] + Q[1] * Bs[1][I][1]);
+      ml[I][1] += W * (Mr[0] * Bx[I] + Mr[2] * By[I] + Q[0] * Bs[0][I][2] + Q[1] * Bs[1][I][2]);
+    }
+  }
+
+  if constexpr (!kFull) {
+    // Hourglass (Flanagan & Belytschko 1981 projection; Belytschko-Tsay
+    // membrane, out-of-plane and rotational modes).
+    double hx = 0.0, hy = 0.0;
+    for (int I = 0; I < 4; ++I) {
+      hx += kHg[I] * xl[I];
+      hy += kHg[I] * yl[I];
+    }
+    double gam[4];
+    for (int I = 0; I < 4; ++I) gam[I] = 0.25 * (kHg[I] - hx * Bx0[I] - hy * By0[I]);
+    double qd[5] = {};
+    for (int I = 0; I < 4; ++I) {
+      qd[0] += gam[I] * vl[I][0];
+      qd[1] += gam[I] * vl[I][1];
+      qd[2] += gam[I] * vl[I][2];
+      qd[3] += gam[I] * wl[I][0];
+      qd[4] += gam[I] * wl[I][1];
+    }
+    const double t = thickness_, A = fr.area, Q = hg_coef_;
+    double Qh[5];
+    if (hourglass_ == HourglassControl::viscous) {
+      // r = 4 Q rho c t sqrt(A): Q is the fraction of critical damping of the
+      // one-element membrane hourglass mode.
+      const double rho = areal_density_ / t;
+      const double c = std::sqrt(E_hg_ / rho);
+      const double rm = 4.0 * Q * rho * c * t * std::sqrt(A);
+      const double rt = rm * t * t / 12.0;
+      const double rr[5] = {rm, rm, rm, rt, rt};
+      for (int k = 0; k < 5; ++k) {
+        Qh[k] = rr[k] * qd[k];
+        dW_hg += Qh[k] * qd[k] * dt;
+      }
+    } else {
+      // k = Q x (stiffness of the matching physical mode): membrane 4 E t,
+      // out-of-plane 4 E t^3 / A, rotation E t^3 / 3.
+      const double km = 4.0 * Q * E_hg_ * t;
+      const double kk[5] = {km, km, km * t * t / A, Q * E_hg_ * t * t * t / 3.0, Q * E_hg_ * t * t * t / 3.0};
+      auto& H = hg_[e];
+      for (int k = 0; k < 5; ++k) {
+        const double old = H[k];
+        H[k] += kk[k] * qd[k] * dt;
+        Qh[k] = H[k];
+        dW_hg += 0.5 * (old + H[k]) * qd[k] * dt;
+      }
+    }
+    for (int I = 0; I < 4; ++I) {
+      fl[I][0] += gam[I] * Qh[0];
+      fl[I][1] += gam[I] * Qh[1];
+      fl[I][2] += gam[I] * Qh[2];
+      ml[I][0] += gam[I] * Qh[3];
+      ml[I][1] += gam[I] * Qh[4];
+    }
+  }
+
+  auto& out = fe_[e];
+  for (int I = 0; I < 4; ++I) {
+    out[I] = -(fl[I][0] * fr.e1 + fl[I][1] * fr.e2 + fl[I][2] * fr.e3);
+    out[4 + I] = -(ml[I][0] * fr.e1 + ml[I][1] * fr.e2);
+  }
+  de_int_[e] = dW_int;
+  de_hg_[e] = dW_hg;
+  for (int k = 0; k < 6; ++k) strain_[e][k] += strain_inc[k];
+}
+
+// ---------------------------------------------------------------------------
+
+void ShellModel::compute_forces(double dt) {
+  const int ne = n_elements();
+  auto run = [&](const auto& law) {
+    using L = std::decay_t<decltype(law)>;
+    const bool full = formulation_ == ElementFormulation::full_2x2;
+#pragma omp parallel for schedule(static)
+    for (int e = 0; e < ne; ++e) {
+      if (!elem_active_[e]) continue;
+      if (full)
+        element_forces<L, true>(e, dt, law);
+      else
+        element_forces<L, false>(e, dt, law);
+      erode_flag_[e] = should_erode(e, nullptr, nullptr) ? 1 : 0;
+    }
+  };
+  if (laminate_)
+    run(LaminateLaw{});
+  else
+    std::visit(run, metal_);
+
+  // deterministic sums in element order
+  for (int e = 0; e < ne; ++e) {
+    if (!elem_active_[e]) continue;
+    e_int_[e] += de_int_[e];
+    e_hg_[e] += de_hg_[e];
+    e_hg_total_ += de_hg_[e];
+  }
+  erode_flagged();
+  gather_forces();
+}
+
+void ShellModel::gather_forces() {
+  const int nn = n_nodes();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
+    Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
+    for (int k = node_elem_offset_[i]; k < node_elem_offset_[i + 1]; ++k) {
+      const int slot = node_elem_slot_[k], e = slot / 4, I = slot % 4;
+      if (!elem_active_[e]) continue;
+      f += fe_[e][I];
+      m += fe_[e][4 + I];
+    }
+    f_[i] = f;
+    mom_[i] = m;
+  }
+}
+
+bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const {
+  int n_failed = 0;
+  const std::uint8_t fail_bits = laminate_ ? fibre_failed_bits : static_cast<std::uint8_t>(point_failed);
+  for (int k = 0; k < n_z_; ++k) {
+    bool all_gp = true;
+    std::uint8_t modes = 0;
+    for (int q = 0; q < n_gp_; ++q) {
+      const std::uint8_t f = points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k].flags;
+      modes |= f;
+      all_gp = all_gp && (f & fail_bits);
+    }
+    if (all_gp) ++n_failed;
+    if (modes && layers) layers->push_back({k, modes});
+  }
+  const int need = erosion_.failed_layers > 0 ? erosion_.failed_layers : n_z_;
+  const char* what = laminate_ ? " plies failed:" : " points failed:";
+  if (n_failed >= need) {
+    if (reason) {
+      *reason = std::to_string(n_failed) + "/" + std::to_string(n_z_) + what;
+      for (const auto& l : *layers) *reason += " " + std::to_string(l.layer) + "[" + mode_names(l.modes) + "]";
+    }
+    return true;
+  }
+  if (erosion_.strain_limit > 0.0) {
+    const double es = element_surface_strain(e);
+    if (es >= erosion_.strain_limit) {
+      if (reason) *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(erosion_.strain_limit);
+      return true;
+    }
+  }
+  return false;
+}
+
+void ShellModel::erode_flagged() {
+  for (int e = 0; e < n_elements(); ++e) {
+    if (!elem_active_[e] || !erode_flag_[e]) continue;
+    ErosionEvent ev;
+    ev.time = time_;
+    ev.element = e;
+    should_erode(e, &ev.reason, &ev.layers);
+    elem_active_[e] = 0;
+    erode_flag_[e] = 0;
+    e_int_eroded_ += e_int_[e];
+    eroded_mass_ += elem_mass_[e];
+    for (int I = 0; I < 4; ++I) {
+      const int n = conn_[e][I];
+      const double mshare = 0.25 * elem_mass_[e];
+      e_kin_eroded_ += 0.5 * mshare * v_[n].squaredNorm() + 0.5 * elem_inertia_[e] * w_[n].squaredNorm();
+      m_[n] -= mshare;
+      inertia_[n] -= elem_inertia_[e];
+      bool any = false;
+      for (int k = node_elem_offset_[n]; k < node_elem_offset_[n + 1]; ++k)
+        any = any || elem_active_[node_elem_slot_[k] / 4];
+      if (!any) {
+        node_active_[n] = 0;
+        m_[n] = 0.0;
+        inertia_[n] = 0.0;
+        v_[n].setZero();
+        w_[n].setZero();
+      }
+    }
+    erosion_log_.push_back(std::move(ev));
+  }
+}
+
+void ShellModel::kick(double dt_half) {
+  const int nn = n_nodes();
+  const double a = alpha_;
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
+    if (!node_active_[i]) continue;
+    v_[i] += dt_half * (f_[i] / m_[i] - a * v_[i]);
+    w_[i] += dt_half * (mom_[i] / inertia_[i] - a * w_[i]);
+  }
+  apply_boundary_conditions();
+}
+
+void ShellModel::apply_boundary_conditions() {
+  const int nn = n_nodes();
+  // Prescribed velocities are evaluated at the half step: the value the
+  // following drift uses.
+  Eigen::Vector3d Omega = Eigen::Vector3d::Zero(), p0 = Eigen::Vector3d::Zero();
+  if (rotation_) {
+    Omega = rotation_->omega * rotation_->axis.normalized();
+    p0 = rotation_->axis_point;
+  }
+  for (int i = 0; i < nn; ++i) {
+    if (!node_active_[i]) continue;
+    if (prescribed_[i] >= 0) {
+      const auto& bc = prescribed_bc_[prescribed_[i]];
+      double ramp = 1.0;
+      if (bc.ramp_time > 0.0 && time_ < bc.ramp_time)
+        ramp = 0.5 * (1.0 - std::cos(std::numbers::pi * time_ / bc.ramp_time));
+      v_[i] = ramp * bc.velocity;
+      if (bc.fix_rotations) w_[i].setZero();
+    }
+    if (rotating_[i]) {
+      if (hold_rotating_) {
+        v_[i].setZero();
+        w_[i].setZero();
+      } else {
+        v_[i] = Omega.cross(x_[i] - p0);
+        w_[i] = Omega;
+      }
+    }
+    const std::uint8_t fm = fixed_mask_[i];
+    if (fm) {
+      for (int d = 0; d < 3; ++d) {
+        if (fm & (1u << d)) v_[i][d] = 0.0;
+        if (fm & (1u << (3 + d))) w_[i][d] = 0.0;
+      }
+    }
+  }
+}
+
+void ShellModel::drift(double dt) {
+  const int nn = n_nodes();
+#pragma omp parallel for schedule(static)
+  for (int i = 0; i < nn; ++i) {
+    if (!node_active_[i] || (rotating_[i] && !hold_rotating_)) continue;
+    x_[i] += dt * v_[i];
+  }
+  time_ += dt;
+  if (rotation_ && !hold_rotating_) {
+    const Eigen::AngleAxisd R(rotation_->omega * (time_ - rotation_t0_), rotation_->axis.normalized());
+    const Eigen::Matrix3d Rm = R.toRotationMatrix();
+    for (int i = 0; i < nn; ++i)
+      if (rotating_[i] && node_active_[i]) x_[i] = rotation_->axis_point + Rm * (x_ref_[i] - rotation_->axis_point);
+  }
+}
+
+double ShellModel::stable_time_step() const {
+  double dt = std::numeric_limits<double>::infinity();
+  const double rho = areal_density_ / thickness_;
+  const double c = std::sqrt(E_wave_ / (rho * (1.0 - nu_wave_ * nu_wave_)));
+  for (int e = 0; e < n_elements(); ++e) {
+    if (!elem_active_[e]) continue;
+    const auto& cn = conn_[e];
+    double lmax = 0.0;
+    for (int I = 0; I < 4; ++I) lmax = std::max(lmax, (x_[cn[(I + 1) % 4]] - x_[cn[I]]).norm());
+    dt = std::min(dt, element_area(e) / lmax / c);
+  }
+  return dt;
+}
+
+// ---------------------------------------------------------------------------
+// queries
+
+const std::vector<int>& ShellModel::node_set(const std::string& name) const {
+  const auto it = node_sets_.find(name);
+  if (it == node_sets_.end()) throw std::invalid_argument("shell part '" + name_ + "': no node set '" + name + "'");
+  return it->second;
+}
+
+int ShellModel::nearest_node(const Eigen::Vector3d& p) const {
+  int best = 0;
+  double d = std::numeric_limits<double>::infinity();
+  for (int i = 0; i < n_nodes(); ++i) {
+    const double di = (x_[i] - p).squaredNorm();
+    if (di < d) {
+      d = di;
+      best = i;
+    }
+  }
+  return best;
+}
+
+Eigen::Vector3d ShellModel::element_normal(int e) const {
+  Vector3d X[4];
+  for (int I = 0; I < 4; ++I) X[I] = x_[conn_[e][I]];
+  return element_frame(X).e3;
+}
+
+double ShellModel::element_area(int e) const {
+  const auto& c = conn_[e];
+  return 0.5 * (x_[c[2]] - x_[c[0]]).cross(x_[c[3]] - x_[c[1]]).norm();
+}
+
+std::array<double, 5> ShellModel::layer_stress(int e, int k) const {
+  std::array<double, 5> s{};
+  for (int q = 0; q < n_gp_; ++q) {
+    const PointState& p = points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k];
+    for (int c = 0; c < 5; ++c) s[c] += p.s[c] / n_gp_;
+  }
+  return s;
+}
+
+Eigen::Matrix3d ShellModel::element_stress_global(int e) const {
+  double avg[5] = {};
+  for (int k = 0; k < n_z_; ++k) {
+    auto p = layer_stress(e, k);
+    double so[5];
+    if (laminate_) {
+      const Layer& L = layers_[k];
+      const double c = L.c, s = L.s, cc = c * c, ss = s * s, cs = c * s;
+      so[0] = cc * p[0] + ss * p[1] - 2 * cs * p[2];
+      so[1] = ss * p[0] + cc * p[1] + 2 * cs * p[2];
+      so[2] = cs * p[0] - cs * p[1] + (cc - ss) * p[2];
+      so[3] = s * p[4] + c * p[3];
+      so[4] = c * p[4] - s * p[3];
+    } else {
+      std::copy(p.begin(), p.end(), so);
+    }
+    for (int c = 0; c < 5; ++c) avg[c] += layers_[k].w * so[c] / thickness_;
+  }
+  Eigen::Matrix3d sl;
+  sl << avg[0], avg[2], avg[4], avg[2], avg[1], avg[3], avg[4], avg[3], 0.0;
+  Vector3d X[4];
+  for (int I = 0; I < 4; ++I) X[I] = x_[conn_[e][I]];
+  const Frame fr = element_frame(X);
+  Eigen::Matrix3d R;
+  R.col(0) = fr.e1;
+  R.col(1) = fr.e2;
+  R.col(2) = fr.e3;
+  return R * sl * R.transpose();
+}
+
+double ShellModel::element_von_mises(int e) const {
+  double vm = 0.0;
+  for (int q = 0; q < n_gp_; ++q)
+    for (int k = 0; k < n_z_; ++k) {
+      const PointState& p = points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k];
+      vm = std::max(vm, von_mises_plane(p.s[0], p.s[1], p.s[2]));
+    }
+  return vm;
+}
+
+double ShellModel::element_plastic_strain(int e) const {
+  double ep = 0.0;
+  for (int q = 0; q < n_gp_ * n_z_; ++q) ep = std::max(ep, points_[static_cast<std::size_t>(e) * n_gp_ * n_z_ + q].eps_p);
+  return ep;
+}
+
+double ShellModel::element_damage(int e, FailureBits mode) const {
+  int n = 0;
+  for (int q = 0; q < n_gp_ * n_z_; ++q) n += (points_[static_cast<std::size_t>(e) * n_gp_ * n_z_ + q].flags & mode) ? 1 : 0;
+  return static_cast<double>(n) / (n_gp_ * n_z_);
+}
+
+std::uint8_t ShellModel::layer_failure(int e, int k) const {
+  std::uint8_t f = 0;
+  for (int q = 0; q < n_gp_; ++q) f |= points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k].flags;
+  return f;
+}
+
+double ShellModel::element_surface_strain(int e) const {
+  const auto& s = strain_[e];
+  const double h = 0.5 * thickness_;
+  return std::max(effective_strain(s[0] + h * s[3], s[1] + h * s[4], s[2] + h * s[5]),
+                  effective_strain(s[0] - h * s[3], s[1] - h * s[4], s[2] - h * s[5]));
+}
+
+ShellEnergies ShellModel::energies() const {
+  ShellEnergies en;
+  for (int e = 0; e < n_elements(); ++e)
+    if (elem_active_[e]) en.internal += e_int_[e];
+  for (int i = 0; i < n_nodes(); ++i)
+    if (node_active_[i]) en.kinetic += 0.5 * m_[i] * v_[i].squaredNorm() + 0.5 * inertia_[i] * w_[i].squaredNorm();
+  en.hourglass = e_hg_total_;
+  en.eroded_internal = e_int_eroded_;
+  en.eroded_kinetic = e_kin_eroded_;
+  return en;
+}
+
+double ShellModel::total_mass() const {
+  double m = 0.0;
+  for (double mi : m_) m += mi;
+  return m;
+}
+
+void ShellModel::set_rigid_rotation_velocity(const Eigen::Vector3d& p, const Eigen::Vector3d& axis, double omega) {
+  const Vector3d Om = omega * axis.normalized();
+  for (int i = 0; i < n_nodes(); ++i) {
+    v_[i] = Om.cross(x_[i] - p);
+    w_[i] = Om;
+  }
+}
+
+void ShellModel::reset_rotation_reference() {
+  x_ref_ = x_;
+  rotation_t0_ = time_;
+}
+
+// ---------------------------------------------------------------------------
+
+namespace {
+std::vector<int> select_nodes(const NodeSelection& s, const QuadMesh& mesh, const std::string& part) {
+  std::vector<std::uint8_t> in(mesh.x.size(), 0);
+  if (!s.set.empty()) {
+    const auto it = mesh.node_sets.find(s.set);
+    if (it == mesh.node_sets.end()) throw std::invalid_argument("shell part '" + part + "': no node set '" + s.set + "'");
+    for (int i : it->second) in[i] = 1;
+  }
+  if (s.box) {
+    for (std::size_t i = 0; i < mesh.x.size(); ++i) {
+      const Vector3d& x = mesh.x[i];
+      if ((x.array() >= (*s.box)[0].array()).all() && (x.array() <= (*s.box)[1].array()).all()) in[i] = 1;
+    }
+  }
+  for (int id : s.ids) {
+    if (id < 0 || id >= static_cast<int>(mesh.x.size()))
+      throw std::invalid_argument("shell part '" + part + "': node id " + std::to_string(id) +
+                                  " is out of range (allowed 0.." + std::to_string(mesh.x.size() - 1) + ")");
+    in[id] = 1;
+  }
+  std::vector<int> out;
+  for (std::size_t i = 0; i < in.size(); ++i)
+    if (in[i]) out.push_back(static_cast<int>(i));
+  return out;
+}
+}  // namespace
+
+ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& lib) {
+  validate(spec, lib);
+  QuadMesh mesh = generate_mesh(spec.geometry);
+  ShellModel m;
+  m.name_ = spec.name;
+  m.formulation_ = spec.formulation.kind;
+  m.hourglass_ = spec.formulation.hourglass;
+  m.hg_coef_ = spec.formulation.hourglass_coefficient;
+  m.n_gp_ = spec.formulation.kind == ElementFormulation::full_2x2 ? 4 : 1;
+  m.erosion_ = spec.erosion;
+  m.alpha_ = spec.mass_damping;
+
+  // section: layers bottom to top
+  if (const auto* iso = std::get_if<IsotropicSection>(&spec.section)) {
+    const Material& mat = lib.find(iso->material)->second;
+    if (const auto* a = std::get_if<ElasticLinearHardening>(&mat))
+      m.metal_ = *a;
+    else
+      m.metal_ = std::get<JohnsonCook>(mat);
+    std::vector<double> z, w;
+    lobatto(iso->n_points, z, w);
+    m.thickness_ = iso->thickness_m;
+    for (std::size_t k = 0; k < z.size(); ++k)
+      m.layers_.push_back({0.5 * iso->thickness_m * z[k], 0.5 * iso->thickness_m * w[k], 1.0, 0.0, -1});
+    m.areal_density_ = density(mat) * iso->thickness_m;
+    m.E_wave_ = wave_modulus(mat);
+    m.nu_wave_ = poisson(mat);
+    m.E_hg_ = m.E_wave_;
+  } else {
+    const auto& lay = std::get<LayupSection>(spec.section);
+    m.laminate_ = true;
+    double t = 0.0;
+    for (const auto& p : lay.plies) t += p.thickness_m;
+    m.thickness_ = t;
+    double zb = -0.5 * t, c_max = 0.0, e_avg = 0.0;
+    std::map<std::string, int> index;
+    for (const auto& p : lay.plies) {
+      auto [it, added] = index.try_emplace(p.material, static_cast<int>(m.plies_.size()));
+      const auto& ply = std::get<OrthotropicPly>(lib.find(p.material)->second);
+      if (added) m.plies_.push_back(ply);
+      const double th = p.angle_deg * std::numbers::pi / 180.0;
+      m.layers_.push_back({zb + 0.5 * p.thickness_m, p.thickness_m, std::cos(th), std::sin(th), it->second});
+      zb += p.thickness_m;
+      m.areal_density_ += ply.rho * p.thickness_m;
+      const double c2 = ply.E1 / (ply.rho * (1.0 - ply.nu12 * ply.nu21()));
+      if (c2 > c_max) {
+        c_max = c2;
+        m.E_wave_ = ply.E1 / (1.0 - ply.nu12 * ply.nu21());
+      }
+      e_avg += 0.5 * (ply.E1 + ply.E2) * p.thickness_m / t;
+    }
+    // E_wave_ / (rho_avg (1 - nu^2)) must give the fastest ply's wave speed
+    const double rho_avg = m.areal_density_ / t;
+    m.E_wave_ = c_max * rho_avg;
+    m.nu_wave_ = 0.0;
+    m.E_hg_ = e_avg;
+  }
+  m.n_z_ = static_cast<int>(m.layers_.size());
+
+  // nodes and elements
+  const int nn = static_cast<int>(mesh.x.size()), ne = static_cast<int>(mesh.conn.size());
+  m.x_ = mesh.x;
+  m.x_ref_ = mesh.x;
+  m.v_.assign(nn, Vector3d::Zero());
+  m.f_.assign(nn, Vector3d::Zero());
+  m.w_.assign(nn, Vector3d::Zero());
+  m.mom_.assign(nn, Vector3d::Zero());
+  m.m_.assign(nn, 0.0);
+  m.inertia_.assign(nn, 0.0);
+  m.node_active_.assign(nn, 1);
+  m.fixed_mask_.assign(nn, 0);
+  m.rotating_.assign(nn, 0);
+  m.prescribed_.assign(nn, -1);
+  m.conn_ = mesh.conn;
+  m.node_sets_ = mesh.node_sets;
+  m.elem_active_.assign(ne, 1);
+  m.erode_flag_.assign(ne, 0);
+  m.points_.assign(static_cast<std::size_t>(ne) * m.n_gp_ * m.n_z_, PointState{});
+  m.hg_.assign(ne, {});
+  m.strain_.assign(ne, {});
+  m.e_int_.assign(ne, 0.0);
+  m.e_hg_.assign(ne, 0.0);
+  m.de_int_.assign(ne, 0.0);
+  m.de_hg_.assign(ne, 0.0);
+  m.elem_mass_.assign(ne, 0.0);
+  m.elem_inertia_.assign(ne, 0.0);
+  m.fe_.assign(ne, {});
+  for (int e = 0; e < ne; ++e) {
+    const double A = m.element_area(e);
+    m.elem_mass_[e] = m.areal_density_ * A;
+    // Rotary inertia m (t^2/12 + A/12): the A/12 part keeps the transverse
+    // shear and drilling-free rotations stable at the membrane time step.
+    m.elem_inertia_[e] = 0.25 * m.elem_mass_[e] * (m.thickness_ * m.thickness_ / 12.0 + A / 12.0);
+    for (int I = 0; I < 4; ++I) {
+      m.m_[m.conn_[e][I]] += 0.25 * m.elem_mass_[e];
+      m.inertia_[m.conn_[e][I]] += m.elem_inertia_[e];
+    }
+  }
+  // node -> element slots (CSR), in element order so the gather is deterministic
+  m.node_elem_offset_.assign(nn + 1, 0);
+  for (const auto& c : m.conn_)
+    for (int n : c) ++m.node_elem_offset_[n + 1];
+  for (int i = 0; i < nn; ++i) m.node_elem_offset_[i + 1] += m.node_elem_offset_[i];
+  m.node_elem_slot_.assign(m.node_elem_offset_[nn], 0);
+  std::vector<int> fill(m.node_elem_offset_.begin(), m.node_elem_offset_.end() - 1);
+  for (int e = 0; e < ne; ++e)
+    for (int I = 0; I < 4; ++I) m.node_elem_slot_[fill[m.conn_[e][I]]++] = 4 * e + I;
+
+  // boundary conditions
+  for (const auto& bc : spec.fixed) {
+    std::uint8_t mask = 0;
+    for (int d = 0; d < 6; ++d)
+      if (bc.dofs[d]) mask |= static_cast<std::uint8_t>(1u << d);
+    for (int n : select_nodes(bc.nodes, mesh, spec.name)) m.fixed_mask_[n] |= mask;
+  }
+  for (const auto& bc : spec.prescribed) {
+    const int k = static_cast<int>(m.prescribed_bc_.size());
+    m.prescribed_bc_.push_back(bc);
+    for (int n : select_nodes(bc.nodes, mesh, spec.name)) m.prescribed_[n] = k;
+  }
+  if (spec.rotation) {
+    m.rotation_ = spec.rotation;
+    m.rotation_->axis = spec.rotation->axis.normalized();
+    for (int n : select_nodes(spec.rotation->nodes, mesh, spec.name)) m.rotating_[n] = 1;
+  }
+  return m;
+}
+
+}  // namespace foisph::shells

@@ -1,0 +1,204 @@
+#pragma once
+// One Lagrangian shell part: nodes (x, v, f, m and rotational DOFs),
+// 4-node quads with per-element, per-point state, an explicit
+// kick-drift-kick step compatible with the SPH leapfrog.
+//
+// One coupled step (dt from min(sph, shells.stable_time_step() * TSSFAC)):
+//   shells.kick(dt / 2);            // v += dt/2 f/m, boundary conditions
+//   shells.drift(dt);               // x += dt v, time += dt
+//   shells.compute_forces(dt);      // f = -f_int(strain increment of this step) - f_hourglass
+//   contact adds to shells.forces() / shells.moments()
+//   shells.kick(dt / 2);
+// Call compute_forces(0.0) once before the first step.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <map>
+#include <span>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "shells/materials.h"
+#include "shells/point_laws.h"
+#include "shells/shell_part_spec.h"
+
+namespace foisph::shells {
+
+struct ShellEnergies {
+  double internal = 0.0;         ///< strain energy of live elements (incl. plastic work)
+  double kinetic = 0.0;          ///< translational + rotational, live nodes
+  double hourglass = 0.0;        ///< work of the hourglass forces
+  double eroded_internal = 0.0;  ///< internal energy of eroded elements
+  double eroded_kinetic = 0.0;   ///< kinetic energy of the mass removed with them
+  double eroded() const { return eroded_internal + eroded_kinetic; }
+};
+
+/// Failure modes of one ply (or isotropic point) of an eroded element.
+struct LayerFailure {
+  int layer = 0;
+  std::uint8_t modes = 0;  ///< FailureBits, OR over in-plane points
+};
+
+struct ErosionEvent {
+  double time = 0.0;
+  int element = 0;
+  std::string reason;  ///< e.g. "4/4 plies failed: 0[FT] 1[MT] 2[MT] 3[FT]"
+  std::vector<LayerFailure> layers;
+};
+
+/// Text of the mode bits: "FT", "FC", "MT", "MC", "F" (isotropic point).
+std::string mode_names(std::uint8_t modes);
+
+class ShellModel {
+ public:
+  ShellModel() = default;
+
+  // ---- the step ----------------------------------------------------------
+  /// Zero f, then add -f_int from stresses updated with this step's strain
+  /// increment (velocities at the half step, geometry at the new positions)
+  /// and the hourglass forces; erode elements that failed.
+  void compute_forces(double dt);
+  /// v += dt_half (f/m - alpha v), omega likewise; then boundary conditions.
+  void kick(double dt_half);
+  /// x += dt v (rotating-hub nodes exactly on their circle); time += dt.
+  void drift(double dt);
+  /// Eq. 55: min over live elements of L_e / c, L_e = area / longest edge,
+  /// c = sqrt(E / (rho (1 - nu^2))); no safety factor.
+  double stable_time_step() const;
+  double time() const { return time_; }
+  void set_time(double t) { time_ = t; }
+
+  // ---- nodes (contact adds to forces()/moments() after compute_forces) -----
+  int n_nodes() const { return static_cast<int>(x_.size()); }
+  std::span<Eigen::Vector3d> positions() { return x_; }
+  std::span<const Eigen::Vector3d> positions() const { return x_; }
+  std::span<Eigen::Vector3d> velocities() { return v_; }
+  std::span<const Eigen::Vector3d> velocities() const { return v_; }
+  std::span<Eigen::Vector3d> forces() { return f_; }
+  std::span<const Eigen::Vector3d> forces() const { return f_; }
+  std::span<Eigen::Vector3d> angular_velocities() { return w_; }
+  std::span<const Eigen::Vector3d> angular_velocities() const { return w_; }
+  std::span<Eigen::Vector3d> moments() { return mom_; }
+  std::span<const Eigen::Vector3d> moments() const { return mom_; }
+  std::span<const double> masses() const { return m_; }
+  std::span<const double> rotational_inertias() const { return inertia_; }
+  /// False once all elements around a node have eroded.
+  bool node_active(int i) const { return node_active_[i] != 0; }
+  const std::vector<int>& node_set(const std::string& name) const;
+  const std::map<std::string, std::vector<int>>& node_sets() const { return node_sets_; }
+  int nearest_node(const Eigen::Vector3d& p) const;
+
+  // ---- elements ------------------------------------------------------------
+  int n_elements() const { return static_cast<int>(conn_.size()); }
+  std::span<const std::array<int, 4>> connectivity() const { return conn_; }
+  bool element_active(int e) const { return elem_active_[e] != 0; }
+  double thickness() const { return thickness_; }
+  int n_layers() const { return n_z_; }      ///< plies or isotropic thickness points
+  int n_inplane_points() const { return n_gp_; }
+  bool is_laminate() const { return laminate_; }
+  /// Element unit normal (e3 of its co-rotational frame) and area.
+  Eigen::Vector3d element_normal(int e) const;
+  double element_area(int e) const;
+  /// Stress averaged over in-plane and thickness points, global frame (Pa).
+  Eigen::Matrix3d element_stress_global(int e) const;
+  /// Largest in-plane von Mises stress over the element's points.
+  double element_von_mises(int e) const;
+  /// Largest effective plastic strain over the element's points.
+  double element_plastic_strain(int e) const;
+  /// Fraction of the element's (layer, in-plane point) pairs failed in `mode`.
+  double element_damage(int e, FailureBits mode) const;
+  /// Modes failed in one layer (OR over in-plane points).
+  std::uint8_t layer_failure(int e, int layer) const;
+  /// Ply-frame (plies) or element-frame (metal) stress of one layer,
+  /// averaged over in-plane points: s11/xx, s22/yy, s12/xy, s23/yz, s13/xz.
+  std::array<double, 5> layer_stress(int e, int layer) const;
+  /// Effective strain at the more strained surface (used by the strain limit).
+  double element_surface_strain(int e) const;
+  /// Raw point state, index (e * n_inplane_points() + gp) * n_layers() + layer.
+  std::span<const PointState> point_states() const { return points_; }
+
+  // ---- bookkeeping ---------------------------------------------------------
+  ShellEnergies energies() const;
+  double eroded_mass() const { return eroded_mass_; }
+  double total_mass() const;
+  const std::vector<ErosionEvent>& erosion_log() const { return erosion_log_; }
+
+  // ---- state setters used by preload and initial conditions ---------------
+  /// v = Omega x (x - axis_point), omega = Omega for every node.
+  void set_rigid_rotation_velocity(const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
+                                   double omega);
+  /// Restart the hub rotation from the current positions at the current time.
+  void reset_rotation_reference();
+  /// Treat the rotating-hub nodes as fixed (the rotating frame of a preload).
+  void hold_rotating_nodes(bool hold) { hold_rotating_ = hold; }
+  const std::optional<RigidRotationBoundary>& rotation() const { return rotation_; }
+  void set_mass_damping(double alpha) { alpha_ = alpha; }
+  double mass_damping() const { return alpha_; }
+
+ private:
+  friend ShellModel build_shell_model(const ShellPartSpec&, const MaterialLibrary&);
+  friend struct PreloadAccess;
+
+  struct Layer {
+    double z = 0.0, w = 0.0;  ///< position from mid-surface and weight (m)
+    double c = 1.0, s = 0.0;  ///< cos, sin of the ply angle
+    int ply_material = -1;    ///< index into plies_ (laminates)
+  };
+  struct LaminateLaw {};
+  using MetalLaw = std::variant<ElasticLinearHardening, JohnsonCook>;
+
+  template <class Law, bool kFull>
+  void element_forces(int e, double dt, const Law& law);
+  template <class Law>
+  double update_layer(const Law& law, const Layer& L, PointState& st, const double de[5], double dt,
+                      double s_out[5]) const;
+  void gather_forces();
+  void erode_flagged();
+  void apply_boundary_conditions();
+  bool should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const;
+
+  // nodes
+  std::vector<Eigen::Vector3d> x_, v_, f_, w_, mom_, x_ref_;
+  std::vector<double> m_, inertia_;
+  std::vector<std::uint8_t> node_active_, fixed_mask_, rotating_;
+  std::vector<int> prescribed_;  ///< index into prescribed_bc_, -1 none
+  std::vector<PrescribedVelocityBoundary> prescribed_bc_;
+  std::optional<RigidRotationBoundary> rotation_;
+  double rotation_t0_ = 0.0;
+  bool hold_rotating_ = false;
+  std::vector<int> node_elem_offset_, node_elem_slot_;  ///< CSR: e * 4 + local node
+  std::map<std::string, std::vector<int>> node_sets_;
+
+  // elements
+  std::vector<std::array<int, 4>> conn_;
+  std::vector<std::uint8_t> elem_active_, erode_flag_;
+  std::vector<PointState> points_;
+  std::vector<std::array<double, 5>> hg_;      ///< stiffness hourglass resultants (local)
+  std::vector<std::array<double, 6>> strain_;  ///< membrane strain, curvature (local)
+  std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;
+  std::vector<std::array<Eigen::Vector3d, 8>> fe_;  ///< 4 forces then 4 moments, global
+
+  // section and formulation
+  ElementFormulation formulation_ = ElementFormulation::reduced_bt;
+  HourglassControl hourglass_ = HourglassControl::viscous;
+  double hg_coef_ = 0.1;
+  bool laminate_ = false;
+  std::vector<Layer> layers_;
+  std::vector<OrthotropicPly> plies_;
+  MetalLaw metal_ = ElasticLinearHardening{};
+  int n_z_ = 1, n_gp_ = 1;
+  double thickness_ = 0.0, areal_density_ = 0.0, E_wave_ = 0.0, nu_wave_ = 0.0, E_hg_ = 0.0;
+  ErosionSpec erosion_;
+  double alpha_ = 0.0;
+
+  double time_ = 0.0;
+  double e_int_eroded_ = 0.0, e_kin_eroded_ = 0.0, e_hg_total_ = 0.0, eroded_mass_ = 0.0;
+  std::vector<ErosionEvent> erosion_log_;
+  std::string name_;
+};
+
+/// Validate the spec (see validate()), generate the mesh and build the part.
+ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& materials);
+
+}  // namespace foisph::shells

@@ -1,0 +1,194 @@
+#include "shells/shell_part_spec.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+namespace foisph::shells {
+namespace {
+
+class Checker {
+ public:
+  explicit Checker(const std::string& part) : prefix_("shell part '" + part + "': ") {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw std::invalid_argument(prefix_ + field + " " + what);
+  }
+  void positive(const std::string& field, double v) const {
+    if (!(std::isfinite(v) && v > 0.0)) fail(field, "= " + num(v) + " is out of range (must be > 0)");
+  }
+  void non_negative(const std::string& field, double v) const {
+    if (!(std::isfinite(v) && v >= 0.0)) fail(field, "= " + num(v) + " is out of range (must be >= 0)");
+  }
+  void finite(const std::string& field, double v) const {
+    if (!std::isfinite(v)) fail(field, "= " + num(v) + " must be a finite number");
+  }
+  void range(const std::string& field, double v, double lo, double hi, bool lo_open) const {
+    const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
+    if (!ok)
+      fail(field, "= " + num(v) + " is out of range (allowed " + (lo_open ? "(" : "[") + num(lo) + ", " +
+                      num(hi) + "])");
+  }
+  void direction(const std::string& field, const Eigen::Vector3d& v) const {
+    if (!v.allFinite() || v.norm() == 0.0) fail(field, "must be a non-zero finite vector");
+  }
+  static std::string num(double v) {
+    std::ostringstream s;
+    s << v;
+    return s.str();
+  }
+
+ private:
+  std::string prefix_;
+};
+
+std::string known_names(const MaterialLibrary& lib) {
+  std::string s;
+  for (const auto& [name, m] : lib) {
+    if (!s.empty()) s += ", ";
+    s += name;
+  }
+  return s.empty() ? "none defined" : s;
+}
+
+void check_ply_material(const Checker& c, const std::string& f, const OrthotropicPly& p) {
+  c.positive(f + ".E1", p.E1);
+  c.positive(f + ".E2", p.E2);
+  c.positive(f + ".G12", p.G12);
+  c.positive(f + ".G23", p.G23);
+  c.non_negative(f + ".G13", p.G13);
+  c.positive(f + ".rho", p.rho);
+  c.range(f + ".nu12", p.nu12, 0.0, 0.999 * std::sqrt(p.E1 / p.E2), false);
+  for (auto [n, v] : {std::pair{".Xt", p.Xt}, {".Xc", p.Xc}, {".Yt", p.Yt}, {".Yc", p.Yc}, {".Sc", p.Sc}})
+    c.positive(f + n, v);
+  c.non_negative(f + ".beta", p.beta);
+}
+
+void check_metal(const Checker& c, const std::string& f, const Material& m) {
+  if (const auto* e = std::get_if<ElasticLinearHardening>(&m)) {
+    c.positive(f + ".E", e->E);
+    c.range(f + ".nu", e->nu, 0.0, 0.499, false);
+    c.positive(f + ".rho", e->rho);
+    c.positive(f + ".sigma0", e->sigma0);
+    if (!(e->Etan >= 0.0 && e->Etan < e->E)) c.fail(f + ".Etan", "= " + Checker::num(e->Etan) + " is out of range (allowed [0, E))");
+    c.positive(f + ".eps_fail", e->eps_fail);
+  } else if (const auto* j = std::get_if<JohnsonCook>(&m)) {
+    c.positive(f + ".E", j->E);
+    c.range(f + ".nu", j->nu, 0.0, 0.499, false);
+    c.positive(f + ".rho", j->rho);
+    c.positive(f + ".A", j->A);
+    c.non_negative(f + ".B", j->B);
+    c.positive(f + ".n", j->n);
+    c.non_negative(f + ".C", j->C);
+    c.positive(f + ".m", j->m);
+    c.positive(f + ".eps_dot0", j->eps_dot0);
+    if (!(j->T_melt > j->T_room)) c.fail(f + ".T_melt", "must exceed T_room");
+  }
+}
+
+void check_selection(const Checker& c, const std::string& f, const NodeSelection& s, const Geometry& g) {
+  if (s.set.empty() && !s.box && s.ids.empty()) c.fail(f, "selects no nodes (give a set, a box or ids)");
+  if (!s.set.empty()) {
+    const bool plate = std::holds_alternative<RectangularPlate>(g);
+    const char* allowed = plate ? "all, x_min, x_max, y_min, y_max" : "all, root, tip, leading_edge, trailing_edge";
+    std::istringstream in(allowed);
+    bool ok = false;
+    for (std::string n; std::getline(in, n, ',');) {
+      while (!n.empty() && n.front() == ' ') n.erase(0, 1);
+      ok = ok || n == s.set;
+    }
+    if (!ok) c.fail(f + ".set", "'" + s.set + "' is not a node set of this generator (allowed: " + allowed + ")");
+  }
+  for (int id : s.ids)
+    if (id < 0) c.fail(f + ".ids", "contains " + std::to_string(id) + " (node ids are >= 0)");
+}
+
+}  // namespace
+
+void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
+  const Checker c(spec.name);
+  if (const auto* p = std::get_if<RectangularPlate>(&spec.geometry)) {
+    c.positive("plate.length", p->length);
+    c.positive("plate.width", p->width);
+    c.positive("plate.element_size", p->element_size);
+    c.direction("plate.e_length", p->e_length);
+    c.direction("plate.e_width", p->e_width);
+    if (p->e_length.normalized().cross(p->e_width.normalized()).norm() < 1e-6)
+      c.fail("plate.e_width", "must not be parallel to plate.e_length");
+    if (!p->origin.allFinite()) c.fail("plate.origin", "must be finite");
+  } else {
+    const auto& b = std::get<FanBlade>(spec.geometry);
+    c.non_negative("blade.r_root", b.r_root);
+    if (!(std::isfinite(b.r_tip) && b.r_tip > b.r_root))
+      c.fail("blade.r_tip", "= " + Checker::num(b.r_tip) + " is out of range (must be > blade.r_root = " +
+                                Checker::num(b.r_root) + ")");
+    c.positive("blade.chord_root", b.chord_root);
+    c.positive("blade.chord_tip", b.chord_tip);
+    c.range("blade.twist_root_deg", b.twist_root_deg, -180.0, 180.0, false);
+    c.range("blade.twist_tip_deg", b.twist_tip_deg, -180.0, 180.0, false);
+    c.positive("blade.element_size", b.element_size);
+    c.direction("blade.e_axis", b.e_axis);
+    c.direction("blade.e_radial", b.e_radial);
+    if (b.e_axis.normalized().cross(b.e_radial.normalized()).norm() < 1e-6)
+      c.fail("blade.e_radial", "must not be parallel to blade.e_axis");
+  }
+
+  if (spec.formulation.kind == ElementFormulation::reduced_bt)
+    c.range("formulation.hourglass_coefficient", spec.formulation.hourglass_coefficient, 0.0, 0.5, true);
+
+  int n_layers = 0;
+  if (const auto* iso = std::get_if<IsotropicSection>(&spec.section)) {
+    c.positive("section.thickness_m", iso->thickness_m);
+    if (iso->n_points < 2 || iso->n_points > 7)
+      c.fail("section.n_points", "= " + std::to_string(iso->n_points) + " is out of range (allowed 2..7)");
+    n_layers = iso->n_points;
+    const auto it = lib.find(iso->material);
+    if (it == lib.end())
+      c.fail("section.material", "'" + iso->material + "' is not defined (known: " + known_names(lib) + ")");
+    if (std::holds_alternative<OrthotropicPly>(it->second))
+      c.fail("section.material", "'" + iso->material +
+                                     "' is an orthotropic ply; an isotropic section needs a metal "
+                                     "(elastic-linear-hardening or Johnson-Cook)");
+    check_metal(c, "material '" + iso->material + "'", it->second);
+  } else {
+    const auto& lay = std::get<LayupSection>(spec.section);
+    if (lay.plies.empty()) c.fail("section.plies", "is empty (a lay-up needs at least 1 ply)");
+    n_layers = static_cast<int>(lay.plies.size());
+    for (std::size_t k = 0; k < lay.plies.size(); ++k) {
+      const std::string f = "section.plies[" + std::to_string(k) + "]";
+      const PlySpec& p = lay.plies[k];
+      c.positive(f + ".thickness_m", p.thickness_m);
+      c.range(f + ".angle_deg", p.angle_deg, -360.0, 360.0, false);
+      const auto it = lib.find(p.material);
+      if (it == lib.end())
+        c.fail(f + ".material", "'" + p.material + "' is not defined (known: " + known_names(lib) + ")");
+      const auto* ply = std::get_if<OrthotropicPly>(&it->second);
+      if (!ply) c.fail(f + ".material", "'" + p.material + "' is not an orthotropic ply material");
+      check_ply_material(c, "material '" + p.material + "'", *ply);
+    }
+  }
+
+  for (std::size_t k = 0; k < spec.fixed.size(); ++k)
+    check_selection(c, "fixed[" + std::to_string(k) + "].nodes", spec.fixed[k].nodes, spec.geometry);
+  for (std::size_t k = 0; k < spec.prescribed.size(); ++k) {
+    const std::string f = "prescribed[" + std::to_string(k) + "]";
+    check_selection(c, f + ".nodes", spec.prescribed[k].nodes, spec.geometry);
+    if (!spec.prescribed[k].velocity.allFinite()) c.fail(f + ".velocity", "must be finite");
+    c.non_negative(f + ".ramp_time", spec.prescribed[k].ramp_time);
+  }
+  if (spec.rotation) {
+    check_selection(c, "rotation.nodes", spec.rotation->nodes, spec.geometry);
+    c.direction("rotation.axis", spec.rotation->axis);
+    c.finite("rotation.omega", spec.rotation->omega);
+    if (!spec.rotation->axis_point.allFinite()) c.fail("rotation.axis_point", "must be finite");
+  }
+  if (spec.erosion.failed_layers < 0 || spec.erosion.failed_layers > n_layers)
+    c.fail("erosion.failed_layers", "= " + std::to_string(spec.erosion.failed_layers) +
+                                        " is out of range (allowed 0..." + std::to_string(n_layers) +
+                                        ", 0 = all layers)");
+  c.non_negative("erosion.strain_limit", spec.erosion.strain_limit);
+  c.non_negative("mass_damping", spec.mass_damping);
+}
+
+}  // namespace foisph::shells

@@ -1,0 +1,130 @@
+#pragma once
+// Plain description of one shell part, filled by the scene loader (cases/)
+// or a test, and turned into a ShellModel by build_shell_model(). All SI.
+#include <Eigen/Core>
+#include <array>
+#include <optional>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include "shells/materials.h"
+
+namespace foisph::shells {
+
+/// Flat rectangle: nodes origin + a e_length + b e_width, a in [0, length],
+/// b in [0, width]. Element edge 1->2 (and ply angle 0) lies along e_length.
+/// Node sets: "all", "x_min", "x_max" (ends of the length), "y_min", "y_max".
+struct RectangularPlate {
+  double length = 0.0, width = 0.0;  ///< m
+  double element_size = 0.0;         ///< target edge length, m
+  Eigen::Vector3d origin = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e_length = Eigen::Vector3d::UnitX();
+  Eigen::Vector3d e_width = Eigen::Vector3d::UnitY();
+};
+
+/// Twisted, tapered strip between r_root and r_tip along e_radial from the
+/// hub centre. At radius r the chord c(r) and twist phi(r) vary linearly;
+/// the chord direction is cos(phi) e_axis + sin(phi) (e_axis x e_radial).
+/// Element edge 1->2 (ply angle 0) lies along the chord, so 90 deg = radial.
+/// Node sets: "all", "root", "tip", "leading_edge", "trailing_edge".
+struct FanBlade {
+  double r_root = 0.0, r_tip = 0.0;          ///< m
+  double chord_root = 0.0, chord_tip = 0.0;  ///< m
+  double twist_root_deg = 0.0, twist_tip_deg = 0.0;
+  double element_size = 0.0;  ///< m
+  Eigen::Vector3d hub_centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d e_axis = Eigen::Vector3d::UnitZ();    ///< rotation axis
+  Eigen::Vector3d e_radial = Eigen::Vector3d::UnitX();  ///< blade stacking line
+};
+
+using Geometry = std::variant<RectangularPlate, FanBlade>;
+
+enum class ElementFormulation { reduced_bt, full_2x2 };
+enum class HourglassControl { viscous, stiffness };
+
+/// reduced_bt: Belytschko-Tsay, one in-plane point, hourglass control of the
+/// given kind (viscous for impact, stiffness for slow loading);
+/// full_2x2: 2x2 Gauss with assumed (MITC4) transverse shear, no hourglass.
+struct FormulationSpec {
+  ElementFormulation kind = ElementFormulation::reduced_bt;
+  HourglassControl hourglass = HourglassControl::viscous;
+  double hourglass_coefficient = 0.1;  ///< allowed (0, 0.5]
+};
+
+/// One ply: angle from element edge 1->2 about the element normal.
+struct PlySpec {
+  double angle_deg = 0.0;
+  double thickness_m = 0.0;
+  std::string material;  ///< an OrthotropicPly in the material library
+};
+/// Lay-up from the bottom (-z) to the top (+z) surface; one point per ply.
+struct LayupSection {
+  std::vector<PlySpec> plies;
+};
+/// Homogeneous metal section with n_points Gauss-Lobatto points (2..9).
+struct IsotropicSection {
+  double thickness_m = 0.0;
+  std::string material;  ///< an ElasticLinearHardening or JohnsonCook
+  int n_points = 5;
+};
+using SectionSpec = std::variant<IsotropicSection, LayupSection>;
+
+/// Nodes of a boundary condition: a generator node set by name, and/or the
+/// nodes inside an axis-aligned box, and/or explicit node ids (union).
+struct NodeSelection {
+  std::string set;
+  std::optional<std::array<Eigen::Vector3d, 2>> box;  ///< {min corner, max corner}
+  std::vector<int> ids;
+};
+
+/// Fixed degrees of freedom: x, y, z translations then rotations (global axes).
+struct FixedBoundary {
+  NodeSelection nodes;
+  std::array<bool, 6> dofs = {true, true, true, true, true, true};
+};
+
+/// Prescribed velocity v(t) = velocity * ramp(t), ramp a half-cosine from
+/// 0 to 1 over ramp_time (0: constant); rotations held at 0 if fix_rotations.
+struct PrescribedVelocityBoundary {
+  NodeSelection nodes;
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();
+  double ramp_time = 0.0;
+  bool fix_rotations = true;
+};
+
+/// Nodes carried by a rigid hub turning at omega (rad/s) about the axis
+/// through axis_point along axis: x(t) = R(omega t) x(0), v = Omega x r.
+struct RigidRotationBoundary {
+  NodeSelection nodes;
+  Eigen::Vector3d axis_point = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+  double omega = 0.0;
+};
+
+/// Element erosion: when failed_layers plies (or isotropic points) have
+/// failed (0: all of them), or when the effective strain at a surface
+/// exceeds strain_limit (0: off).
+struct ErosionSpec {
+  int failed_layers = 0;
+  double strain_limit = 0.0;
+};
+
+struct ShellPartSpec {
+  std::string name = "shell";
+  Geometry geometry = RectangularPlate{};
+  FormulationSpec formulation;
+  SectionSpec section = IsotropicSection{};
+  std::vector<FixedBoundary> fixed;
+  std::vector<PrescribedVelocityBoundary> prescribed;
+  std::optional<RigidRotationBoundary> rotation;
+  ErosionSpec erosion;
+  double mass_damping = 0.0;  ///< alpha of a -alpha m v damping force, 1/s (>= 0)
+};
+
+/// Check a spec against the library: throws std::invalid_argument naming
+/// the field, its value and the allowed range (the scene loader prefixes
+/// file and line).
+void validate(const ShellPartSpec& spec, const MaterialLibrary& materials);
+
+}  // namespace foisph::shells

@@ -1,0 +1,2 @@
+foisph_test(test_shells_materials LABEL unit SOURCES test_ply_failure.cpp test_plasticity.cpp test_spec.cpp
+  LIBS foisph_shells)
