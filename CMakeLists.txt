@@ -11,6 +11,8 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -march=native -DNDEBUG")
 
+# Static libraries: one self-contained executable, whole-program inlining.
+set(BUILD_SHARED_LIBS OFF CACHE BOOL "" FORCE)
 option(FOISPH_BUILD_TESTS "Build the test suite" ON)
 option(FOISPH_BUILD_BENCH "Build the benchmarks" ON)
 option(FOISPH_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)

@@ -1,2 +1,3 @@
-add_library(foisph_contact INTERFACE)
-target_link_libraries(foisph_contact INTERFACE foisph_sph)
+add_library(foisph_contact rigid_wall.cpp)
+target_include_directories(foisph_contact PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_contact PUBLIC foisph_sph)

@@ -1,8 +1,11 @@
 #include "sph/generators.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
+
+#include <Eigen/Geometry>
 
 namespace foisph::sph {
 

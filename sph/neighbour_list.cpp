@@ -1,6 +1,7 @@
 #include "sph/neighbour_list.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "sph/kernel.h"
 

@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "sph/cell_list.h"
@@ -25,6 +26,7 @@ class NeighbourList {
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
   }
+  std::size_t offset(std::size_t i) const { return offsets_[i]; }
   std::size_t n_pairs() const { return indices_.size(); }
   std::size_t n_builds() const { return n_builds_; }
   bool empty() const { return offsets_.empty(); }

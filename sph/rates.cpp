@@ -22,27 +22,30 @@ struct PairConstants {
   }
 };
 
-/// Geometry of one pair: separation, distance and kernel gradient with the
-/// symmetric smoothing length h_ij = (h_i + h_j)/2.
-struct PairGeometry {
-  Vec3 dx;      ///< x_i - x_j
-  double h;     ///< h_ij
-  Vec3 grad;    ///< grad_i W_ij
-  bool inside;  ///< within the kernel support
+/// A neighbour source: indices of i's candidates and the offset of its
+/// first pair in the per-pair workspace.
+struct ListNeighbours {
+  const NeighbourList& list;
+  std::span<const std::uint32_t> operator()(std::size_t i) const { return list.neighbours(i); }
+  std::size_t offset(std::size_t i) const { return list.offset(i); }
+  std::size_t n_pairs() const { return list.n_pairs(); }
 };
 
-inline PairGeometry pair_geometry(const ParticleSet& P, std::size_t i, std::size_t j) {
-  PairGeometry g;
-  g.dx = P.x[i] - P.x[j];
-  g.h = 0.5 * (P.h[i] + P.h[j]);
-  const double r2 = g.dx.squaredNorm();
-  const double support = Kernel3D::kSupport * g.h;
-  g.inside = r2 < support * support && r2 > 0.0;
-  if (g.inside) {
-    const double r = std::sqrt(r2);
-    g.grad = (Kernel3D::derivative(r, g.h) / r) * g.dx;
-  }
-  return g;
+struct AllNeighbours {  // brute force: every particle is a candidate (i == j has r = 0)
+  std::vector<std::uint32_t> all;
+  std::span<const std::uint32_t> operator()(std::size_t) const { return all; }
+  std::size_t offset(std::size_t i) const { return i * all.size(); }
+  std::size_t n_pairs() const { return all.size() * all.size(); }
+};
+
+/// Kernel-gradient factor F_ij = (dW/dr)/r with the symmetric smoothing
+/// length h_ij = (h_i + h_j)/2, so grad_i W_ij = F_ij (x_i - x_j); 0 outside
+/// the support and for coincident points.
+inline double gradient_factor(double r2, double h) {
+  const double support = Kernel3D::kSupport * h;
+  if (!(r2 < support * support) || r2 <= 0.0) return 0.0;
+  const double r = std::sqrt(r2);
+  return Kernel3D::derivative(r, h) / r;
 }
 
 /// Monaghan artificial viscosity Pi_ij (Eq. 54; 0.01 h^2 regulariser, the
@@ -59,51 +62,64 @@ inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K,
   return (-a * c_mean * mu + b * mu * mu) / rho_mean;
 }
 
-/// Pass 1 of the viscous kernel: velocity gradient L_i = sum_j V_j (v_j - v_i) (x) grad_i W_ij,
-/// hence drho_i = -rho_i tr(L_i) (Eq. 52) and the Newtonian deviatoric
-/// stress S_i = 2 mu dev(sym L_i) (Eq. 38-39).
+/// Pass 1 of the viscous kernel: velocity gradient
+/// L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij, hence
+/// drho_i = -rho_i tr(L_i) (Eq. 52) and the Newtonian deviatoric stress
+/// S_i = 2 mu dev(sym L_i) (Eq. 38-39). Stores F_ij for pass 2.
 template <class Neighbours>
-void velocity_gradient_pass(ParticleSet& P, const PairConstants& K, Neighbours&& neighbours_of) {
+void velocity_gradient_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W,
+                            const Neighbours& neighbours) {
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Mat3 L = Mat3::Zero();
-    for (const std::uint32_t j : neighbours_of(i)) {
-      const PairGeometry g = pair_geometry(P, i, j);
-      if (!g.inside) continue;
-      L.noalias() += (P.m[j] / P.rho[j]) * (P.v[j] - P.v[i]) * g.grad.transpose();
+    double* F = W.grad_factor.data() + neighbours.offset(i);
+    const double hi = P.h[i];
+    for (const std::uint32_t j : neighbours(i)) {
+      const Vec3 dx = P.x[i] - P.x[j];
+      const double f = gradient_factor(dx.squaredNorm(), 0.5 * (hi + P.h[j]));
+      *F++ = f;
+      if (f == 0.0) continue;
+      L.noalias() += (f * P.m[j] / P.rho[j]) * (P.v[j] - P.v[i]) * dx.transpose();
     }
     P.drho[i] = -P.rho[i] * L.trace();
     const double mu = K.viscosity[P.material[i]];
     const Mat3 D = 0.5 * (L + L.transpose());
     P.S[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
+    W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
   }
 }
 
 /// Momentum and energy (Eq. 53 and its energy companion) with
 /// T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, sigma = -p I + S:
 ///   dv_i = sum_j m_j T_ij grad_i W_ij,   de_i = -1/2 sum_j m_j (v_i - v_j) . T_ij grad_i W_ij.
-/// Viscous == false drops S (a separate instantiation, no branch per pair)
-/// and computes the continuity density in the same pass.
+/// Viscous == false drops S (a separate instantiation, no branch per pair),
+/// computes the kernel itself and the continuity density in the same pass.
 template <bool Viscous, class Neighbours>
-void force_pass(ParticleSet& P, const PairConstants& K, Neighbours&& neighbours_of) {
+void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours) {
   const std::size_t n = P.size();
+  const double* pr2 = W.p_over_rho2.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    const double pi_rho2 = P.p[i] / (P.rho[i] * P.rho[i]);
     Vec3 acc = Vec3::Zero();
     double de = 0.0, drho = 0.0;
-    for (const std::uint32_t j : neighbours_of(i)) {
-      const PairGeometry g = pair_geometry(P, i, j);
-      if (!g.inside) continue;
+    const double* F = W.grad_factor.data() + (Viscous ? neighbours.offset(i) : 0);
+    const double hi = P.h[i];
+    for (const std::uint32_t j : neighbours(i)) {
+      const Vec3 dx = P.x[i] - P.x[j];
+      const double h = 0.5 * (hi + P.h[j]);
+      double f;
+      if constexpr (Viscous) f = *F++;
+      else f = gradient_factor(dx.squaredNorm(), h);
+      if (f == 0.0) continue;
+      const Vec3 grad = f * dx;
       const Vec3 dv = P.v[i] - P.v[j];
-      const double Pi = artificial_viscosity(P, K, i, j, g.dx, dv, g.h);
-      const double isotropic = pi_rho2 + P.p[j] / (P.rho[j] * P.rho[j]) + Pi;
-      Vec3 Tg = -isotropic * g.grad;
+      const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
+      Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
       if constexpr (Viscous) {
-        Tg.noalias() += (P.S[i] / (P.rho[i] * P.rho[i]) + P.S[j] / (P.rho[j] * P.rho[j])) * g.grad;
+        Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
       } else {
-        drho += (P.m[j] / P.rho[j]) * dv.dot(g.grad);
+        drho += (P.m[j] / P.rho[j]) * dv.dot(grad);
       }
       acc += P.m[j] * Tg;
       de -= 0.5 * P.m[j] * dv.dot(Tg);
@@ -115,17 +131,22 @@ void force_pass(ParticleSet& P, const PairConstants& K, Neighbours&& neighbours_
 }
 
 template <class Neighbours>
-void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateCounters& counters,
-                 Neighbours&& neighbours_of) {
+void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWorkspace& W,
+                 RateCounters& counters, const Neighbours& neighbours) {
   const PairConstants K(materials);
+  const std::size_t n = P.size();
+  W.p_over_rho2.resize(n);
+  for (std::size_t i = 0; i < n; ++i) W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
   const bool viscous = std::any_of(materials.begin(), materials.end(),
                                    [](const Material& m) { return m.viscous(); });
   if (viscous) {
-    velocity_gradient_pass(P, K, neighbours_of);
-    force_pass<true>(P, K, neighbours_of);
+    W.grad_factor.resize(neighbours.n_pairs());
+    W.S_over_rho2.resize(n);
+    velocity_gradient_pass(P, K, W, neighbours);
+    force_pass<true>(P, K, W, neighbours);
     ++counters.viscous_passes;
   } else {
-    force_pass<false>(P, K, neighbours_of);
+    force_pass<false>(P, K, W, neighbours);
     ++counters.inviscid_passes;
   }
 }
@@ -133,18 +154,17 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateCou
 }  // namespace
 
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours,
-                   const std::vector<Material>& materials, RateCounters& counters) {
-  run_kernels(particles, materials, counters,
-              [&neighbours](std::size_t i) { return neighbours.neighbours(i); });
+                   const std::vector<Material>& materials, RateWorkspace& workspace,
+                   RateCounters& counters) {
+  run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours});
 }
 
 void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials) {
-  std::vector<std::uint32_t> all(particles.size());
-  std::iota(all.begin(), all.end(), 0u);
+  AllNeighbours all{std::vector<std::uint32_t>(particles.size())};
+  std::iota(all.all.begin(), all.all.end(), 0u);
+  RateWorkspace workspace;
   RateCounters counters;
-  // Every particle is a candidate of every other; pair_geometry rejects i == j (r = 0).
-  run_kernels(particles, materials, counters,
-              [&all](std::size_t) { return std::span<const std::uint32_t>(all); });
+  run_kernels(particles, materials, workspace, counters, all);
 }
 
 }  // namespace foisph::sph

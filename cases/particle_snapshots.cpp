@@ -1,0 +1,133 @@
+#include "cases/particle_snapshots.h"
+
+#include <hdf5.h>
+
+#include <cstdio>
+#include <fstream>
+#include <stdexcept>
+
+namespace foisph::cases {
+
+namespace {
+
+void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t n, hsize_t cols) {
+  const hsize_t dims[2] = {n, cols};
+  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  if (n > 0) H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+template <class T>
+void write_attribute(hid_t object, const char* name, hid_t type, T value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+void write_vectors(hid_t group, const char* name, const std::vector<sph::Vec3>& v) {
+  // Eigen::Vector3d is three packed doubles.
+  write_dataset(group, name, H5T_NATIVE_DOUBLE, v.data(), v.size(), 3);
+}
+
+void write_scalars(hid_t group, const char* name, const std::vector<double>& s) {
+  write_dataset(group, name, H5T_NATIVE_DOUBLE, s.data(), s.size(), 1);
+}
+
+struct FieldInfo {
+  const char* name;  // dataset name
+  bool vector;
+};
+
+FieldInfo field_info(const std::string& field) {
+  if (field == "velocity") return {"velocity", true};
+  if (field == "acceleration") return {"acceleration", true};
+  if (field == "density") return {"density", false};
+  if (field == "pressure") return {"pressure", false};
+  if (field == "energy") return {"energy", false};
+  if (field == "smoothing_length") return {"smoothing_length", false};
+  if (field == "sound_speed") return {"sound_speed", false};
+  throw std::invalid_argument("unknown snapshot field '" + field + "'");
+}
+
+}  // namespace
+
+ParticleSnapshotWriter::ParticleSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
+                                               std::vector<std::string> fields)
+    : h5_path_(std::move(h5_path)), xdmf_path_(std::move(xdmf_path)), fields_(std::move(fields)) {
+  for (const std::string& f : fields_) field_info(f);  // validate early
+  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_.string());
+}
+
+ParticleSnapshotWriter::~ParticleSnapshotWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void ParticleSnapshotWriter::write(const sph::ParticleSet& P, double time, std::uint64_t step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "snapshot_%06zu", snapshots_.size());
+  const hid_t group = H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) throw std::runtime_error("HDF5: cannot create group " + std::string(name));
+  write_attribute(group, "time", H5T_NATIVE_DOUBLE, time);
+  write_attribute(group, "step", H5T_NATIVE_INT64, static_cast<std::int64_t>(step));
+  const hsize_t n = P.size();
+  write_dataset(group, "id", H5T_NATIVE_UINT32, P.id.data(), n, 1);
+  write_vectors(group, "position", P.x);
+  write_scalars(group, "mass", P.m);
+  std::vector<std::int32_t> material(P.material.begin(), P.material.end());
+  write_dataset(group, "material", H5T_NATIVE_INT32, material.data(), n, 1);
+  for (const std::string& f : fields_) {
+    if (f == "velocity") write_vectors(group, "velocity", P.v);
+    else if (f == "acceleration") write_vectors(group, "acceleration", P.a);
+    else if (f == "density") write_scalars(group, "density", P.rho);
+    else if (f == "pressure") write_scalars(group, "pressure", P.p);
+    else if (f == "energy") write_scalars(group, "energy", P.e);
+    else if (f == "smoothing_length") write_scalars(group, "smoothing_length", P.h);
+    else if (f == "sound_speed") write_scalars(group, "sound_speed", P.c);
+  }
+  H5Gclose(group);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  snapshots_.push_back({name, time, P.size()});
+  write_xdmf();
+}
+
+void ParticleSnapshotWriter::write_xdmf() const {
+  const std::string h5 = h5_path_.filename().string();
+  const std::filesystem::path tmp = xdmf_path_.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+        << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Entry& s : snapshots_) {
+      const std::string at = h5 + ":/" + s.group + "/";
+      out << "<Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
+          << "  <Time Value=\"" << s.time << "\"/>\n"
+          << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.n << "\"/>\n"
+          << "  <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << s.n
+          << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
+      auto attribute = [&](const char* name, bool vector, const char* type, int precision) {
+        out << "  <Attribute Name=\"" << name << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
+            << "\" Center=\"Node\"><DataItem Dimensions=\"" << s.n << (vector ? " 3" : "") << "\" NumberType=\""
+            << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << at << name
+            << "</DataItem></Attribute>\n";
+      };
+      attribute("id", false, "UInt", 4);
+      attribute("mass", false, "Float", 8);
+      attribute("material", false, "Int", 4);
+      for (const std::string& f : fields_) {
+        const FieldInfo info = field_info(f);
+        attribute(info.name, info.vector, "Float", 8);
+      }
+      out << "</Grid>\n";
+    }
+    out << "</Grid>\n</Domain>\n</Xdmf>\n";
+  }
+  std::filesystem::rename(tmp, xdmf_path_);
+}
+
+}  // namespace foisph::cases

@@ -1,0 +1,96 @@
+#include "cases/run_output.h"
+
+#include <fstream>
+#include <stdexcept>
+
+#include "cases/particle_snapshots.h"
+#include "cases/simulation.h"
+
+namespace foisph::cases {
+
+void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& json) {
+  const std::filesystem::path tmp = path.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    if (!out) throw std::runtime_error("cannot write " + tmp.string());
+    out << json.dump(2) << "\n";
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+RunOutput::RunOutput(std::filesystem::path directory) : dir_(std::move(directory)) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir_, ec);
+  if (ec) throw std::runtime_error("cannot create output directory " + dir_.string() + ": " + ec.message());
+}
+
+RunOutput::~RunOutput() {
+  if (history_) std::fclose(history_);
+}
+
+void RunOutput::begin(const Simulation& sim) {
+  const OutputSettings& out = sim.scene().output;
+  history_ = std::fopen((dir_ / "history.csv").c_str(), "w");
+  if (!history_) throw std::runtime_error("cannot create " + (dir_ / "history.csv").string());
+  write_history_header(sim);
+  snapshots_ = std::make_unique<ParticleSnapshotWriter>(dir_ / "particles.h5", dir_ / "particles.xdmf", out.fields);
+  if (out.snapshot_interval > 0.0) {
+    write_snapshot(sim);
+    next_snapshot_time_ = out.snapshot_interval;
+  }
+}
+
+void RunOutput::write_history_header(const Simulation& sim) {
+  std::fprintf(history_, "# foisph history: forces at step midpoints (N), energies at step ends (J)\n");
+  std::fprintf(history_, "time_s,dt_s,force_N");
+  for (const auto& w : sim.walls()) std::fprintf(history_, ",force_%s_N", w.name.c_str());
+  for (const auto& w : sim.walls())
+    if (w.pressure_disc_radius > 0.0) std::fprintf(history_, ",disc_pressure_%s_Pa", w.name.c_str());
+  std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J\n");
+}
+
+void RunOutput::write_history_rows(const Simulation& sim) {
+  const History& H = sim.history();
+  const std::size_t every = static_cast<std::size_t>(std::max(1, sim.scene().output.history_every));
+  for (; history_rows_written_ < H.time.size(); ++history_rows_written_) {
+    const std::size_t n = history_rows_written_;
+    if (n % every != 0 && n + 1 != H.time.size()) continue;
+    std::fprintf(history_, "%.17g,%.17g,%.17g", H.time[n], H.dt[n], H.force[n]);
+    for (const auto& series : H.wall_force) std::fprintf(history_, ",%.17g", series[n]);
+    for (std::size_t w = 0; w < sim.walls().size(); ++w)
+      if (sim.walls()[w].pressure_disc_radius > 0.0) std::fprintf(history_, ",%.17g", H.wall_disc_pressure[w][n]);
+    std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g\n", H.kinetic[n], H.internal[n], H.contact[n], H.total[n]);
+  }
+}
+
+void RunOutput::write_snapshot(const Simulation& sim) {
+  snapshots_->write(sim.particles(), sim.time(), sim.steps());
+  last_snapshot_time_ = sim.time();
+}
+
+void RunOutput::after_step(const Simulation& sim) {
+  if (on_step) on_step(sim);
+  write_history_rows(sim);
+  if (sim.steps() % 200 == 0) std::fflush(history_);
+  const double interval = sim.scene().output.snapshot_interval;
+  if (interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9)) {
+    write_snapshot(sim);
+    while (next_snapshot_time_ <= sim.time() * (1.0 + 1e-9)) next_snapshot_time_ += interval;
+  }
+}
+
+void RunOutput::finish(const Simulation& sim, const std::string& status, const std::string& reason) {
+  if (history_) {
+    write_history_rows(sim);
+    std::fflush(history_);
+  }
+  if (snapshots_ && sim.time() != last_snapshot_time_) write_snapshot(sim);
+  nlohmann::json summary = sim.summary();
+  summary["status"] = status;
+  if (!reason.empty()) summary["reason"] = reason;
+  summary["snapshots"] = snapshots_ ? snapshots_->count() : 0;
+  if (summary_hook) summary_hook(summary, sim);
+  write_json_atomically(dir_ / "summary.json", summary);
+}
+
+}  // namespace foisph::cases

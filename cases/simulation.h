@@ -1,0 +1,116 @@
+#pragma once
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/scene.h"
+#include "cases/stage_timer.h"
+#include "contact/rigid_wall.h"
+#include "sph/eos_update.h"
+#include "sph/material.h"
+#include "sph/neighbour_list.h"
+#include "sph/particles.h"
+#include "sph/rates.h"
+
+namespace foisph::cases {
+
+class RunOutput;
+
+/// One row per step: forces at the step midpoint (where the integrator
+/// evaluates them), energies at the end of the step.
+struct History {
+  std::vector<double> time, dt;
+  std::vector<double> force;                      ///< N, total normal force on all walls
+  std::vector<std::vector<double>> wall_force;    ///< N, per wall
+  std::vector<std::vector<double>> wall_disc_pressure;  ///< Pa, per wall (centre disc)
+  std::vector<double> kinetic, internal, contact, total;  ///< J
+};
+
+/// Built bodies, for reporting.
+struct BodyInfo {
+  std::string name;
+  std::size_t count = 0;
+  double pitch = 0, particle_mass = 0, diameter = 0, length = 0, volume = 0;
+  double cross_section = 0;  ///< m^2, area normal to the direction of flight
+};
+
+/// The explicit time loop that composes the modules a scene names
+/// (architecture.md "The step"). Stages a scene does not need are absent.
+class Simulation {
+ public:
+  /// Builds materials, particles, walls and contacts. Throws
+  /// std::invalid_argument for a scene that cannot be built.
+  explicit Simulation(const Scene& scene);
+  ~Simulation();
+
+  /// Runs to the end time. With an output, snapshots, history rows and the
+  /// summary go to disk as the run goes. Throws RunAborted when a guard trips
+  /// (after the output has been closed cleanly with status "aborted").
+  void run(RunOutput* output = nullptr);
+
+  /// Advances one step (exposed for tests).
+  void step();
+
+  const Scene& scene() const { return scene_; }
+  const sph::ParticleSet& particles() const { return particles_; }
+  const std::vector<sph::Material>& materials() const { return materials_; }
+  const std::vector<BodyInfo>& bodies() const { return bodies_; }
+  const std::vector<contact::RigidWall>& walls() const { return walls_; }
+  const History& history() const { return history_; }
+  const sph::RateCounters& rate_counters() const { return rate_counters_; }
+  const StageTimer& timer() const { return timer_; }
+  double time() const { return time_; }
+  double dt() const { return dt_; }
+  std::uint64_t steps() const { return steps_; }
+  /// Shell data allocated for this scene (0 for a scene without shells).
+  std::size_t shell_bytes() const { return 0; }
+
+  /// The figures of summary.json (status and reason set by the caller).
+  nlohmann::json summary() const;
+
+ private:
+  void initialise_rates();
+  void evaluate_rates();  // EOS, contact, SPH rates at the current state
+  void update_smoothing_lengths();
+  void record_history();
+  void check_state() const;
+  double next_time_step() const;
+
+  Scene scene_;
+  std::vector<sph::Material> materials_;
+  std::vector<BodyInfo> bodies_;
+  std::vector<contact::RigidWall> walls_;
+  struct ContactPair {
+    std::size_t wall;
+    contact::WallContact params;
+  };
+  std::vector<ContactPair> contacts_;
+  sph::ParticleSet particles_;
+  sph::NeighbourList neighbours_;
+  sph::RateWorkspace rate_workspace_;
+  sph::RateCounters rate_counters_;
+  sph::EosCounters eos_counters_;
+  StageTimer timer_;
+  History history_;
+  std::vector<contact::WallLoad> wall_loads_;  // current evaluation
+
+  double time_ = 0.0, dt_ = 0.0, first_dt_ = 0.0;
+  std::uint64_t steps_ = 0;
+  double skin_ = 0.0;
+  double external_work_ = 0.0;      // J, work done on particles by contact forces
+  double initial_energy_ = 0.0;
+  double max_energy_error_ = 0.0;
+  double max_particle_pressure_ = 0.0;
+  double max_penetration_ = 0.0;
+  double first_contact_time_ = -1.0;
+  double wall_seconds_ = 0.0;
+  double removed_mass_ = 0.0;
+  std::size_t removed_particles_ = 0;
+  double initial_mass_ = 0.0;
+  sph::Vec3 initial_momentum_ = sph::Vec3::Zero();
+};
+
+}  // namespace foisph::cases

@@ -1,0 +1,47 @@
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "sph/particles.h"
+
+namespace foisph::contact {
+
+using sph::Vec3;
+
+/// An infinite rigid plane, the master surface of a penalty contact.
+struct RigidWall {
+  std::string name;
+  Vec3 point = Vec3::Zero();
+  Vec3 normal = Vec3::UnitZ();     ///< unit, towards the side particles come from
+  double pressure_disc_radius = 0.0;  ///< m; centre-pressure probe around `point` (0 = none)
+};
+
+/// Penalty parameters of one particle body against one wall.
+struct WallContact {
+  std::uint16_t body = 0;        ///< slave body index
+  double penalty_scale = 0.1;    ///< SF in k = SF m / dt^2 (physics.md §7)
+  double gap = 0.0;              ///< m; contact starts at this distance from the plane
+  double friction = 0.0;         ///< Coulomb coefficient
+};
+
+/// What one wall felt in one evaluation.
+struct WallLoad {
+  Vec3 force = Vec3::Zero();     ///< total force on the wall, N
+  double normal_force = 0.0;     ///< N, compressive normal force on the wall (>= 0)
+  double disc_force = 0.0;       ///< N, normal force from contacts inside the pressure disc
+  double max_penetration = 0.0;  ///< m, deepest penetration past the gap
+  std::size_t n_contacts = 0;
+
+  WallLoad& operator+=(const WallLoad& o);
+};
+
+/// Penalty contact of particles against a rigid plane (physics.md §7): a
+/// spring k = SF m_i / dt^2 along the wall normal, active only in
+/// compression, plus optional Coulomb friction limited to what stops the
+/// tangential motion in one step. Adds the force to particles.f_ext and
+/// returns the equal and opposite load on the wall. The sums run in
+/// particle order, so the result does not depend on the thread count.
+WallLoad apply_wall_contact(sph::ParticleSet& particles, const RigidWall& wall,
+                            const WallContact& contact, double dt);
+
+}  // namespace foisph::contact

@@ -1,0 +1,214 @@
+#include "tools/run_command.h"
+
+#include <omp.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <stdexcept>
+
+#include "cases/run_guard.h"
+#include "cases/run_output.h"
+#include "cases/scene_loader.h"
+#include "cases/simulation.h"
+#ifdef FOISPH_HAVE_VERIFY
+#include "tools/verify/filter.h"
+#endif
+
+namespace foisph::tools {
+
+namespace {
+
+struct RunOptions {
+  std::string scene;
+  std::vector<std::string> overrides;
+  std::string out;
+  int threads = 0;
+  bool quiet = false;
+};
+
+/// Throws std::invalid_argument naming the bad option.
+RunOptions parse_options(const std::vector<std::string>& args) {
+  RunOptions o;
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    auto value = [&]() -> const std::string& {
+      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
+      return args[++i];
+    };
+    if (a == "--set") o.overrides.push_back(value());
+    else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
+    else if (a == "--out") o.out = value();
+    else if (a == "--threads") {
+      const std::string& v = value();
+      try {
+        o.threads = std::stoi(v);
+      } catch (const std::exception&) {
+        o.threads = -1;
+      }
+      if (o.threads < 1 || o.threads > 1024)
+        throw std::invalid_argument("--threads " + v + ": must be a whole number in [1, 1024]");
+    } else if (a == "--quiet") o.quiet = true;
+    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
+    else if (o.scene.empty()) o.scene = a;
+    else throw std::invalid_argument("more than one scene given ('" + o.scene + "', '" + a + "')");
+  }
+  if (o.scene.empty()) throw std::invalid_argument("no scene file given");
+  return o;
+}
+
+/// Progress bar on stderr (step, simulated time, dt, ETA), shown once a
+/// run has taken 2 s; redrawn in place on a terminal, every 10% otherwise.
+class ProgressBar {
+ public:
+  explicit ProgressBar(double end_time) : end_(end_time), start_(clock::now()), tty_(isatty(2)) {}
+  void update(const cases::Simulation& sim) {
+    const double elapsed = seconds_since(start_);
+    if (elapsed < 2.0) return;
+    const double fraction = std::min(1.0, sim.time() / end_);
+    if (tty_) {
+      if (seconds_since(last_) < 0.25) return;
+    } else if (fraction < next_fraction_) {
+      return;
+    }
+    last_ = clock::now();
+    next_fraction_ = std::floor(fraction * 10.0 + 1.0) / 10.0;
+    const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
+    const int width = 30, filled = static_cast<int>(fraction * width);
+    std::fprintf(stderr, "%s[%.*s%*s] %5.1f%%  step %llu  t = %.4g s  dt = %.3g s  ETA %.0f s%s",
+                 tty_ ? "\r" : "", filled, "##############################", width - filled, "",
+                 100.0 * fraction, static_cast<unsigned long long>(sim.steps()), sim.time(), sim.dt(), eta,
+                 tty_ ? "   " : "\n");
+    shown_ = true;
+  }
+  void done() {
+    if (shown_ && tty_) std::fprintf(stderr, "\n");
+  }
+
+ private:
+  using clock = std::chrono::steady_clock;
+  static double seconds_since(clock::time_point t) {
+    return std::chrono::duration<double>(clock::now() - t).count();
+  }
+  double end_;
+  clock::time_point start_, last_{};
+  bool tty_;
+  bool shown_ = false;
+  double next_fraction_ = 0.0;
+};
+
+void print_summary(const nlohmann::json& s) {
+  auto num = [&](const char* key) { return s.contains(key) ? s[key].get<double>() : 0.0; };
+  std::printf("foisph run: %s  [%s]\n", s["name"].get<std::string>().c_str(), s["status"].get<std::string>().c_str());
+  if (s.contains("reason")) std::printf("  reason            %s\n", s["reason"].get<std::string>().c_str());
+  std::printf("  particles         %zu\n", s["particles"].get<std::size_t>());
+  std::printf("  steps             %llu\n", s["steps"].get<unsigned long long>());
+  std::printf("  simulated time    %.6g s\n", num("sim_time_s"));
+  std::printf("  wall time         %.3f s  (%.1f ns per particle-step)\n", num("wall_s"), num("ns_per_particle_step"));
+  std::printf("  mass, momentum    %.6g kg, %.6g N s\n", num("mass_kg"), num("momentum_Ns"));
+  std::printf("  impulse on walls  %.6g N s  (%.2f%% of momentum)\n", num("impulse_Ns"),
+              num("momentum_Ns") > 0 ? 100.0 * num("impulse_Ns") / num("momentum_Ns") : 0.0);
+  std::printf("  peak force        %.4g N raw, %.4g N over %.3g us", num("peak_force_N"),
+              num("peak_force_windowed_N"), 1e6 * num("peak_force_window_s"));
+  if (s.contains("peak_force_filtered_N"))
+    std::printf(", %.4g N filtered at %.4g Hz", num("peak_force_filtered_N"), num("filter_cutoff_Hz"));
+  std::printf("\n  max wall pressure %.4g Pa (centre disc); max particle pressure %.4g Pa\n",
+              num("max_wall_pressure_Pa"), num("max_particle_pressure_Pa"));
+  std::printf("  energy error      %.3g (max over the run %.3g)\n", num("energy_error"), num("energy_error_max"));
+  std::printf("  stage seconds    ");
+  for (const auto& [stage, seconds] : s["stage_seconds"].items())
+    if (seconds.get<double>() > 0.0) std::printf(" %s %.3f", stage.c_str(), seconds.get<double>());
+  std::printf("\n");
+}
+
+std::sig_atomic_t volatile g_interrupted = 0;
+extern "C" void on_sigint(int) { g_interrupted = 1; }
+
+}  // namespace
+
+bool run_plot_script(const std::string& script, const std::string& args) {
+  if (std::system(FOISPH_PYTHON " -c 'import matplotlib' >/dev/null 2>&1") != 0) {
+    std::fprintf(stderr, "foisph: python3 with matplotlib not found; no plot written\n");
+    return false;
+  }
+  const std::string cmd = FOISPH_PYTHON " '" FOISPH_SOURCE_DIR "/tools/" + script + "' " + args + " >/dev/null";
+  return std::system(cmd.c_str()) == 0;
+}
+
+int scene_help_command() {
+  std::cout << cases::scene_reference();
+  return 0;
+}
+
+int run_command(const std::vector<std::string>& args) {
+  RunOptions options;
+  std::unique_ptr<cases::Simulation> sim;
+  try {
+    options = parse_options(args);
+    const cases::Scene scene = cases::load_scene(options.scene, options.overrides);
+    if (options.threads > 0) omp_set_num_threads(options.threads);
+    sim = std::make_unique<cases::Simulation>(scene);
+  } catch (const cases::SceneError& e) {
+    std::fprintf(stderr, "foisph: %s\n", e.what());
+    return 2;
+  } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "foisph run: %s\n", e.what());
+    return 2;
+  }
+  if (options.out.empty()) options.out = "runs/" + sim->scene().run.name;
+
+  std::unique_ptr<cases::RunOutput> output;
+  try {
+    output = std::make_unique<cases::RunOutput>(options.out);
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "foisph run: %s\n", e.what());
+    return 2;
+  }
+  const double cutoff = sim->scene().output.filter_cutoff;
+  output->summary_hook = [cutoff](nlohmann::json& summary, const cases::Simulation& s) {
+    summary["threads"] = omp_get_max_threads();
+#ifdef FOISPH_HAVE_VERIFY
+    const cases::History& H = s.history();
+    if (cutoff > 0.0 && H.time.size() > 8) {
+      const auto filtered = verify::low_pass_filter(H.time, H.force, cutoff);
+      double peak = 0.0;
+      for (double f : filtered.values) peak = std::max(peak, f);
+      summary["peak_force_filtered_N"] = peak;
+      summary["filter_cutoff_Hz"] = cutoff;
+    }
+#else
+    (void)s;
+    (void)cutoff;
+#endif
+  };
+  ProgressBar progress(sim->scene().run.end_time);
+  output->on_step = [&progress](const cases::Simulation& s) {
+    progress.update(s);
+    if (g_interrupted) throw cases::RunAborted("interrupted by SIGINT");
+  };
+  std::signal(SIGINT, on_sigint);
+  int code = 0;
+  try {
+    sim->run(output.get());
+  } catch (const cases::RunAborted& e) {
+    std::fprintf(stderr, "\nfoisph run: aborted: %s\n", e.what());
+    code = 3;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  progress.done();
+
+  std::ifstream in(output->directory() / "summary.json");
+  const nlohmann::json summary = nlohmann::json::parse(in);
+  if (!options.quiet) print_summary(summary);
+  if (sim->scene().output.plots && !sim->walls().empty())
+    run_plot_script("plot_force.py", "'" + output->directory().string() + "'");
+  std::printf("  output            %s\n", output->directory().c_str());
+  return code;
+}
+
+}  // namespace foisph::tools
