@@ -70,9 +70,9 @@ void check_metal(const Checker& c, const std::string& f, const Material& m) {
     c.positive(f + ".E", e->E);
     c.range(f + ".nu", e->nu, 0.0, 0.499, false);
     c.positive(f + ".rho", e->rho);
-    c.positive(f + ".sigma0", e->sigma0);
+    if (!(e->sigma0 > 0.0)) c.fail(f + ".sigma0", "= " + Checker::num(e->sigma0) + " is out of range (must be > 0; inf: elastic)");
     if (!(e->Etan >= 0.0 && e->Etan < e->E)) c.fail(f + ".Etan", "= " + Checker::num(e->Etan) + " is out of range (allowed [0, E))");
-    c.positive(f + ".eps_fail", e->eps_fail);
+    if (!(e->eps_fail > 0.0)) c.fail(f + ".eps_fail", "= " + Checker::num(e->eps_fail) + " is out of range (must be > 0; inf: no failure)");
   } else if (const auto* j = std::get_if<JohnsonCook>(&m)) {
     c.positive(f + ".E", j->E);
     c.range(f + ".nu", j->nu, 0.0, 0.499, false);

@@ -1,2 +1,4 @@
 foisph_test(test_shells_materials LABEL unit SOURCES test_ply_failure.cpp test_plasticity.cpp test_spec.cpp
   LIBS foisph_shells)
+foisph_test(test_shells_plates LABEL verification SOURCES test_plate_verification.cpp
+  LIBS foisph_shells TIMEOUT 300)

@@ -1,0 +1,114 @@
+// Plate verification: static cantilever by dynamic relaxation against beam
+// theory, and the first natural frequency of a simply supported plate
+// against Kirchhoff plate theory (physics.md §6 element formulations).
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <numbers>
+
+#include "shell_test_util.h"
+
+using namespace foisph::shells;
+using foisph::shells::testing::run_steps;
+using foisph::shells::testing::steel_library;
+
+namespace {
+
+constexpr double kE = 200e9, kNu = 0.3, kRho = 7850.0;
+
+ShellPartSpec cantilever_spec(ElementFormulation f) {
+  ShellPartSpec s;
+  s.name = "cantilever";
+  s.geometry = RectangularPlate{.length = 1.0, .width = 0.1, .element_size = 0.05};
+  s.formulation.kind = f;
+  s.formulation.hourglass = HourglassControl::stiffness;
+  s.formulation.hourglass_coefficient = 0.05;
+  s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 5};
+  s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = "x_min", .box = {}, .ids = {}}});
+  return s;
+}
+
+double cantilever_tip_deflection(ElementFormulation f, RelaxationResult& res) {
+  ShellModel m = build_shell_model(cantilever_spec(f), steel_library());
+  const double P = 10.0;  // N, total tip load along -z... applied +z
+  const auto& tip = m.node_set("x_max");
+  // consistent nodal shares of a uniform line load along the tip edge
+  std::vector<double> share(tip.size(), 1.0 / (tip.size() - 1));
+  share.front() *= 0.5;
+  share.back() *= 0.5;
+  auto load = [&](ShellModel& s) {
+    auto fr = s.forces();
+    for (std::size_t k = 0; k < tip.size(); ++k) fr[tip[k]].z() += P * share[k];
+  };
+  RelaxationSettings rs;
+  rs.tolerance = 1e-8;
+  rs.max_steps = 400000;
+  res = relax_to_static(m, load, rs);
+  double w = 0.0;
+  for (int n : tip) w += m.positions()[n].z() / tip.size();
+  return w;
+}
+
+}  // namespace
+
+// Beam theory: delta = P L^3 / (3 E I), I = b t^3 / 12 (narrow strip: free
+// anticlastic curvature, shear deflection ~1e-4 of bending). Tolerance 3%.
+TEST(CantileverPlate, TipDeflectionBothFormulations) {
+  const double I = 0.1 * std::pow(0.01, 3) / 12.0;
+  const double delta = 10.0 * 1.0 / (3.0 * kE * I);
+  for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    RelaxationResult res;
+    const auto t0 = std::chrono::steady_clock::now();
+    const double w = cantilever_tip_deflection(f, res);
+    const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const char* name = f == ElementFormulation::reduced_bt ? "reduced_bt" : "full_2x2";
+    std::printf("cantilever %s: tip %.6e m, beam theory %.6e m, ratio %.4f, %d steps, KE ratio %.2e, %.2f s\n", name,
+                w, delta, w / delta, res.steps, res.ke_ratio, secs);
+    EXPECT_TRUE(res.converged) << name;
+    EXPECT_NEAR(w / delta, 1.0, 0.03) << name;
+  }
+}
+
+// Kirchhoff plate, simply supported square a x a (Leissa 1969, NASA SP-160,
+// Eq. 4.18): f11 = (pi / a^2) sqrt(D / (rho t)), D = E t^3 / (12 (1 - nu^2)).
+// Free vibration from v_z = V0 sin(pi x/a) sin(pi y/a); the period comes from
+// the zero crossings of the centre displacement. Tolerance 3%.
+TEST(SimplySupportedPlate, FirstNaturalFrequency) {
+  const double a = 1.0, t = 0.01;
+  ShellPartSpec s;
+  s.name = "ss-plate";
+  s.geometry = RectangularPlate{.length = a, .width = a, .element_size = 0.05};
+  s.formulation.kind = ElementFormulation::reduced_bt;
+  s.formulation.hourglass = HourglassControl::viscous;
+  s.formulation.hourglass_coefficient = 0.05;
+  s.section = IsotropicSection{.thickness_m = t, .material = "steel-elastic", .n_points = 5};
+  for (const char* edge : {"x_min", "x_max", "y_min", "y_max"})
+    s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = edge, .box = {}, .ids = {}},
+                                    .dofs = {true, true, true, false, false, false}});
+  ShellModel m = build_shell_model(s, steel_library());
+  const double D = kE * t * t * t / (12.0 * (1.0 - kNu * kNu));
+  const double f_exact = std::numbers::pi / (a * a) * std::sqrt(D / (kRho * t));
+  for (int i = 0; i < m.n_nodes(); ++i) {
+    const auto& x = m.positions()[i];
+    m.velocities()[i].z() = 1e-3 * std::sin(std::numbers::pi * x.x() / a) * std::sin(std::numbers::pi * x.y() / a);
+  }
+  const int centre = m.nearest_node({0.5 * a, 0.5 * a, 0.0});
+  m.compute_forces(0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  const int n = static_cast<int>(3.2 / f_exact / dt);
+  std::vector<double> crossings;
+  double w_prev = 0.0;
+  run_steps(m, n, dt, nullptr, [&](const ShellModel& mm) {
+    const double w = mm.positions()[centre].z();
+    if (mm.time() > 0.1 / f_exact && (w_prev > 0.0) != (w > 0.0))
+      crossings.push_back(mm.time() - dt * w / (w - w_prev));
+    w_prev = w;
+  });
+  ASSERT_GE(crossings.size(), 4u);
+  const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+  const double f = 0.5 / half_period;
+  std::printf("SS plate: f = %.4f Hz, Kirchhoff %.4f Hz, ratio %.4f (%zu crossings)\n", f, f_exact, f / f_exact,
+              crossings.size());
+  EXPECT_NEAR(f / f_exact, 1.0, 0.03);
+}
