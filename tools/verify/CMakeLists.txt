@@ -24,6 +24,15 @@ target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_verify
   PUBLIC GSL::gsl PkgConfig::FFTW3
   PRIVATE nlohmann_json::nlohmann_json)
-# converge runs the plot script from the source tree.
+# converge runs the plot script from the source tree, with the system
+# interpreter first (Debian's matplotlib belongs to it).
+find_program(FOISPH_PYTHON_EXE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+if(NOT FOISPH_PYTHON_EXE)
+  find_program(FOISPH_PYTHON_EXE NAMES python3)
+endif()
+if(NOT FOISPH_PYTHON_EXE)
+  set(FOISPH_PYTHON_EXE python3)
+endif()
 target_compile_definitions(foisph_verify PRIVATE
-  FOISPH_PLOT_CONVERGENCE_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_convergence.py")
+  FOISPH_PLOT_CONVERGENCE_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_convergence.py"
+  FOISPH_VERIFY_PYTHON="${FOISPH_PYTHON_EXE}")

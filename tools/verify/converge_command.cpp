@@ -189,7 +189,7 @@ SweepRun load_run(const Options& o, std::size_t i, const fs::path& dir) {
 }
 
 bool have_matplotlib() {
-  return run_process({"python3", "-c", "import matplotlib"}, "/dev/null") == 0;
+  return run_process({FOISPH_VERIFY_PYTHON, "-c", "import matplotlib"}, "/dev/null") == 0;
 }
 
 }  // namespace
@@ -285,7 +285,7 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
       return 3;
     }
     if (have_matplotlib()) {
-      const int rc = run_process({"python3", FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out.string()}, o.out / "plot.log");
+      const int rc = run_process({FOISPH_VERIFY_PYTHON, FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out.string()}, o.out / "plot.log");
       if (rc == 0)
         std::printf("wrote %s\n", (o.out / "convergence.png").string().c_str());
       else

@@ -39,6 +39,21 @@ double low_pass_gain(double f, double cutoff, double taper) {
   return 0.5 * (1.0 + std::cos(std::numbers::pi * (f - lo) / (hi - lo)));
 }
 
+// Least-squares line through y[first, first+count), evaluated at index `at`:
+// an end value with content above the cut-off averaged out over one
+// cut-off period.
+double line_fit_at(const std::vector<double>& y, std::size_t first, std::size_t count, std::size_t at) {
+  const double x0 = static_cast<double>(first) + 0.5 * static_cast<double>(count - 1);  // centred: well conditioned
+  double sy = 0.0, sxx = 0.0, sxy = 0.0;
+  for (std::size_t i = first; i < first + count; ++i) {
+    const double x = static_cast<double>(i) - x0;
+    sy += y[i];
+    sxx += x * x;
+    sxy += x * y[i];
+  }
+  return sy / static_cast<double>(count) + sxy / sxx * (static_cast<double>(at) - x0);
+}
+
 }  // namespace
 
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
@@ -54,11 +69,19 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   const std::size_t n = u.size();
   if (n < 4) return u;
 
-  // Line through the end samples: the detrended record starts and ends at 0.
-  const double a = u.values.front();
-  const double b = (u.values.back() - a) / static_cast<double>(n - 1);
+  // Trend line through estimates of the low-passed end values; reflecting
+  // about the raw end samples instead would turn the high-frequency content
+  // at the ends into steps that ring through the record.
+  const double samples_per_period = 1.0 / (cutoff_hz * u.dt);
+  const std::size_t m_end = samples_per_period >= static_cast<double>(n / 4)
+                                ? n / 4
+                                : static_cast<std::size_t>(std::lround(samples_per_period));
+  const double a = m_end >= 3 ? line_fit_at(u.values, 0, m_end, 0) : u.values.front();
+  const double a_end = m_end >= 3 ? line_fit_at(u.values, n - m_end, m_end, n - 1) : u.values.back();
+  const double b = (a_end - a) / static_cast<double>(n - 1);
 
-  // Odd extension about both ends, period 2(n−1).
+  // Odd extension about both ends, period 2(n−1): continuous in value and
+  // slope for the low-frequency part, so no wrap-around jump.
   const std::size_t m = 2 * (n - 1);
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);

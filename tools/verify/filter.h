@@ -12,14 +12,16 @@ namespace foisph::verify {
 
 struct LowPassOptions {
   double dt = 0.0;     ///< uniform resampling step, s; ≤ 0: median input step
-  double taper = 0.1;  ///< cosine roll-off half-width as a fraction of the cut-off
+  double taper = 0.3;  ///< cosine roll-off half-width as a fraction of the cut-off
 };
 
 /// FFT low-pass with a real gain (so no phase shift): resample to a uniform
-/// step, remove the line through the end samples, extend oddly (the
-/// extension is periodic with a continuous slope, so no wrap-around jump),
-/// gain 1 below cutoff·(1−taper), raised-cosine to 0 at cutoff·(1+taper)
-/// (½ at the cut-off), inverse FFT, add the line back.
+/// step, remove the line through the end values (each a least-squares line
+/// over one cut-off period), extend oddly (periodic, continuous slope, so no
+/// wrap-around jump), gain 1 below cutoff·(1−taper), raised cosine to 0 at
+/// cutoff·(1+taper) (½ at the cut-off), inverse FFT, add the line back.
+/// Within ~2 cut-off periods of either end the result depends on that guess
+/// of the signal beyond the record (force histories start and end at zero).
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options = {});
 

@@ -1,0 +1,14 @@
+# Verification arithmetic (tools/verify): unit tests need no engine.
+foisph_test(test_verify LABEL unit
+  SOURCES test_gci.cpp test_simpson.cpp test_filter.cpp test_l2.cpp test_history_csv.cpp
+          test_commands.cpp test_converge_fake.cpp
+  LIBS foisph_verify)
+
+# A three-pitch C1 sweep through the real engine, only once `foisph` exists.
+if(TARGET foisph)
+  foisph_test(test_converge_c1 LABEL verification TIMEOUT 600
+    SOURCES test_converge_c1.cpp
+    LIBS foisph_verify)
+  target_compile_definitions(test_converge_c1 PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
+  add_dependencies(test_converge_c1 foisph)
+endif()
