@@ -4,7 +4,8 @@ by `foisph converge`) and writes DIR/convergence.png.
 
 Left: L2 norm (Eq. 58) between each run and the next finer one, against the
 coarser run's wall time. Right: GCI21 and GCI32 (Celik et al. 2008) of the
-peak force for each consecutive triple, against the fine run's wall time.
+peak force for each consecutive triple, against the wall time of the run
+each estimates (GCI21: the finest of the triple, GCI32: the middle one).
 Both log-log; the production pitch (column `production` = 1) is marked.
 """
 import csv
@@ -49,15 +50,19 @@ def main():
     ax_l2.set_ylabel("L2 to the next finer run [N]")
     ax_l2.set_title("L2 norm between successive pitches (Eq. 58)")
 
-    for key, style, label in (("gci21_pct", "o-", "GCI21"), ("gci32_pct", "s--", "GCI32")):
-        pts = [(r["wall_s"], r[key], r["pitch_m"]) for r in rows if positive(r["wall_s"]) and positive(r[key])]
+    # Each GCI is the error estimate of one run: GCI21 of the triple's finest
+    # run, GCI32 of its middle run (the row before, rows run coarse → fine).
+    for key, offset, style, label in (("gci21_pct", 0, "o-", "GCI21 (finest run of the triple)"),
+                                      ("gci32_pct", 1, "s--", "GCI32 (middle run of the triple)")):
+        pts = []
+        for i, r in enumerate(rows):
+            if i - offset >= 0 and positive(r[key]) and positive(rows[i - offset]["wall_s"]):
+                pts.append((rows[i - offset]["wall_s"], r[key], rows[i - offset]["pitch_m"]))
         if pts:
             ax_gci.loglog([p[0] for p in pts], [p[1] for p in pts], style, label=label)
-            if key == "gci21_pct":
-                for w, e, h in pts:
-                    ax_gci.annotate(f"{h * 1e3:g} mm", (w, e), textcoords="offset points", xytext=(4, 4),
-                                    fontsize=8)
-    ax_gci.set_xlabel("wall time of the finest run of the triple [s]")
+            for w, e, h in pts:
+                ax_gci.annotate(f"{h * 1e3:g} mm", (w, e), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    ax_gci.set_xlabel("wall time of the run the estimate belongs to [s]")
     ax_gci.set_ylabel("GCI of the peak force [%]")
     ax_gci.set_title("Grid convergence index (Celik et al. 2008)")
     if ax_gci.get_legend_handles_labels()[0]:
