@@ -2,7 +2,8 @@
 """Fragment trajectories of a run: RUNDIR/fragments.csv -> RUNDIR/fragments.png.
 
 Each trajectory (track_id) is drawn in three projections, coloured by the
-fragment mass (log scale), with a dot where it ends. Written by
+fragment mass (log scale), with a dot where it ends; a split child's line
+starts at its parent's centroid. Written by
 `foisph fragments RUNDIR`; usable on its own: python3 plot_fragments.py RUNDIR
 """
 import csv
@@ -46,6 +47,7 @@ def main(argv):
     import matplotlib.pyplot as plt
     from matplotlib.colors import LogNorm
     from matplotlib.cm import ScalarMappable
+    from matplotlib.collections import LineCollection
 
     tracks = read_tracks(csv_path)
     masses = [p[4] for t in tracks.values() for p in t if p[4] > 0]
@@ -55,15 +57,20 @@ def main(argv):
     cmap = plt.get_cmap("viridis")
     fig, axes = plt.subplots(1, 3, figsize=(15, 5), constrained_layout=True)
     views = [(1, 2, "x [m]", "y [m]"), (1, 3, "x [m]", "z [m]"), (2, 3, "y [m]", "z [m]")]
-    # Lightest first, so the heavy fragments are drawn on top.
-    order = sorted(tracks.items(), key=lambda kv: max(p[4] for p in kv[1]))
+    # Each segment takes the mass of the fragment at its end; lightest
+    # tracks first, so the heavy fragments are drawn on top.
+    order = sorted(tracks.values(), key=lambda pts: max(p[4] for p in pts))
     for ax, (a, b, la, lb) in zip(axes, views):
-        for _, pts in order:
-            pts = sorted(pts)
-            colour = cmap(norm(max(max(p[4] for p in pts), norm.vmin)))
-            xs, ys = [p[a] for p in pts], [p[b] for p in pts]
-            ax.plot(xs, ys, "-", color=colour, lw=1.2)
-            ax.plot(xs[-1:], ys[-1:], "o", color=colour, ms=3)
+        segments, colours, ends, end_colours = [], [], [], []
+        for pts in order:
+            for p, q in zip(pts[:-1], pts[1:]):
+                segments.append([(p[a], p[b]), (q[a], q[b])])
+                colours.append(cmap(norm(max(q[4], norm.vmin))))
+            ends.append((pts[-1][a], pts[-1][b]))
+            end_colours.append(cmap(norm(max(pts[-1][4], norm.vmin))))
+        ax.add_collection(LineCollection(segments, colors=colours, linewidths=1.2))
+        ax.scatter([e[0] for e in ends], [e[1] for e in ends], c=end_colours, s=8, zorder=3)
+        ax.autoscale()
         ax.set_xlabel(la)
         ax.set_ylabel(lb)
         ax.set_aspect("equal", adjustable="datalim")

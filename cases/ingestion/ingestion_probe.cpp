@@ -1,7 +1,9 @@
 #include "cases/ingestion/ingestion_probe.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
+#include <fstream>
 #include <stdexcept>
 
 namespace foisph::ingestion {
@@ -69,6 +71,19 @@ void IngestionProbe::update(double time, std::span<const std::uint32_t> ids,
     t.seen = true;
   }
   history_.push_back({time, core_kg_, bypass_kg_, outside_kg_});
+}
+
+void IngestionProbe::write_history_csv(const std::string& path) const {
+  std::ofstream f(path);
+  if (!f) throw std::runtime_error("cannot write " + path);
+  auto num = [](double v) {
+    char buf[32];
+    return std::string(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+  };
+  f << "time_s,core_kg,bypass_kg,outside_kg\n";
+  for (const Sample& s : history_)
+    f << num(s.time) << ',' << num(s.core_kg) << ',' << num(s.bypass_kg) << ',' << num(s.outside_kg) << '\n';
+  if (!f) throw std::runtime_error("cannot write " + path);
 }
 
 }  // namespace foisph::ingestion

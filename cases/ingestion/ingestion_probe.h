@@ -70,6 +70,10 @@ class IngestionProbe {
   const MassGrid& grid() const { return grid_; }
   const IngestionProbeParams& params() const { return params_; }
 
+  /// The history as CSV: time_s, core_kg, bypass_kg, outside_kg. Throws
+  /// std::runtime_error when the file cannot be written.
+  void write_history_csv(const std::string& path) const;
+
  private:
   // Per original id: last position and side, and whether it was counted.
   struct Track {

@@ -188,6 +188,7 @@ TEST(FragmentsCommand, BadInputReturnsTwo) {
   EXPECT_EQ(fragments_command({dir.string(), "--voxel"}), 2);
   EXPECT_EQ(fragments_command({dir.string(), "--frobnicate"}), 2);
   EXPECT_EQ(fragments_command({dir.string(), "--vdb", "sometimes"}), 2);
+  EXPECT_EQ(fragments_command({dir.string(), "--vdb", "0,7"}), 2);  // snapshot 7 does not exist
   EXPECT_EQ(fragments_command({dir.string(), dir.string()}), 2);
   EXPECT_EQ(fragments_command({"--help"}), 0);
   fs::remove_all(dir);

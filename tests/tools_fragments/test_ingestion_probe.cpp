@@ -5,8 +5,13 @@
 // powers of two, so the totals are exact.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <random>
+#include <string>
 #include <vector>
+
+#include <unistd.h>
 
 #include "cases/ingestion/ingestion_probe.h"
 
@@ -88,6 +93,16 @@ TEST(IngestionProbe, CountsEachCrossingOnceIntoCoreOrBypass) {
   EXPECT_EQ(probe.grid().total_mass(), 1.0 + 2.0 + 4.0 + 32.0 + 64.0);
   EXPECT_EQ(probe.grid().voxel_mass(Vector3d(X, 0, 0.08)), 64.0);
   EXPECT_EQ(probe.grid().voxel_mass(Vector3d(X, 0.05, 0)), 1.0);
+
+  const auto csv = std::filesystem::temp_directory_path() / ("foisph_probe_" + std::to_string(::getpid()) + ".csv");
+  probe.write_history_csv(csv.string());
+  std::ifstream f(csv);
+  std::string header, row;
+  std::getline(f, header);
+  EXPECT_EQ(header, "time_s,core_kg,bypass_kg,outside_kg");
+  for (int k = 0; k < 3; ++k) std::getline(f, row);
+  EXPECT_EQ(row, "0.002,97,2,4");
+  std::filesystem::remove(csv);
 }
 
 TEST(IngestionProbe, Regions) {

@@ -206,6 +206,12 @@ int run(const Options& o) {
     std::string item;
     while (std::getline(ss, item, ','))
       if (!item.empty()) vdb_snapshots.insert(std::stoull(item));
+    std::set<std::size_t> present;
+    for (const std::string& n : names) present.insert(std::stoull(n.substr(9)));
+    for (std::size_t k : vdb_snapshots)
+      if (!present.count(k))
+        throw InputError("--vdb: snapshot " + std::to_string(k) + " is not in " + h5.string() + " (snapshots " +
+                         std::to_string(*present.begin()) + " .. " + std::to_string(*present.rbegin()) + ")");
   }
 
   FragmentHistory history(fopt.min_particles, /*keep_particle_ids=*/false);
