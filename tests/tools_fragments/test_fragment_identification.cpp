@@ -182,16 +182,14 @@ TEST(FragmentIdentification, FragmentProperties) {
 
 // Random cloud, random masses: components equal those of a brute-force
 // O(N^2) union-find (same partition, same ids), and fragments + spray =
-// total mass to 1e-12 relative.
-TEST(FragmentIdentification, MatchesBruteForceAndBalancesMass) {
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> u(0.0, 0.03), um(0.001, 0.01);
-  Cloud c;
-  for (std::uint32_t k = 0; k < 1500; ++k) c.add(3 * k + 1, Vector3d(u(rng), u(rng), u(rng)), um(rng));
-  const double link = 1.5 * pitch;
-  const FragmentSet s = run(c, link, 3);
-  expect_balance(s);
+// total mass to 1e-12 relative. Run twice: as is (cell-list path), and with
+// 30 particles flung up to a kilometre away, which makes the cell list widen
+// its cells, so the hashed-grid path links the pairs.
+namespace {
 
+void check_against_brute_force(const Cloud& c, double link, std::size_t min_particles) {
+  const FragmentSet s = run(c, link, min_particles);
+  expect_balance(s);
   const std::size_t n = c.id.size();
   std::vector<std::size_t> parent(n);
   std::iota(parent.begin(), parent.end(), 0);
@@ -208,7 +206,7 @@ TEST(FragmentIdentification, MatchesBruteForceAndBalancesMass) {
   std::size_t n_spray = 0;
   for (auto& [root, ids] : groups) {
     std::sort(ids.begin(), ids.end());
-    if (ids.size() >= 3) expected.push_back(ids);
+    if (ids.size() >= min_particles) expected.push_back(ids);
     else n_spray += ids.size();
   }
   std::sort(expected.begin(), expected.end());
@@ -222,6 +220,24 @@ TEST(FragmentIdentification, MatchesBruteForceAndBalancesMass) {
   EXPECT_EQ(s.n_spray_particles, n_spray);
 }
 
+}  // namespace
+
+TEST(FragmentIdentification, MatchesBruteForceAndBalancesMass) {
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> u(0.0, 0.03), um(0.001, 0.01), far(-1000.0, 1000.0);
+  Cloud c;
+  for (std::uint32_t k = 0; k < 1500; ++k) c.add(3 * k + 1, Vector3d(u(rng), u(rng), u(rng)), um(rng));
+  check_against_brute_force(c, 1.5 * pitch, 3);
+  // Outliers in pairs (a two-particle component each) and alone.
+  for (std::uint32_t k = 0; k < 15; ++k) {
+    const Vector3d x(far(rng), far(rng), far(rng));
+    c.add(10000 + 2 * k, x, um(rng));
+    c.add(10001 + 2 * k, x + Vector3d(0, 0, pitch), um(rng));
+  }
+  c.add(20000, Vector3d(far(rng), far(rng), far(rng)));
+  check_against_brute_force(c, 1.5 * pitch, 2);
+}
+
 TEST(FragmentIdentification, EmptyCloudAndBadOptions) {
   Cloud c;
   const FragmentSet s = run(c);
@@ -231,6 +247,8 @@ TEST(FragmentIdentification, EmptyCloudAndBadOptions) {
   EXPECT_THROW(run(c, 0.0), std::invalid_argument);
   EXPECT_THROW(run(c, -1.0), std::invalid_argument);
   EXPECT_THROW(run(c, 1e-3, 0), std::invalid_argument);
+  c.x[0] = Vector3d(NAN, 0, 0);
+  EXPECT_THROW(run(c), std::invalid_argument);
   c.m.push_back(1.0);  // mismatched lengths
   EXPECT_THROW(run(c), std::invalid_argument);
 }

@@ -220,7 +220,12 @@ int run(const Options& o) {
   for (const std::string& name : names) {
     const ParticleSnapshot s = read(name);
     ParticleView view{s.id, s.position, s.velocity, s.mass, s.material};
-    FragmentSet set = find_fragments(view, fopt);
+    FragmentSet set;
+    try {
+      set = find_fragments(view, fopt);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(h5.string() + ":/" + name + ": " + e.what());
+    }
     if (first_total < 0.0) first_total = set.total_mass;
     const double balance = std::abs(set.fragment_mass() + set.spray_mass - set.total_mass);
     worst_balance = std::max(worst_balance, set.total_mass > 0.0 ? balance / set.total_mass : balance);

@@ -5,6 +5,8 @@
 #include <map>
 #include <numeric>
 #include <stdexcept>
+#include <string>
+#include <unordered_map>
 
 #include "sph/cell_list.h"
 
@@ -36,6 +38,41 @@ class DisjointSets {
   std::vector<std::uint32_t> parent_;
 };
 
+// Links every pair closer than link through a hashed grid of cells of
+// width link: memory and work follow the occupied cells, however far apart
+// the debris is.
+template <class Unite>
+void link_sparse(std::span<const Eigen::Vector3d> x, double link, Unite&& unite) {
+  struct Key {
+    std::int64_t i, j, k;
+    bool operator==(const Key&) const = default;
+  };
+  struct KeyHash {
+    std::size_t operator()(const Key& c) const {
+      return static_cast<std::size_t>(c.i * 73856093LL ^ c.j * 19349663LL ^ c.k * 83492791LL);
+    }
+  };
+  auto key_of = [&](const Eigen::Vector3d& p) {
+    return Key{static_cast<std::int64_t>(std::floor(p.x() / link)), static_cast<std::int64_t>(std::floor(p.y() / link)),
+               static_cast<std::int64_t>(std::floor(p.z() / link))};
+  };
+  std::unordered_map<Key, std::vector<std::uint32_t>, KeyHash> cells;
+  cells.reserve(x.size());
+  for (std::uint32_t i = 0; i < x.size(); ++i) cells[key_of(x[i])].push_back(i);
+  const double l2 = link * link;
+  for (std::uint32_t i = 0; i < x.size(); ++i) {
+    const Key c = key_of(x[i]);
+    for (int dz = -1; dz <= 1; ++dz)
+      for (int dy = -1; dy <= 1; ++dy)
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = cells.find(Key{c.i + dx, c.j + dy, c.k + dz});
+          if (it == cells.end()) continue;
+          for (std::uint32_t j : it->second)
+            if (j > i && (x[j] - x[i]).squaredNorm() < l2) unite(i, j);
+        }
+  }
+}
+
 }  // namespace
 
 double FragmentSet::fragment_mass() const {
@@ -56,15 +93,28 @@ FragmentSet find_fragments(const ParticleView& p, const FragmentOptions& options
   FragmentSet out;
   if (n == 0) return out;
 
+  for (std::size_t i = 0; i < n; ++i)
+    if (!p.positions[i].allFinite() || p.positions[i].cwiseAbs().maxCoeff() > 1e12 * options.link_length)
+      throw std::invalid_argument("find_fragments: particle " + std::to_string(p.ids[i]) +
+                                  " has a non-finite position, or one beyond 1e12 link lengths");
+
+  // The cell list caps its cell count and widens the cells when debris is
+  // spread far apart (a few particles flung metres away); then most pairs
+  // it offers are far apart, so such clouds go through the hashed grid.
   DisjointSets sets(n);
+  const auto unite = [&](std::uint32_t i, std::uint32_t j) { sets.unite(i, j); };
   sph::CellList cells;
   cells.build(p.positions, options.link_length);
-  const double l2 = options.link_length * options.link_length;
-  for (std::uint32_t i = 0; i < n; ++i) {
-    const Eigen::Vector3d& xi = p.positions[i];
-    cells.for_each_candidate(xi, [&](std::uint32_t j) {
-      if (j > i && (p.positions[j] - xi).squaredNorm() < l2) sets.unite(i, j);
-    });
+  if (cells.cell_size() <= options.link_length * (1.0 + 1e-12)) {
+    const double l2 = options.link_length * options.link_length;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d& xi = p.positions[i];
+      cells.for_each_candidate(xi, [&](std::uint32_t j) {
+        if (j > i && (p.positions[j] - xi).squaredNorm() < l2) unite(i, j);
+      });
+    }
+  } else {
+    link_sparse(p.positions, options.link_length, unite);
   }
 
   // Group members by root, in index order.
