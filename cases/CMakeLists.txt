@@ -1,9 +1,13 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ingestion/CMakeLists.txt)
   add_subdirectory(ingestion)
 endif()
-include(scene_lib.cmake)  # target foisph_scene: TOML -> validated Scene
 
 find_package(nlohmann_json REQUIRED)
+# TOML scene files -> validated Scene (scene.h); the simulation never sees TOML.
+add_library(foisph_scene units.cpp parameters.cpp scene_loader.cpp)
+target_link_libraries(foisph_scene PUBLIC foisph_eos tomlplusplus::tomlplusplus)
+target_include_directories(foisph_scene PUBLIC ${PROJECT_SOURCE_DIR})
+
 add_library(foisph_cases
   particle_snapshots.cpp
   run_output.cpp

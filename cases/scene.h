@@ -84,6 +84,7 @@ struct ContactSpec {
   double penalty_scale = 0.1;      ///< SF in k = SF m / dt^2 (physics.md §7), (0, 1]
   double offset_factor = 0.5;      ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
   double friction = 0.0;           ///< Coulomb coefficient, >= 0
+  double damping = 0.0;            ///< fraction of critical damping of the penalty spring, [0, 1]
 };
 
 struct Scene {

@@ -207,7 +207,9 @@ const ParameterSchema& contact_schema() {
               "SF in k = SF m / dt^2 (physics.md §7)")
         .real("offset_factor", D::dimensionless, d.offset_factor, Range::closed(0, 2),
               "contact gap = offset_factor * pitch of the slave body")
-        .real("friction", D::dimensionless, d.friction, Range::non_negative(), "Coulomb coefficient");
+        .real("friction", D::dimensionless, d.friction, Range::non_negative(), "Coulomb coefficient")
+        .real("damping", D::dimensionless, d.damping, Range::closed(0, 1),
+              "fraction of critical damping of the penalty spring (stops the contact layer's rebound)");
     return p;
   }();
   return s;
@@ -651,6 +653,7 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
   c.penalty_scale = r.real("penalty_scale");
   c.offset_factor = r.real("offset_factor");
   c.friction = r.real("friction");
+  c.damping = r.real("damping");
   double gap = 0.0;
   for (int k = 0; k < 3; ++k) gap += (body->position[k] - wall->point[k]) * wall->normal[k];
   if (gap < 0.0)

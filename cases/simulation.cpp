@@ -113,7 +113,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     const std::size_t wi = index_of(walls_, c.master, "wall");
     contacts_.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty_scale,
-                              c.offset_factor * scene_.bodies[bi].pitch, c.friction}});
+                              c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
   }
   wall_loads_.resize(walls_.size());
   history_.wall_force.resize(walls_.size());

@@ -25,7 +25,12 @@ WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const Wa
     const Vec3 rel = P.x[i] - wall.point;
     const double penetration = contact.gap - rel.dot(n);
     if (penetration <= 0.0) continue;
-    const double fn = stiffness_per_mass * P.m[i] * penetration;
+    // Damping removes the elastic rebound of the contact layer: fluid
+    // arriving at a rigid wall stops there, it does not bounce.
+    const double damping_per_mass = 2.0 * contact.damping * std::sqrt(stiffness_per_mass);
+    const double fn = std::max(0.0, P.m[i] * (stiffness_per_mass * penetration -
+                                              damping_per_mass * P.v[i].dot(n)));
+    if (fn == 0.0) continue;
     Vec3 f = fn * n;
     if (contact.friction > 0.0) {
       const Vec3 vt = P.v[i] - P.v[i].dot(n) * n;

@@ -22,6 +22,7 @@ struct WallContact {
   double penalty_scale = 0.1;    ///< SF in k = SF m / dt^2 (physics.md §7)
   double gap = 0.0;              ///< m; contact starts at this distance from the plane
   double friction = 0.0;         ///< Coulomb coefficient
+  double damping = 0.0;          ///< fraction of critical damping of the normal spring, [0, 1]
 };
 
 /// What one wall felt in one evaluation.
@@ -37,7 +38,8 @@ struct WallLoad {
 
 /// Penalty contact of particles against a rigid plane (physics.md §7): a
 /// spring k = SF m_i / dt^2 along the wall normal, active only in
-/// compression, plus optional Coulomb friction limited to what stops the
+/// compression, with optional viscous damping c = 2 zeta sqrt(k m) on the
+/// normal velocity (the force never pulls), plus optional Coulomb friction limited to what stops the
 /// tangential motion in one step. Adds the force to particles.f_ext and
 /// returns the equal and opposite load on the wall. The sums run in
 /// particle order, so the result does not depend on the thread count.
