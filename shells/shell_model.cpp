@@ -332,7 +332,7 @@ void ShellModel::compute_forces(double dt) {
   auto run = [&](const auto& law) {
     using L = std::decay_t<decltype(law)>;
     const bool full = formulation_ == ElementFormulation::full_2x2;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (ne >= parallel_min_)
     for (int e = 0; e < ne; ++e) {
       if (!elem_active_[e]) continue;
       if (full)
@@ -360,7 +360,7 @@ void ShellModel::compute_forces(double dt) {
 
 void ShellModel::gather_forces() {
   const int nn = n_nodes();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= parallel_min_)
   for (int i = 0; i < nn; ++i) {
     Vector3d f = Vector3d::Zero(), m = Vector3d::Zero();
     for (int k = node_elem_offset_[i]; k < node_elem_offset_[i + 1]; ++k) {
@@ -442,7 +442,7 @@ void ShellModel::erode_flagged() {
 void ShellModel::kick(double dt_half) {
   const int nn = n_nodes();
   const double a = alpha_;
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= parallel_min_)
   for (int i = 0; i < nn; ++i) {
     if (!node_active_[i]) continue;
     v_[i] += dt_half * (f_[i] / m_[i] - a * v_[i]);
@@ -491,7 +491,7 @@ void ShellModel::apply_boundary_conditions() {
 
 void ShellModel::drift(double dt) {
   const int nn = n_nodes();
-#pragma omp parallel for schedule(static)
+#pragma omp parallel for schedule(static) if (nn >= parallel_min_)
   for (int i = 0; i < nn; ++i) {
     if (!node_active_[i] || (rotating_[i] && !hold_rotating_)) continue;
     x_[i] += dt * v_[i];

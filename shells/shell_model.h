@@ -134,6 +134,10 @@ class ShellModel {
   void hold_rotating_nodes(bool hold) { hold_rotating_ = hold; }
   const std::optional<RigidRotationBoundary>& rotation() const { return rotation_; }
   void set_mass_damping(double alpha) { alpha_ = alpha; }
+  /// Loops over fewer elements (nodes) than this run on one thread: for
+  /// small parts the OpenMP fork costs more than the work. Results do not
+  /// depend on it (per-element forces, gathered per node in a fixed order).
+  void set_parallel_min_items(int n) { parallel_min_ = n; }
   double mass_damping() const { return alpha_; }
 
  private:
@@ -191,6 +195,7 @@ class ShellModel {
   double thickness_ = 0.0, areal_density_ = 0.0, E_wave_ = 0.0, nu_wave_ = 0.0, E_hg_ = 0.0;
   ErosionSpec erosion_;
   double alpha_ = 0.0;
+  int parallel_min_ = 1024;
 
   double time_ = 0.0;
   double e_int_eroded_ = 0.0, e_kin_eroded_ = 0.0, e_hg_total_ = 0.0, eroded_mass_ = 0.0;

@@ -3,3 +3,4 @@ foisph_test(test_shells_materials LABEL unit SOURCES test_ply_failure.cpp test_p
 foisph_test(test_shells_plates LABEL verification SOURCES test_plate_verification.cpp
   LIBS foisph_shells TIMEOUT 300)
 foisph_test(test_shells_c3 LABEL verification SOURCES test_c3_coupon.cpp LIBS foisph_shells TIMEOUT 300)
+foisph_test(test_shells_c4 LABEL verification SOURCES test_c4_blade.cpp LIBS foisph_shells TIMEOUT 300)

@@ -1,0 +1,141 @@
+// Case C4 (cases.md): rectangular Ti-6Al-4V blade (rho 4430), r_root 0.42 m,
+// r_tip 1.42 m, Omega = 226.8 rad/s, root on a rigid rotating hub.
+// References and tolerances:
+//   root stress with preload: Eq. 5, sigma = rho Omega^2 (r_tip^2 - r_root^2) / 2,
+//   within 2% at every step of the spinning run (root stress from the
+//   force the blade puts on the hub nodes over the root section, Eq. 7 form);
+//   without preload: the undamped oscillation of source §4.6 — peak-to-peak
+//   more than the steady value, and no decay (last period >= 90% of first);
+//   tangential velocity = Omega r along the span within 0.5%.
+// Note: Eq. 5 with these numbers is 209.7 MPa; cases.md quotes 411 MPa,
+// which is about rho Omega^2 (r_tip^2 - r_root^2) without the 1/2 (419 MPa).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <cstdio>
+
+#include "shell_test_util.h"
+
+using namespace foisph::shells;
+using foisph::shells::testing::run_steps;
+
+namespace {
+constexpr double kOmega = 226.8, kRoot = 0.42, kTip = 1.42, kChord = 0.2, kT = 0.02, kRho = 4430.0;
+
+ShellPartSpec blade_spec() {
+  ShellPartSpec s;
+  s.name = "blade";
+  s.geometry = FanBlade{.r_root = kRoot, .r_tip = kTip, .chord_root = kChord, .chord_tip = kChord,
+                        .element_size = 0.025};
+  s.formulation.kind = ElementFormulation::reduced_bt;
+  s.formulation.hourglass = HourglassControl::viscous;
+  s.formulation.hourglass_coefficient = 0.1;
+  s.section = IsotropicSection{.thickness_m = kT, .material = "Ti-6Al-4V", .n_points = 3};
+  s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "root", .box = {}, .ids = {}},
+                                     .axis_point = Eigen::Vector3d::Zero(),
+                                     .axis = Eigen::Vector3d::UnitZ(),
+                                     .omega = kOmega};
+  return s;
+}
+
+double eq5() { return kRho * kOmega * kOmega * (kTip * kTip - kRoot * kRoot) / 2.0; }
+
+/// Radial force of the blade on the hub nodes over the root section.
+double root_stress(const ShellModel& m) {
+  double F = 0.0;
+  for (int n : m.node_set("root")) {
+    Eigen::Vector3d r = m.positions()[n];
+    r.z() = 0.0;
+    F += m.forces()[n].dot(r.normalized());
+  }
+  return F / (kChord * kT);
+}
+}  // namespace
+
+TEST(C4Blade, PreloadedRootStressAndTangentialVelocity) {
+  ShellModel m = build_shell_model(blade_spec(), builtin_materials());
+  RelaxationSettings rs;
+  rs.tolerance = 1e-6;
+  const PreloadState pre = centrifugal_preload(m, rs);
+  ASSERT_TRUE(pre.relaxation.converged);
+  apply_preload(m, pre);
+  const double dt = 0.9 * m.stable_time_step();
+  const int n = static_cast<int>(3e-3 / dt);
+  double worst = 0.0, smin = 1e30, smax = -1e30;
+  run_steps(m, n, dt, nullptr, [&](const ShellModel& mm) {
+    const double s = root_stress(mm);
+    worst = std::max(worst, std::abs(s / eq5() - 1.0));
+    smin = std::min(smin, s);
+    smax = std::max(smax, s);
+  });
+  double worst_v = 0.0, v_root = 0.0, v_tip = 0.0;
+  for (int i = 0; i < m.n_nodes(); ++i) {
+    const Eigen::Vector3d x = m.positions()[i];
+    const double r = std::hypot(x.x(), x.y());
+    const Eigen::Vector3d et = Eigen::Vector3d::UnitZ().cross(Eigen::Vector3d(x.x(), x.y(), 0.0)).normalized();
+    const double vt = m.velocities()[i].dot(et);
+    worst_v = std::max(worst_v, std::abs(vt / (kOmega * r) - 1.0));
+    if (i == m.node_set("root").front()) v_root = vt;
+    if (i == m.node_set("tip").front()) v_tip = vt;
+  }
+  std::printf("C4 preloaded: relaxation %d steps (KE ratio %.1e); root stress %.2f..%.2f MPa over 3 ms, Eq. 5 %.2f MPa, "
+              "worst deviation %.3f%%; v_t root %.2f m/s, tip %.2f m/s (Omega r_tip %.2f), worst |v_t/(Omega r)-1| %.2e\n",
+              pre.relaxation.steps, pre.relaxation.ke_ratio, smin / 1e6, smax / 1e6, eq5() / 1e6, 100 * worst,
+              v_root, v_tip, kOmega * kTip, worst_v);
+  EXPECT_LT(worst, 0.02);
+  EXPECT_LT(worst_v, 0.005);
+  EXPECT_NEAR(v_tip / (kOmega * kTip), 1.0, 0.005);
+}
+
+TEST(C4Blade, WithoutPreloadRootStressOscillatesUndamped) {
+  ShellModel m = build_shell_model(blade_spec(), builtin_materials());
+  m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), kOmega);
+  m.compute_forces(0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  // axial period of the blade fixed at one end: 4 L / sqrt(E / rho)
+  const double period = 4.0 * (kTip - kRoot) / std::sqrt(113.8e9 / kRho);
+  const int n = static_cast<int>(5.0 * period / dt);
+  std::vector<double> t, s;
+  run_steps(m, n, dt, nullptr, [&](const ShellModel& mm) {
+    t.push_back(mm.time());
+    s.push_back(root_stress(mm));
+  });
+  auto range_in = [&](double t0, double t1) {
+    double lo = 1e30, hi = -1e30;
+    for (std::size_t i = 0; i < t.size(); ++i)
+      if (t[i] >= t0 && t[i] < t1) {
+        lo = std::min(lo, s[i]);
+        hi = std::max(hi, s[i]);
+      }
+    return std::pair{lo, hi};
+  };
+  const auto [lo1, hi1] = range_in(0.0, period);
+  const auto [lo5, hi5] = range_in(4.0 * period, 5.0 * period);
+  std::printf("C4 no preload: root stress period 1: %.1f..%.1f MPa, period 5: %.1f..%.1f MPa (Eq. 5 %.1f MPa, "
+              "axial period %.3f ms)\n",
+              lo1 / 1e6, hi1 / 1e6, lo5 / 1e6, hi5 / 1e6, eq5() / 1e6, 1e3 * period);
+  EXPECT_GT(hi5 - lo5, eq5());
+  EXPECT_GT((hi5 - lo5) / (hi1 - lo1), 0.9);
+  EXPECT_GT(hi5, 1.5 * eq5());
+}
+
+// Same results on 1 and 2 threads (per-element forces gathered per node in
+// a fixed order): positions bitwise equal after 200 steps of the spinning blade.
+TEST(ShellModel, DeterministicAcrossThreadCounts) {
+  auto run = [](int threads) {
+    omp_set_num_threads(threads);
+    ShellModel m = build_shell_model(blade_spec(), builtin_materials());
+    m.set_parallel_min_items(1);
+    m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), kOmega);
+    m.compute_forces(0.0);
+    const double dt = 0.9 * m.stable_time_step();
+    run_steps(m, 200, dt, nullptr, nullptr);
+    return std::vector<Eigen::Vector3d>(m.positions().begin(), m.positions().end());
+  };
+  const auto a = run(1), b = run(2);
+  omp_set_num_threads(1);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t i = 0; i < a.size(); ++i) ASSERT_EQ(a[i], b[i]) << "node " << i;
+}
