@@ -8,7 +8,7 @@ namespace foisph::shells {
 // these values must stay identical to that file (a test compares them).
 JohnsonCook ti6al4v_johnson_cook() {
   JohnsonCook jc;
-  jc.A = 1098e6;  // Lesuer 2000 (LLNL UCRL-ID-134691), also Kay 2003 (DOT/FAA/AR-03/57)
+  jc.A = 1098e6;  // Lesuer 2000 (DOT/FAA/AR-00/25), also Kay 2003 (DOT/FAA/AR-03/57)
   jc.B = 1092e6;
   jc.n = 0.93;
   jc.C = 0.014;
@@ -22,7 +22,7 @@ JohnsonCook ti6al4v_johnson_cook() {
   jc.D4 = 0.014;
   jc.D5 = 3.87;
   jc.rho = 4430.0;  // cases.md C4
-  jc.E = 113.8e9;
+  jc.E = 113.8e9;  // MMPDS annealed Ti-6Al-4V
   jc.nu = 0.342;
   jc.cp = 0.0;  // isothermal by default; 580 J/(kg K) for adiabatic runs
   return jc;
@@ -39,13 +39,13 @@ JohnsonCook al6061_t6_johnson_cook() {
   jc.eps_dot0 = 1.0;
   jc.T_room = 294.0;
   jc.T_melt = 925.0;
-  jc.D1 = -0.77;  // Lesuer 2000, as tabulated by Corbett 2006
+  jc.D1 = -0.77;  // Lesuer, Kay & LeBlanc 2001 (UCRL-JC-134118), as tabulated by Corbett 2006
   jc.D2 = 1.45;
   jc.D3 = -0.47;
   jc.D4 = 0.0;
   jc.D5 = 1.6;
   jc.rho = 2703.0;  // Johnson & Cook 1983
-  jc.E = 68.9e9;
+  jc.E = 68.9e9;  // MMPDS 6061-T6
   jc.nu = 0.33;
   jc.cp = 0.0;  // 885 J/(kg K) for adiabatic runs
   return jc;
