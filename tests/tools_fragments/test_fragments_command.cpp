@@ -163,6 +163,26 @@ TEST(FragmentsCommand, VdbForEverySnapshotAndExplicitLinkLength) {
   fs::remove_all(dir);
 }
 
+// --probe on the snapshots: plane x = 5 mm, normal +x, splitter radius
+// 10 mm. Half B (x 4..7 mm -> 6..9 mm) sends its layer at x = 4 mm (16
+// particles) across the plane inside the splitter radius: core, to 1e-12;
+// its layer at x = 5 mm starts on the plane (not behind it) and is not
+// counted; half A moves away. Bad --probe values return 2.
+TEST(FragmentsCommand, IngestionProbeFromSnapshots) {
+  const fs::path dir = make_run_dir("probe");
+  ASSERT_EQ(fragments_command({dir.string(), "--no-plot", "--probe", "5e-3,0,0,1,0,0,0.01,0.1"}), 0);
+  std::ifstream js(dir / "fragments_summary.json");
+  const auto summary = nlohmann::json::parse(js);
+  EXPECT_NEAR(summary["ingested_core_kg"].get<double>(), 16 * m0, 1e-12 * 16 * m0);
+  EXPECT_EQ(summary["ingested_bypass_kg"].get<double>(), 0.0);
+  EXPECT_TRUE(fs::exists(dir / "ingestion.csv"));
+  EXPECT_TRUE(fs::exists(dir / "ingestion.vdb"));
+  EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,1,0,0,0.2,0.1"}), 2);  // outer < splitter
+  EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,0,0,0,0.1,0.2"}), 2);  // no normal
+  EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,1,0,0"}), 2);          // too few values
+  fs::remove_all(dir);
+}
+
 // Bad input: exit code 2, the option is named in the message.
 TEST(FragmentsCommand, BadInputReturnsTwo) {
   const fs::path missing = fs::temp_directory_path() / "foisph_no_such_run_dir";

@@ -15,6 +15,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/ingestion/ingestion_probe.h"
 #include "cases/ingestion/mass_grid.h"
 #include "sph/cell_list.h"
 #include "tools/fragments/fragments.h"
@@ -41,6 +42,7 @@ struct Options {
   std::optional<double> link_length, pitch, voxel;
   std::size_t min_particles = 5;
   std::string vdb = "last";  // last | all | comma-separated snapshot indices
+  std::optional<ingestion::IngestionProbeParams> probe;
   bool plot = true;
 };
 
@@ -58,6 +60,31 @@ std::size_t parse_count(const std::string& option, const std::string& text) {
   if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 1)
     throw InputError(option + " '" + text + "': expected an integer >= 1");
   return static_cast<std::size_t>(v);
+}
+
+// --probe X,Y,Z,NX,NY,NZ,R_SPLITTER,R_OUTER (m): an ingestion plane.
+ingestion::IngestionProbeParams parse_probe(const std::string& text) {
+  const std::string what = "--probe '" + text +
+                           "': expected X,Y,Z,NX,NY,NZ,R_SPLITTER,R_OUTER (point and normal of the plane, "
+                           "0 <= splitter radius <= outer radius, in m)";
+  std::vector<double> v;
+  std::stringstream ss(text);
+  for (std::string item; std::getline(ss, item, ',');) {
+    double d = 0.0;
+    const auto r = std::from_chars(item.data(), item.data() + item.size(), d);
+    if (r.ec != std::errc() || r.ptr != item.data() + item.size() || !std::isfinite(d)) throw InputError(what);
+    v.push_back(d);
+  }
+  if (v.size() != 8) throw InputError(what);
+  ingestion::IngestionProbeParams p;
+  p.name = "ingestion";
+  p.point = Eigen::Vector3d(v[0], v[1], v[2]);
+  p.normal = Eigen::Vector3d(v[3], v[4], v[5]);
+  p.splitter_radius = v[6];
+  p.outer_radius = v[7];
+  if (!(p.normal.norm() > 0.0) || p.splitter_radius < 0.0 || p.outer_radius < p.splitter_radius)
+    throw InputError(what);
+  return p;
 }
 
 Options parse(const std::vector<std::string>& args) {
@@ -81,6 +108,7 @@ Options parse(const std::vector<std::string>& args) {
     else if (a == "--pitch") o.pitch = parse_length(a, next());
     else if (a == "--voxel") o.voxel = parse_length(a, next());
     else if (a == "--min-particles") o.min_particles = parse_count(a, next());
+    else if (a == "--probe") o.probe = parse_probe(next());
     else if (a == "--vdb") {
       o.vdb = next();
       if (o.vdb != "last" && o.vdb != "all" &&
@@ -215,6 +243,12 @@ int run(const Options& o) {
   }
 
   FragmentHistory history(fopt.min_particles, /*keep_particle_ids=*/false);
+  std::optional<ingestion::IngestionProbe> probe;
+  if (o.probe) {
+    ingestion::IngestionProbeParams p = *o.probe;
+    p.voxel_size = voxel;
+    probe.emplace(p);
+  }
   std::vector<std::string> written;
   double first_total = -1.0, worst_balance = 0.0;
   for (const std::string& name : names) {
@@ -227,6 +261,7 @@ int run(const Options& o) {
       throw InputError(h5.string() + ":/" + name + ": " + e.what());
     }
     if (first_total < 0.0) first_total = set.total_mass;
+    if (probe) probe->update(s.time, s.id, s.position, s.mass);
     const double balance = std::abs(set.fragment_mass() + set.spray_mass - set.total_mass);
     worst_balance = std::max(worst_balance, set.total_mass > 0.0 ? balance / set.total_mass : balance);
 
@@ -288,6 +323,17 @@ int run(const Options& o) {
       {"max_balance_rel_error", worst_balance},
       {"n_trajectories", history.trajectories().size()},
   };
+  if (probe) {
+    probe->write_history_csv((o.run_dir / "ingestion.csv").string());
+    probe->grid().write((o.run_dir / "ingestion.vdb").string(),
+                        {{"source", "foisph fragments --probe"}, {"quantity", "mass crossing the probe plane"}});
+    written.insert(written.end(), {"ingestion.csv", "ingestion.vdb"});
+    summary["ingested_core_kg"] = probe->core_mass();
+    summary["ingested_bypass_kg"] = probe->bypass_mass();
+    summary["ingested_outside_kg"] = probe->outside_mass();
+    summary["ingested_core_fraction"] = first_total > 0.0 ? probe->core_mass() / first_total : 0.0;
+    summary["ingestion_method"] = "crossings between snapshots, interpolated linearly";
+  }
   {
     const fs::path p = o.run_dir / "fragments_summary.json";
     std::ofstream f(p);
@@ -318,7 +364,13 @@ int run(const Options& o) {
             << " kg, total " << fmt(last.set.total_mass) << " kg (worst relative error over snapshots "
             << fmt(worst_balance) << "); first snapshot " << fmt(first_total) << " kg, removed since "
             << fmt(removed) << " kg\n"
-            << "  " << history.trajectories().size() << " trajectories; wrote";
+            << "  " << history.trajectories().size() << " trajectories\n";
+  if (probe)
+    std::cout << "  ingestion (crossings between snapshots): core " << fmt(probe->core_mass()) << " kg ("
+              << fmt(first_total > 0.0 ? 100.0 * probe->core_mass() / first_total : 0.0) << "% of "
+              << fmt(first_total) << " kg), bypass " << fmt(probe->bypass_mass()) << " kg, outside the outer radius "
+              << fmt(probe->outside_mass()) << " kg\n";
+  std::cout << "  wrote";
   for (const std::string& w : written) std::cout << ' ' << w;
   std::cout << (o.plot && !plotted ? " (no plot: matplotlib not available)" : "") << '\n';
   return 0;
@@ -328,13 +380,16 @@ int run(const Options& o) {
 
 std::string fragments_usage() {
   return "usage: foisph fragments RUNDIR [--link-length L] [--pitch P] [--min-particles N] [--voxel V]\n"
-         "                             [--vdb last|all|I,J,...] [--no-plot]\n"
+         "                             [--vdb last|all|I,J,...] [--probe X,Y,Z,NX,NY,NZ,RS,RO] [--no-plot]\n"
          "  --link-length L   particles closer than L [m] belong to one fragment (> 0; default 1.5 x pitch)\n"
          "  --pitch P         particle spacing [m] for defaults (> 0; default from summary.json pitch_m,\n"
          "                    else median (m/rho)^(1/3) of the first snapshot)\n"
          "  --min-particles N smaller components count as spray (integer >= 1; default 5)\n"
          "  --voxel V         voxel of the fragment mass-density .vdb [m] (> 0; default pitch)\n"
          "  --vdb WHICH       snapshots written as fragments_NNNNNN.vdb (default last)\n"
+         "  --probe ...       ingestion plane through (X,Y,Z) with normal (NX,NY,NZ); mass crossing it along\n"
+         "                    the normal between snapshots counts as core inside radius RS of the axis,\n"
+         "                    bypass out to RO (m; 0 <= RS <= RO): ingestion.csv, ingestion.vdb\n"
          "  --no-plot         skip fragments.png\n";
 }
 

@@ -8,8 +8,9 @@ namespace foisph::fragments {
 /// fragment mass density of a finished run. args are the words after
 /// "fragments" (args[0] is RUNDIR). Reads RUNDIR/particles.h5; writes
 /// RUNDIR/fragments.csv, fragments_snapshots.csv, fragment_trajectories.vtk,
-/// fragments_NNNNNN.vdb, fragments_summary.json and, when matplotlib is
-/// present, fragments.png. Returns 0 on success, 2 on bad input (missing
+/// fragments_NNNNNN.vdb, fragments_summary.json, with --probe also
+/// ingestion.csv and ingestion.vdb, and, when matplotlib is present,
+/// fragments.png. Returns 0 on success, 2 on bad input (missing
 /// directory or file, bad option: the message names it and its allowed
 /// range), 1 when an output cannot be written.
 int fragments_command(const std::vector<std::string>& args);

@@ -118,12 +118,13 @@ FragmentSet find_fragments(const ParticleView& p, const FragmentOptions& options
   }
 
   // Group members by root, in index order.
+  constexpr std::size_t none = static_cast<std::size_t>(-1);
   std::vector<std::uint32_t> root(n), size(n, 0);
   for (std::uint32_t i = 0; i < n; ++i) {
     root[i] = sets.find(i);
     ++size[root[i]];
   }
-  std::vector<std::size_t> slot(n, FragmentSet::npos);
+  std::vector<std::size_t> slot(n, none);
   std::vector<std::vector<std::uint32_t>> members;
   for (std::uint32_t i = 0; i < n; ++i) {
     out.total_mass += p.masses[i];
@@ -132,7 +133,7 @@ FragmentSet find_fragments(const ParticleView& p, const FragmentOptions& options
       out.spray_ids.push_back(p.ids[i]);
       continue;
     }
-    if (slot[root[i]] == FragmentSet::npos) {
+    if (slot[root[i]] == none) {
       slot[root[i]] = members.size();
       members.emplace_back();
     }

@@ -1,7 +1,6 @@
 #pragma once
 #include <cstddef>
 #include <cstdint>
-#include <limits>
 #include <span>
 #include <vector>
 
@@ -45,8 +44,8 @@ struct FragmentSet {
   std::vector<std::uint32_t> spray_ids;    ///< ascending
   double total_mass = 0.0;                 ///< of all particles [kg]
 
+  /// Sum of the fragments' masses [kg].
   double fragment_mass() const;
-  static constexpr std::size_t npos = std::numeric_limits<std::size_t>::max();
 };
 
 /// Connected components of the graph linking particles i, j when
