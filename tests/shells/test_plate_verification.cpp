@@ -73,42 +73,61 @@ TEST(CantileverPlate, TipDeflectionBothFormulations) {
 // Kirchhoff plate, simply supported square a x a (Leissa 1969, NASA SP-160,
 // Eq. 4.18): f11 = (pi / a^2) sqrt(D / (rho t)), D = E t^3 / (12 (1 - nu^2)).
 // Free vibration from v_z = V0 sin(pi x/a) sin(pi y/a); the period comes from
-// the zero crossings of the centre displacement. Tolerance 3%.
+// the zero crossings of the centre displacement. Tolerance 3%, both
+// formulations. Energy health (physics.md §9): kinetic + internal +
+// hourglass work stays within 1% of the initial kinetic energy (no external
+// work), hourglass work < 10% of peak internal energy.
 TEST(SimplySupportedPlate, FirstNaturalFrequency) {
   const double a = 1.0, t = 0.01;
-  ShellPartSpec s;
-  s.name = "ss-plate";
-  s.geometry = RectangularPlate{.length = a, .width = a, .element_size = 0.05};
-  s.formulation.kind = ElementFormulation::reduced_bt;
-  s.formulation.hourglass = HourglassControl::viscous;
-  s.formulation.hourglass_coefficient = 0.05;
-  s.section = IsotropicSection{.thickness_m = t, .material = "steel-elastic", .n_points = 5};
-  for (const char* edge : {"x_min", "x_max", "y_min", "y_max"})
-    s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = edge, .box = {}, .ids = {}},
-                                    .dofs = {true, true, true, false, false, false}});
-  ShellModel m = build_shell_model(s, steel_library());
-  const double D = kE * t * t * t / (12.0 * (1.0 - kNu * kNu));
-  const double f_exact = std::numbers::pi / (a * a) * std::sqrt(D / (kRho * t));
-  for (int i = 0; i < m.n_nodes(); ++i) {
-    const auto& x = m.positions()[i];
-    m.velocities()[i].z() = 1e-3 * std::sin(std::numbers::pi * x.x() / a) * std::sin(std::numbers::pi * x.y() / a);
+  for (auto form : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    const char* name = form == ElementFormulation::reduced_bt ? "reduced_bt" : "full_2x2";
+    ShellPartSpec s;
+    s.name = "ss-plate";
+    s.geometry = RectangularPlate{.length = a, .width = a, .element_size = 0.05};
+    s.formulation.kind = form;
+    s.formulation.hourglass = HourglassControl::viscous;
+    s.formulation.hourglass_coefficient = 0.05;
+    s.section = IsotropicSection{.thickness_m = t, .material = "steel-elastic", .n_points = 5};
+    for (const char* edge : {"x_min", "x_max", "y_min", "y_max"})
+      s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = edge, .box = {}, .ids = {}},
+                                      .dofs = {true, true, true, false, false, false}});
+    ShellModel m = build_shell_model(s, steel_library());
+    const double D = kE * t * t * t / (12.0 * (1.0 - kNu * kNu));
+    const double f_exact = std::numbers::pi / (a * a) * std::sqrt(D / (kRho * t));
+    // Mode shape velocity, with the matching rotation rates (no transverse
+    // shear: theta_x = dw/dy, theta_y = -dw/dx) so no spurious shear mode starts.
+    const double k = std::numbers::pi / a, V0 = 1e-3;
+    for (int i = 0; i < m.n_nodes(); ++i) {
+      const auto& x = m.positions()[i];
+      m.velocities()[i].z() = V0 * std::sin(k * x.x()) * std::sin(k * x.y());
+      m.angular_velocities()[i].x() = V0 * k * std::sin(k * x.x()) * std::cos(k * x.y());
+      m.angular_velocities()[i].y() = -V0 * k * std::cos(k * x.x()) * std::sin(k * x.y());
+    }
+    const int centre = m.nearest_node({0.5 * a, 0.5 * a, 0.0});
+    m.compute_forces(0.0);
+    const double e0 = m.energies().kinetic;
+    const double dt = 0.9 * m.stable_time_step();
+    const int n = static_cast<int>(3.2 / f_exact / dt);
+    std::vector<double> crossings;
+    double w_prev = 0.0, worst_balance = 0.0, ie_peak = 0.0, hg = 0.0;
+    run_steps(m, n, dt, nullptr, [&](const ShellModel& mm) {
+      const double w = mm.positions()[centre].z();
+      if (mm.time() > 0.1 / f_exact && (w_prev > 0.0) != (w > 0.0))
+        crossings.push_back(mm.time() - dt * w / (w - w_prev));
+      w_prev = w;
+      const ShellEnergies en = mm.energies();
+      worst_balance = std::max(worst_balance, std::abs(en.kinetic + en.internal + en.hourglass - e0) / e0);
+      ie_peak = std::max(ie_peak, en.internal);
+      hg = en.hourglass;
+    });
+    ASSERT_GE(crossings.size(), 4u);
+    const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
+    const double f = 0.5 / half_period;
+    std::printf("SS plate %s: f = %.4f Hz, Kirchhoff %.4f Hz, ratio %.4f (%zu crossings); energy balance %.2e, "
+                "hourglass/peak internal %.2e\n",
+                name, f, f_exact, f / f_exact, crossings.size(), worst_balance, hg / ie_peak);
+    EXPECT_NEAR(f / f_exact, 1.0, 0.03) << name;
+    EXPECT_LT(worst_balance, 0.01) << name;
+    EXPECT_LT(std::abs(hg) / ie_peak, 0.10) << name;
   }
-  const int centre = m.nearest_node({0.5 * a, 0.5 * a, 0.0});
-  m.compute_forces(0.0);
-  const double dt = 0.9 * m.stable_time_step();
-  const int n = static_cast<int>(3.2 / f_exact / dt);
-  std::vector<double> crossings;
-  double w_prev = 0.0;
-  run_steps(m, n, dt, nullptr, [&](const ShellModel& mm) {
-    const double w = mm.positions()[centre].z();
-    if (mm.time() > 0.1 / f_exact && (w_prev > 0.0) != (w > 0.0))
-      crossings.push_back(mm.time() - dt * w / (w - w_prev));
-    w_prev = w;
-  });
-  ASSERT_GE(crossings.size(), 4u);
-  const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
-  const double f = 0.5 / half_period;
-  std::printf("SS plate: f = %.4f Hz, Kirchhoff %.4f Hz, ratio %.4f (%zu crossings)\n", f, f_exact, f / f_exact,
-              crossings.size());
-  EXPECT_NEAR(f / f_exact, 1.0, 0.03);
 }
