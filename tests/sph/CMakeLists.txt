@@ -1,0 +1,6 @@
+# Particle engine: kernel, generators, cell and neighbour lists, the
+# neighbour-list rate loop against brute force, reordering of history.
+foisph_test(test_sph LABEL unit
+  SOURCES test_kernel.cpp test_generators.cpp test_cell_list.cpp test_rates.cpp test_reorder.cpp
+  LIBS foisph_sph
+  TIMEOUT 120)

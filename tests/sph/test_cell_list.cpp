@@ -1,0 +1,163 @@
+// Cell list and neighbour list (sph/cell_list.h, sph/neighbour_list.h).
+//
+// Reference: a brute-force O(N^2) distance test over the same points. The
+// comparison is exact (sets of indices); order() must be a permutation of
+// 0..N-1 that sorts the points by cell.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+#include <set>
+#include <vector>
+
+#include "sph/cell_list.h"
+#include "sph/kernel.h"
+#include "sph/neighbour_list.h"
+#include "sph/particles.h"
+
+namespace foisph::sph {
+namespace {
+
+std::vector<Vec3> random_points(std::size_t n, double extent, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-0.5 * extent, 0.5 * extent);
+  std::vector<Vec3> x(n);
+  for (auto& p : x) p = Vec3(u(rng), u(rng), 0.3 * u(rng));  // a flat cloud: unequal grid dimensions
+  return x;
+}
+
+bool is_permutation_of_iota(const std::vector<std::uint32_t>& order, std::size_t n) {
+  if (order.size() != n) return false;
+  std::vector<char> seen(n, 0);
+  for (std::uint32_t k : order) {
+    if (k >= n || seen[k]) return false;
+    seen[k] = 1;
+  }
+  return true;
+}
+
+void check_finds_all_pairs(const std::vector<Vec3>& x, double radius) {
+  CellList cells;
+  cells.build(x, radius);
+  ASSERT_TRUE(is_permutation_of_iota(cells.order(), x.size()));
+  EXPECT_GE(cells.cell_size(), radius);
+  const double r2 = radius * radius;
+  std::size_t n_pairs = 0;
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    std::vector<std::uint32_t> found;
+    cells.for_each_candidate(x[i], [&](std::uint32_t j) {
+      if (j != i && (x[j] - x[i]).squaredNorm() < r2) found.push_back(j);
+    });
+    std::sort(found.begin(), found.end());
+    ASSERT_TRUE(std::adjacent_find(found.begin(), found.end()) == found.end()) << "candidate visited twice";
+    std::vector<std::uint32_t> brute;
+    for (std::size_t j = 0; j < x.size(); ++j)
+      if (j != i && (x[j] - x[i]).squaredNorm() < r2) brute.push_back(static_cast<std::uint32_t>(j));
+    ASSERT_EQ(found, brute) << "point " << i;
+    n_pairs += brute.size();
+  }
+  EXPECT_GT(n_pairs, x.size());  // the test is not vacuous
+}
+
+TEST(CellList, FindsEveryPairWithinTheRadius) {
+  const auto x = random_points(3000, 0.1, 1);
+  for (double radius : {0.004, 0.0093, 0.021}) {
+    SCOPED_TRACE(radius);
+    check_finds_all_pairs(x, radius);
+  }
+}
+
+TEST(CellList, FarFlungDebrisWidensTheCellsButMissesNoPair) {
+  // One particle far away would need ~10^12 cells at the requested size;
+  // the grid widens its cells instead and must still find every pair.
+  auto x = random_points(2000, 0.05, 2);
+  x.emplace_back(40.0, -25.0, 7.0);
+  x.emplace_back(40.001, -25.0, 7.0);  // a far pair that must still be found
+  CellList cells;
+  cells.build(x, 0.003);
+  EXPECT_GT(cells.cell_size(), 0.003);
+  EXPECT_LE(cells.n_cells(), std::max<std::size_t>(1u << 20, 4 * x.size()));
+  check_finds_all_pairs(x, 0.003);
+}
+
+TEST(CellList, OrderSortsByCellAndIsStable) {
+  const auto x = random_points(1500, 0.08, 3);
+  CellList cells;
+  cells.build(x, 0.01);
+  const auto& order = cells.order();
+  ASSERT_TRUE(is_permutation_of_iota(order, x.size()));
+  // Rebuilding on the sorted points gives the identity: they are in cell order
+  // already and the counting sort is stable.
+  std::vector<Vec3> sorted(x.size());
+  for (std::size_t k = 0; k < x.size(); ++k) sorted[k] = x[order[k]];
+  CellList again;
+  again.build(sorted, 0.01);
+  std::vector<std::uint32_t> identity(x.size());
+  std::iota(identity.begin(), identity.end(), 0u);
+  EXPECT_EQ(again.order(), identity);
+}
+
+TEST(CellList, EmptyAndSinglePoint) {
+  CellList cells;
+  cells.build(std::vector<Vec3>{}, 0.01);
+  EXPECT_TRUE(cells.order().empty());
+  cells.build(std::vector<Vec3>{Vec3(1, 2, 3)}, 0.01);
+  ASSERT_EQ(cells.order().size(), 1u);
+  std::size_t visits = 0;
+  cells.for_each_candidate(Vec3(1, 2, 3), [&](std::uint32_t) { ++visits; });
+  EXPECT_EQ(visits, 1u);
+  EXPECT_THROW(cells.build(std::vector<Vec3>{Vec3::Zero()}, 0.0), std::invalid_argument);
+}
+
+TEST(NeighbourList, ListsEveryPairInTheSupportFromBothSides) {
+  // Random particles with non-uniform h; the list must hold every pair
+  // closer than 2 h_max + skin (brute force by id), symmetric and sorted.
+  const std::size_t n = 1500;
+  const auto x = random_points(n, 0.05, 4);
+  ParticleSet P;
+  P.resize(n, false, false);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> hs(0.8e-3, 1.6e-3);
+  for (std::size_t i = 0; i < n; ++i) {
+    P.x[i] = x[i];
+    P.h[i] = hs(rng);
+    P.id[i] = static_cast<std::uint32_t>(i);
+  }
+  const double skin = 0.4e-3;
+  NeighbourList list;
+  list.build(P, skin);
+  const double h_max = *std::max_element(P.h.begin(), P.h.end());
+  const double radius = Kernel3D::kSupport * h_max + skin;
+  std::set<std::pair<std::uint32_t, std::uint32_t>> listed;
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto nb = list.neighbours(i);
+    EXPECT_TRUE(std::is_sorted(nb.begin(), nb.end()));
+    for (std::uint32_t j : nb) {
+      ASSERT_NE(j, i);
+      listed.insert({P.id[i], P.id[j]});
+    }
+  }
+  std::size_t n_brute = 0;
+  for (std::size_t i = 0; i < n; ++i)
+    for (std::size_t j = 0; j < n; ++j) {
+      if (i == j || (x[i] - x[j]).norm() >= radius) continue;
+      ++n_brute;
+      ASSERT_TRUE(listed.count({static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(j)}))
+          << "pair " << i << "-" << j << " missing";
+      ASSERT_TRUE(listed.count({static_cast<std::uint32_t>(j), static_cast<std::uint32_t>(i)}));
+    }
+  EXPECT_EQ(listed.size(), n_brute);
+  EXPECT_EQ(list.n_pairs(), n_brute);
+  EXPECT_FALSE(list.needs_rebuild(P));
+  // A rigid translation never forces a rebuild; a relative displacement
+  // of 0.6 skin of one particle (1.2 skin between a pair) does.
+  for (auto& xi : P.x) xi += Vec3(0.01, 0.0, 0.0);
+  EXPECT_FALSE(list.needs_rebuild(P));
+  P.x[0] += Vec3(0.0, 0.0, 0.6 * skin);
+  EXPECT_TRUE(list.needs_rebuild(P));
+}
+
+}  // namespace
+}  // namespace foisph::sph

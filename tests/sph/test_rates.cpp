@@ -1,0 +1,231 @@
+// The neighbour-list rate loop (sph/rates.h) against the brute-force O(N^2)
+// loop over the same particles (style.md "Tests", SWIFT's test27cells).
+//
+// Set-up: a box of 12 x 12 x 10 particles (1440) with jittered positions,
+// a converging velocity field plus noise (so the Monaghan viscosity is
+// active on most pairs), non-uniform h and density, p and c from
+// update_pressure; once with a viscous material (Newtonian mu > 0: the
+// two-pass viscous kernel), once inviscid (the single-pass kernel), once
+// with two materials of different artificial-viscosity coefficients.
+//
+// Reference: compute_rates_brute_force on an untouched copy in the original
+// order; the neighbour list reorders its particles, so fields are compared
+// by id. Tolerance per field: |neighbour - brute| <= 1e-12 x max |brute|
+// over the particles (the two loops add the same terms in a different
+// order: rounding only).
+// Conservation (reference: exact pairwise antisymmetry of the SPH sums):
+// sum_i m_i a_i = 0 and sum_i m_i (v_i . a_i + de_i) = 0 to 1e-10 of
+// sum_i m_i |a_i| and sum_i m_i (|v_i . a_i| + |de_i|).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <vector>
+
+#include "eos/eos.h"
+#include "sph/eos_update.h"
+#include "sph/generators.h"
+#include "sph/kernel.h"
+#include "sph/material.h"
+#include "sph/neighbour_list.h"
+#include "sph/rates.h"
+
+namespace foisph::sph {
+namespace {
+
+Material water_like(double viscosity, double av_a = 1.0, double av_b = 2.0) {
+  Material m;
+  m.name = viscosity > 0.0 ? "bird" : "ice";
+  m.rho0 = 900.0;
+  m.eos = eos::MieGruneisen{.rho0 = 900.0, .C = 1480.0, .S1 = 1.92, .gamma0 = 0.28};
+  m.viscosity = viscosity;
+  m.pressure_cutoff = 50e6;
+  m.av_a = av_a;
+  m.av_b = av_b;
+  m.c_floor = 1e-3 * reference_sound_speed(m, 0.0);
+  return m;
+}
+
+/// A jittered box of particles in a converging flow.
+ParticleSet make_particles(const std::vector<Material>& materials, std::uint64_t seed) {
+  const double pitch = 2e-3;
+  BodyGeometry g;
+  g.shape = Shape::Box;
+  g.pitch = pitch;
+  g.mass = 900.0 * 24e-3 * 24e-3 * 20e-3;
+  g.box_size = Vec3(24e-3, 24e-3, 20e-3);
+  g.nose = Vec3(0.0, 0.0, 0.0);
+  const GeneratedBody body = generate_body(g);
+  const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
+  ParticleSet P;
+  P.resize(body.count(), viscous, false);
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const Vec3 centre(0.0, 0.0, 10e-3);  // the box spans z in [0, 20 mm], behind its nose
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.x[i] = body.x[i] + 0.15 * pitch * Vec3(u(rng), u(rng), u(rng));
+    // Converging: v = -k (x - centre), about 30 m/s at the corners, plus noise.
+    P.v[i] = -1500.0 * (P.x[i] - centre) + 0.5 * Vec3(u(rng), u(rng), u(rng));
+    P.m[i] = body.particle_mass * (1.0 + 0.05 * u(rng));
+    P.rho[i] = 900.0 * (1.0 + 0.01 * u(rng));
+    P.h[i] = P.h0[i] = 1.2 * pitch * (1.0 + 0.25 * u(rng));
+    P.e[i] = 50.0 * (1.0 + u(rng));
+    P.material[i] = static_cast<std::uint16_t>(materials.size() > 1 && P.x[i].x() > 0.0 ? 1 : 0);
+    P.id[i] = static_cast<std::uint32_t>(i);
+    if (viscous) P.S[i] = Mat3::Zero();
+  }
+  EosCounters eos_counters;
+  update_pressure(P, materials, eos_counters);
+  return P;
+}
+
+double max_abs(const std::vector<double>& v) {
+  double m = 0.0;
+  for (double x : v) m = std::max(m, std::abs(x));
+  return m;
+}
+double max_norm(const std::vector<Vec3>& v) {
+  double m = 0.0;
+  for (const Vec3& x : v) m = std::max(m, x.norm());
+  return m;
+}
+
+/// Runs both loops and compares every rate by id; returns the counters.
+RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed) {
+  ParticleSet reference = make_particles(materials, seed);
+  ParticleSet P = reference;
+  compute_rates_brute_force(reference, materials);
+
+  NeighbourList list;
+  list.build(P, 0.2 * 1.2 * 2e-3);
+  RateWorkspace workspace;
+  RateCounters counters;
+  compute_rates(P, list, materials, workspace, counters);
+
+  const std::size_t n = P.size();
+  EXPECT_EQ(n, reference.size());
+  // The neighbour list has reordered P: the test is only meaningful if it did.
+  std::size_t moved = 0;
+  for (std::size_t k = 0; k < n; ++k) moved += P.id[k] != k;
+  EXPECT_GT(moved, n / 2);
+
+  const double tol_drho = 1e-12 * max_abs(reference.drho);
+  const double tol_de = 1e-12 * max_abs(reference.de);
+  const double tol_a = 1e-12 * max_norm(reference.a);
+  const double tol_S = reference.has_stress() ? 1e-12 * [&] {
+    double m = 0.0;
+    for (const Mat3& s : reference.S) m = std::max(m, s.norm());
+    return m;
+  }() : 0.0;
+  EXPECT_GT(tol_drho, 0.0);
+  EXPECT_GT(tol_de, 0.0);
+  EXPECT_GT(tol_a, 0.0);
+  std::size_t bad = 0;
+  double worst = 0.0;  // largest deviation in units of its field's tolerance
+  for (std::size_t k = 0; k < n && bad < 10; ++k) {
+    const std::size_t i = P.id[k];
+    worst = std::max({worst, std::abs(P.drho[k] - reference.drho[i]) / tol_drho,
+                      std::abs(P.de[k] - reference.de[i]) / tol_de, (P.a[k] - reference.a[i]).norm() / tol_a});
+    const bool ok = std::abs(P.drho[k] - reference.drho[i]) <= tol_drho &&
+                    std::abs(P.de[k] - reference.de[i]) <= tol_de && (P.a[k] - reference.a[i]).norm() <= tol_a &&
+                    (!P.has_stress() || (P.S[k] - reference.S[i]).norm() <= tol_S);
+    if (!ok) {
+      ++bad;
+      ADD_FAILURE() << "particle id " << i << ": drho " << P.drho[k] << " vs " << reference.drho[i] << ", de "
+                    << P.de[k] << " vs " << reference.de[i] << ", a " << P.a[k].transpose() << " vs "
+                    << reference.a[i].transpose();
+    }
+  }
+
+  std::printf("neighbour list vs brute force: worst deviation %.3g of the tolerance (%zu particles)\n", worst, n);
+
+  // Conservation of momentum and energy by the pair sums.
+  Vec3 momentum_rate = Vec3::Zero();
+  double momentum_scale = 0.0, energy_rate = 0.0, energy_scale = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    momentum_rate += P.m[k] * P.a[k];
+    momentum_scale += P.m[k] * P.a[k].norm();
+    const double power = P.v[k].dot(P.a[k]);
+    energy_rate += P.m[k] * (power + P.de[k]);
+    energy_scale += P.m[k] * (std::abs(power) + std::abs(P.de[k]));
+  }
+  EXPECT_LE(momentum_rate.norm(), 1e-10 * momentum_scale);
+  EXPECT_LE(std::abs(energy_rate), 1e-10 * energy_scale);
+
+  // The artificial viscosity has work to do: the flow compresses (drho > 0
+  // almost everywhere) and heats (de > 0 on average).
+  std::size_t compressing = 0;
+  double heating = 0.0;
+  for (std::size_t k = 0; k < n; ++k) {
+    compressing += P.drho[k] > 0.0;
+    heating += P.m[k] * P.de[k];
+  }
+  EXPECT_GT(compressing, 9 * n / 10);
+  EXPECT_GT(heating, 0.0);
+  return counters;
+}
+
+TEST(Rates, NeighbourListMatchesBruteForceViscous) {
+  const std::vector<Material> materials{water_like(4e-3)};
+  const RateCounters c = compare_with_brute_force(materials, 11);
+  EXPECT_EQ(c.viscous_passes, 1u);
+  EXPECT_EQ(c.inviscid_passes, 0u);
+}
+
+TEST(Rates, NeighbourListMatchesBruteForceInviscid) {
+  const std::vector<Material> materials{water_like(0.0)};
+  const RateCounters c = compare_with_brute_force(materials, 12);
+  EXPECT_EQ(c.viscous_passes, 0u);
+  EXPECT_EQ(c.inviscid_passes, 1u);
+}
+
+TEST(Rates, NeighbourListMatchesBruteForceTwoMaterials) {
+  // A viscous and an inviscid material with different Monaghan coefficients
+  // side by side (pair coefficients are the materials' means).
+  const std::vector<Material> viscous_pair{water_like(4e-3, 1.0, 2.0), water_like(0.0, 0.5, 1.0)};
+  EXPECT_EQ(compare_with_brute_force(viscous_pair, 13).viscous_passes, 1u);
+  const std::vector<Material> inviscid_pair{water_like(0.0, 1.0, 2.0), water_like(0.0, 2.5, 0.5)};
+  EXPECT_EQ(compare_with_brute_force(inviscid_pair, 14).inviscid_passes, 1u);
+}
+
+TEST(Rates, ViscousStressIsTheNewtonianDeviator) {
+  // A pure shear flow v = (gamma_dot y, 0, 0) inside a lattice: the SPH
+  // velocity gradient at an interior particle reproduces L = grad v to a
+  // few percent (lattice sum of the kernel's first moment), so S_xy is close
+  // to mu gamma_dot and S stays traceless and symmetric to rounding.
+  const double mu = 4e-3, gamma_dot = 1000.0, pitch = 1e-3;
+  const std::vector<Material> materials{water_like(mu)};
+  ParticleSet P;
+  const int m = 9;
+  P.resize(std::size_t(m * m * m), true, false);
+  std::size_t k = 0, centre = 0;
+  for (int a = 0; a < m; ++a)
+    for (int b = 0; b < m; ++b)
+      for (int c = 0; c < m; ++c, ++k) {
+        P.x[k] = pitch * Vec3(a, b, c);
+        P.v[k] = Vec3(gamma_dot * P.x[k].y(), 0.0, 0.0);
+        P.m[k] = 900.0 * pitch * pitch * pitch;
+        P.rho[k] = 900.0;
+        P.h[k] = P.h0[k] = 1.2 * pitch;
+        P.id[k] = static_cast<std::uint32_t>(k);
+        if (a == m / 2 && b == m / 2 && c == m / 2) centre = k;
+      }
+  EosCounters eos_counters;
+  update_pressure(P, materials, eos_counters);
+  NeighbourList list;
+  list.build(P, 0.2 * pitch);
+  RateWorkspace workspace;
+  RateCounters counters;
+  compute_rates(P, list, materials, workspace, counters);
+  const auto it = std::find(P.id.begin(), P.id.end(), static_cast<std::uint32_t>(centre));
+  ASSERT_NE(it, P.id.end());
+  const Mat3& S = P.S[static_cast<std::size_t>(it - P.id.begin())];
+  EXPECT_NEAR(S(0, 1), mu * gamma_dot, 0.05 * mu * gamma_dot);
+  EXPECT_NEAR(S(0, 1), S(1, 0), 1e-12 * mu * gamma_dot);
+  EXPECT_NEAR(S.trace(), 0.0, 1e-12 * mu * gamma_dot);
+}
+
+}  // namespace
+}  // namespace foisph::sph
