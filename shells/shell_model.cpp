@@ -124,39 +124,39 @@ double ShellModel::update_layer(const Law& law, const Layer& L, PointState& st, 
 }
 
 // ---------------------------------------------------------------------------
-// One element: strain increments, stress update, nodal forces (local frame,
-// then rotated to global). kFull: 2x2 Gauss with MITC4 transverse shear
-// (Dvorkin & Bathe 1984); else one point with Belytschko-Tsay hourglass control.
+// Element operators at one configuration: co-rotational frame, local
+// coordinates, and per in-plane point the membrane/bending derivatives
+// Bx, By, the transverse-shear operator Bs and the weight W.
 
-template <class Law, bool kFull>
-void ShellModel::element_forces(int e, double dt, const Law& law) {
-  const auto& cn = conn_[e];
-  Vector3d X[4];
-  for (int I = 0; I < 4; ++I) X[I] = x_[cn[I]];
-  const Frame fr = element_frame(X);
-  double xl[4], yl[4], vl[4][3], wl[4][2];
+namespace {
+struct PointOps {
+  double Bx[4], By[4];
+  double Bs[2][4][3];  ///< gamma_xz (row 0), gamma_yz (row 1) from (w, theta_x, theta_y) of node I
+  double W;
+};
+struct ElementOps {
+  Frame fr;
+  double xl[4], yl[4];
+  PointOps gp[4];
+};
+
+/// kFull: 2x2 Gauss with MITC4 transverse shear (Dvorkin & Bathe 1984);
+/// else one point with the Belytschko-Tsay shear at the centre.
+template <bool kFull>
+void element_ops(const Vector3d X[4], ElementOps& op) {
+  op.fr = element_frame(X);
   for (int I = 0; I < 4; ++I) {
-    const Vector3d d = X[I] - fr.centre;
-    xl[I] = d.dot(fr.e1);
-    yl[I] = d.dot(fr.e2);
-    const Vector3d& v = v_[cn[I]];
-    vl[I][0] = v.dot(fr.e1);
-    vl[I][1] = v.dot(fr.e2);
-    vl[I][2] = v.dot(fr.e3);
-    const Vector3d& w = w_[cn[I]];
-    wl[I][0] = w.dot(fr.e1);
-    wl[I][1] = w.dot(fr.e2);
+    const Vector3d d = X[I] - op.fr.centre;
+    op.xl[I] = d.dot(op.fr.e1);
+    op.yl[I] = d.dot(op.fr.e2);
   }
-  double fl[4][3] = {}, ml[4][2] = {};
-  double dW_int = 0.0, dW_hg = 0.0;
-  double strain_inc[6] = {};
-
+  const double* xl = op.xl;
+  const double* yl = op.yl;
   constexpr int n_gp = kFull ? 4 : 1;
   const double g = 1.0 / std::sqrt(3.0);
-  double Bx0[4] = {}, By0[4] = {};  // at the centre, for the hourglass projection
   for (int q = 0; q < n_gp; ++q) {
+    PointOps& P = op.gp[q];
     const double r = kFull ? g * kXi[q] : 0.0, s = kFull ? g * kEta[q] : 0.0;
-    const double wq = kFull ? 1.0 : 4.0;
     double dNr[4], dNs[4], N[4];
     for (int I = 0; I < 4; ++I) {
       dNr[I] = 0.25 * kXi[I] * (1 + kEta[I] * s);
@@ -172,17 +172,13 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     }
     const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
     const double iJ[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
-    double Bx[4], By[4];
+    P.W = (kFull ? 1.0 : 4.0) * det;
     for (int I = 0; I < 4; ++I) {
-      Bx[I] = iJ[0][0] * dNr[I] + iJ[0][1] * dNs[I];
-      By[I] = iJ[1][0] * dNr[I] + iJ[1][1] * dNs[I];
-      if (!kFull) {
-        Bx0[I] = Bx[I];
-        By0[I] = By[I];
-      }
+      P.Bx[I] = iJ[0][0] * dNr[I] + iJ[0][1] * dNs[I];
+      P.By[I] = iJ[1][0] * dNr[I] + iJ[1][1] * dNs[I];
     }
-    // transverse shear operator: gamma_xz, gamma_yz = Bs[row][I][w, tx, ty] . (w, tx, ty)_I
-    double Bs[2][4][3] = {};
+    for (auto& row : P.Bs)
+      for (auto& node : row) node[0] = node[1] = node[2] = 0.0;
     if constexpr (kFull) {
       // covariant shear at the edge midpoints A (s=-1, nodes 0-1), C (s=+1, 3-2),
       // D (r=-1, 0-3), B (r=+1, 1-2): g = (w_b - w_a)/2 + (psi_a + psi_b)/2 . (x_b - x_a)/2,
@@ -203,28 +199,76 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       edge(Gs, 1, 2, 0.5 * (1 + r));
       for (int I = 0; I < 4; ++I)
         for (int k = 0; k < 3; ++k) {
-          Bs[0][I][k] = iJ[0][0] * Gr[I][k] + iJ[0][1] * Gs[I][k];
-          Bs[1][I][k] = iJ[1][0] * Gr[I][k] + iJ[1][1] * Gs[I][k];
+          P.Bs[0][I][k] = iJ[0][0] * Gr[I][k] + iJ[0][1] * Gs[I][k];
+          P.Bs[1][I][k] = iJ[1][0] * Gr[I][k] + iJ[1][1] * Gs[I][k];
         }
     } else {
       for (int I = 0; I < 4; ++I) {
-        Bs[0][I][0] = Bx[I];
-        Bs[0][I][2] = N[I];
-        Bs[1][I][0] = By[I];
-        Bs[1][I][1] = -N[I];
+        P.Bs[0][I][0] = P.Bx[I];
+        P.Bs[0][I][2] = N[I];
+        P.Bs[1][I][0] = P.By[I];
+        P.Bs[1][I][1] = -N[I];
       }
     }
+  }
+}
+}  // namespace
+
+// ---------------------------------------------------------------------------
+// One element: strain increments on the mid-step configuration
+// x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} (Hughes & Winget 1980: a rigid
+// rotation increment then gives exactly zero strain), stress update,
+// nodal forces from the end-of-step configuration (local, then global).
+
+template <class Law, bool kFull>
+void ShellModel::element_forces(int e, double dt, const Law& law) {
+  const auto& cn = conn_[e];
+  Vector3d X[4], Xm[4];
+  for (int I = 0; I < 4; ++I) {
+    X[I] = x_[cn[I]];
+    Xm[I] = X[I] - 0.5 * dt * v_[cn[I]];
+  }
+  ElementOps end, mid;
+  element_ops<kFull>(X, end);
+  if (dt > 0.0)
+    element_ops<kFull>(Xm, mid);
+  else
+    mid = end;
+  const Frame& fr = end.fr;
+  // velocities in the mid frame (strain) and the end frame (hourglass)
+  double vm[4][3], wm[4][2], vl[4][3], wl[4][2];
+  for (int I = 0; I < 4; ++I) {
+    const Vector3d& v = v_[cn[I]];
+    const Vector3d& w = w_[cn[I]];
+    vm[I][0] = v.dot(mid.fr.e1);
+    vm[I][1] = v.dot(mid.fr.e2);
+    vm[I][2] = v.dot(mid.fr.e3);
+    wm[I][0] = w.dot(mid.fr.e1);
+    wm[I][1] = w.dot(mid.fr.e2);
+    vl[I][0] = v.dot(fr.e1);
+    vl[I][1] = v.dot(fr.e2);
+    vl[I][2] = v.dot(fr.e3);
+    wl[I][0] = w.dot(fr.e1);
+    wl[I][1] = w.dot(fr.e2);
+  }
+  double fl[4][3] = {}, ml[4][2] = {};
+  double dW_int = 0.0, dW_hg = 0.0;
+  double strain_inc[6] = {};
+
+  constexpr int n_gp = kFull ? 4 : 1;
+  for (int q = 0; q < n_gp; ++q) {
+    const PointOps& M = mid.gp[q];
     // strain increments of the mid-surface: membrane, curvature, shear
     double em[3] = {}, kc[3] = {}, gs[2] = {};
     for (int I = 0; I < 4; ++I) {
-      em[0] += Bx[I] * vl[I][0];
-      em[1] += By[I] * vl[I][1];
-      em[2] += By[I] * vl[I][0] + Bx[I] * vl[I][1];
-      kc[0] += Bx[I] * wl[I][1];
-      kc[1] -= By[I] * wl[I][0];
-      kc[2] += By[I] * wl[I][1] - Bx[I] * wl[I][0];
-      for (int rrow = 0; rrow < 2; ++rrow)
-        gs[rrow] += Bs[rrow][I][0] * vl[I][2] + Bs[rrow][I][1] * wl[I][0] + Bs[rrow][I][2] * wl[I][1];
+      em[0] += M.Bx[I] * vm[I][0];
+      em[1] += M.By[I] * vm[I][1];
+      em[2] += M.By[I] * vm[I][0] + M.Bx[I] * vm[I][1];
+      kc[0] += M.Bx[I] * wm[I][1];
+      kc[1] -= M.By[I] * wm[I][0];
+      kc[2] += M.By[I] * wm[I][1] - M.Bx[I] * wm[I][0];
+      for (int r = 0; r < 2; ++r)
+        gs[r] += M.Bs[r][I][0] * vm[I][2] + M.Bs[r][I][1] * wm[I][0] + M.Bs[r][I][2] * wm[I][1];
     }
     for (int k = 0; k < 3; ++k) {
       em[k] *= dt;
@@ -250,14 +294,15 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       Q[1] += L.w * so[3];
       Q[0] += L.w * so[4];
     }
-    const double W = wq * det;
-    dW_int += W * wz_energy;
+    dW_int += M.W * wz_energy;
+    const PointOps& P = end.gp[q];
+    const double W = P.W;
     for (int I = 0; I < 4; ++I) {
-      fl[I][0] += W * (Nr[0] * Bx[I] + Nr[2] * By[I]);
-      fl[I][1] += W * (Nr[1] * By[I] + Nr[2] * Bx[I]);
-      fl[I][2] += W * (Q[0] * Bs[0][I][0] + Q[1] * Bs[1][I][0]);
-      ml[I][0] += W * (-Mr[1] * By[I] - Mr[2] * Bx[I] + Q[0] * Bs[0][I][1] + Q[1] * Bs[1][I][1]);
-      ml[I][1] += W * (Mr[0] * Bx[I] + Mr[2] * By[I] + Q[0] * Bs[0][I][2] + Q[1] * Bs[1][I][2]);
+      fl[I][0] += W * (Nr[0] * P.Bx[I] + Nr[2] * P.By[I]);
+      fl[I][1] += W * (Nr[1] * P.By[I] + Nr[2] * P.Bx[I]);
+      fl[I][2] += W * (Q[0] * P.Bs[0][I][0] + Q[1] * P.Bs[1][I][0]);
+      ml[I][0] += W * (-Mr[1] * P.By[I] - Mr[2] * P.Bx[I] + Q[0] * P.Bs[0][I][1] + Q[1] * P.Bs[1][I][1]);
+      ml[I][1] += W * (Mr[0] * P.Bx[I] + Mr[2] * P.By[I] + Q[0] * P.Bs[0][I][2] + Q[1] * P.Bs[1][I][2]);
     }
   }
 
@@ -266,11 +311,11 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     // membrane, out-of-plane and rotational modes).
     double hx = 0.0, hy = 0.0;
     for (int I = 0; I < 4; ++I) {
-      hx += kHg[I] * xl[I];
-      hy += kHg[I] * yl[I];
+      hx += kHg[I] * end.xl[I];
+      hy += kHg[I] * end.yl[I];
     }
     double gam[4];
-    for (int I = 0; I < 4; ++I) gam[I] = 0.25 * (kHg[I] - hx * Bx0[I] - hy * By0[I]);
+    for (int I = 0; I < 4; ++I) gam[I] = 0.25 * (kHg[I] - hx * end.gp[0].Bx[I] - hy * end.gp[0].By[I]);
     double qd[5] = {};
     for (int I = 0; I < 4; ++I) {
       qd[0] += gam[I] * vl[I][0];
@@ -448,17 +493,26 @@ void ShellModel::kick(double dt_half) {
     v_[i] += dt_half * (f_[i] / m_[i] - a * v_[i]);
     w_[i] += dt_half * (mom_[i] / inertia_[i] - a * w_[i]);
   }
-  apply_boundary_conditions();
+  apply_boundary_conditions(dt_half);
 }
 
-void ShellModel::apply_boundary_conditions() {
+void ShellModel::apply_boundary_conditions(double dt_half) {
   const int nn = n_nodes();
   // Prescribed velocities are evaluated at the half step: the value the
   // following drift uses.
+  // Hub nodes get the chord velocity of the coming step, (R(Omega dt) - I) r / dt,
+  // so velocities and the exact positions of drift() agree (dt = 2 dt_half).
   Eigen::Vector3d Omega = Eigen::Vector3d::Zero(), p0 = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d chord = Eigen::Matrix3d::Zero();
   if (rotation_) {
     Omega = rotation_->omega * rotation_->axis.normalized();
     p0 = rotation_->axis_point;
+    const double dt = 2.0 * dt_half;
+    if (dt > 0.0)
+      chord = (Eigen::AngleAxisd(rotation_->omega * dt, rotation_->axis.normalized()).toRotationMatrix() -
+               Eigen::Matrix3d::Identity()) / dt;
+    else
+      chord << 0, -Omega.z(), Omega.y(), Omega.z(), 0, -Omega.x(), -Omega.y(), Omega.x(), 0;
   }
   for (int i = 0; i < nn; ++i) {
     if (!node_active_[i]) continue;
@@ -475,7 +529,7 @@ void ShellModel::apply_boundary_conditions() {
         v_[i].setZero();
         w_[i].setZero();
       } else {
-        v_[i] = Omega.cross(x_[i] - p0);
+        v_[i] = chord * (x_[i] - p0);
         w_[i] = Omega;
       }
     }

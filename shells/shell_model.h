@@ -159,7 +159,7 @@ class ShellModel {
                       double s_out[5]) const;
   void gather_forces();
   void erode_flagged();
-  void apply_boundary_conditions();
+  void apply_boundary_conditions(double dt_half);
   bool should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const;
 
   // nodes

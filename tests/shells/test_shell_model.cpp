@@ -1,0 +1,117 @@
+// Shell model mechanics that need no reference solution: objectivity of the
+// co-rotational formulation, erosion bookkeeping, time step (Eq. 55).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <numbers>
+
+#include "shell_test_util.h"
+
+using namespace foisph::shells;
+using foisph::shells::testing::run_steps;
+using foisph::shells::testing::steel_library;
+
+namespace {
+ShellPartSpec strip(ElementFormulation f) {
+  ShellPartSpec s;
+  s.name = "strip";
+  s.geometry = RectangularPlate{.length = 0.2, .width = 0.05, .element_size = 0.025};
+  s.formulation.kind = f;
+  s.section = IsotropicSection{.thickness_m = 0.004, .material = "steel-elastic", .n_points = 3};
+  return s;
+}
+}  // namespace
+
+// A rigid rotation of 90 deg about an in-plane axis (every node on the hub)
+// must leave the stress at zero: strain-free to round-off (1 Pa against
+// E = 200 GPa) for both formulations.
+TEST(ShellModel, RigidRotationIsStressFree) {
+  for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    ShellPartSpec s = strip(f);
+    s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
+                                       .axis_point = {0.1, 0.0, 0.0},
+                                       .axis = Eigen::Vector3d(1.0, 1.0, 0.0).normalized(),
+                                       .omega = 100.0};
+    ShellModel m = build_shell_model(s, steel_library());
+    m.compute_forces(0.0);
+    const double dt = 0.9 * m.stable_time_step();
+    const int n = static_cast<int>(0.5 * std::numbers::pi / 100.0 / dt);
+    run_steps(m, n, dt, nullptr, nullptr);
+    double vm = 0.0;
+    for (int e = 0; e < m.n_elements(); ++e) vm = std::max(vm, m.element_von_mises(e));
+    EXPECT_LT(vm, 1.0);
+    EXPECT_NEAR(m.element_normal(0).dot(Eigen::Vector3d(1, 1, 0).normalized()), 0.0, 1e-9);
+    EXPECT_LT(std::abs(m.energies().internal), 1e-9);
+  }
+}
+
+// Eq. 55: dt = L_e / c, L_e = area / longest edge, c = sqrt(E / (rho (1 - nu^2))).
+TEST(ShellModel, StableTimeStepEq55) {
+  ShellModel m = build_shell_model(strip(ElementFormulation::reduced_bt), steel_library());
+  const double c = std::sqrt(200e9 / (7850.0 * (1.0 - 0.09)));
+  EXPECT_NEAR(m.stable_time_step(), 0.025 / c, 1e-12);
+}
+
+// A strip pulled to plastic failure (linear hardening, eps_f = 0.05):
+// elements erode, each erosion is logged with time, id and reason, the
+// eroded mass is the sum of the eroded elements' masses, and the internal
+// energy moves to the eroded account without loss (no jump of internal +
+// eroded internal at the erosion steps; 1% allows the step's own work).
+TEST(ShellModel, ErosionBookkeeping) {
+  MaterialLibrary lib = steel_library();
+  lib["steel-plastic"] = ElasticLinearHardening{.E = 200e9, .nu = 0.3, .rho = 7850.0, .sigma0 = 300e6,
+                                                .Etan = 1e9, .eps_fail = 0.05};
+  ShellPartSpec s = strip(ElementFormulation::reduced_bt);
+  s.section = IsotropicSection{.thickness_m = 0.004, .material = "steel-plastic", .n_points = 3};
+  s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = "x_min", .box = {}, .ids = {}}});
+  s.prescribed.push_back(PrescribedVelocityBoundary{.nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}},
+                                                    .velocity = {5.0, 0.0, 0.0},
+                                                    .ramp_time = 2e-4});
+  ShellModel m = build_shell_model(s, lib);
+  const double m0 = m.total_mass();
+  m.compute_forces(0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  // erosion moves an element's internal energy to the eroded account: at
+  // the steps with an erosion, internal + eroded internal does not jump
+  double prev = 0.0, worst_jump = 0.0;
+  std::size_t n_log = 0;
+  run_steps(m, static_cast<int>(4e-3 / dt), dt, nullptr, [&](const ShellModel& mm) {
+    const ShellEnergies en = mm.energies();
+    const double acc = en.internal + en.eroded_internal;
+    if (mm.erosion_log().size() > n_log) worst_jump = std::max(worst_jump, std::abs(acc - prev) / prev);
+    n_log = mm.erosion_log().size();
+    prev = acc;
+  });
+  ASSERT_FALSE(m.erosion_log().empty());
+  const ErosionEvent& ev = m.erosion_log().front();
+  EXPECT_GT(ev.time, 0.0);
+  EXPECT_NE(ev.reason.find("3/3 points failed"), std::string::npos) << ev.reason;
+  double eroded = 0.0;
+  for (const auto& e : m.erosion_log()) {
+    EXPECT_FALSE(m.element_active(e.element));
+    eroded += 7850.0 * 0.004 * 0.025 * 0.025;
+  }
+  EXPECT_NEAR(m.eroded_mass(), eroded, 1e-9 * eroded);
+  EXPECT_NEAR(m.total_mass() + m.eroded_mass(), m0, 1e-9 * m0);
+  EXPECT_LT(worst_jump, 1e-2);
+  EXPECT_GT(m.energies().eroded_internal, 0.0);
+  EXPECT_GE(m.element_plastic_strain(ev.element), 0.05);
+}
+
+// Erosion at a surface strain limit (scene parameter) before any point fails.
+TEST(ShellModel, StrainLimitErosion) {
+  MaterialLibrary lib = steel_library();
+  ShellPartSpec s = strip(ElementFormulation::reduced_bt);
+  s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = "x_min", .box = {}, .ids = {}}});
+  s.prescribed.push_back(PrescribedVelocityBoundary{.nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}},
+                                                    .velocity = {2.0, 0.0, 0.0},
+                                                    .ramp_time = 1e-4});
+  s.erosion.strain_limit = 2e-3;
+  ShellModel m = build_shell_model(s, lib);
+  m.compute_forces(0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr, nullptr);
+  ASSERT_FALSE(m.erosion_log().empty());
+  EXPECT_NE(m.erosion_log().front().reason.find("strain"), std::string::npos);
+}
