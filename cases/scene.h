@@ -21,7 +21,7 @@ struct RunSettings {
   double h_factor = 1.2;                ///< h0 = h_factor * pitch, [1, 2]
   double h_min_ratio = 0.2;             ///< h bounded to [h_min_ratio, h_max_ratio] * h0
   double h_max_ratio = 2.0;
-  double neighbour_skin = 0.1;          ///< Verlet skin as a fraction of h0 (0, 1]
+  double neighbour_skin = 0.3;          ///< Verlet skin as a fraction of h0 (0, 1]
   std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
   std::array<double, 3> domain_max{1e30, 1e30, 1e30};
 };
@@ -84,7 +84,7 @@ struct ContactSpec {
   double penalty_scale = 0.1;      ///< SF in k = SF m / dt^2 (physics.md §7), (0, 1]
   double offset_factor = 0.5;      ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
   double friction = 0.0;           ///< Coulomb coefficient, >= 0
-  double damping = 0.0;            ///< fraction of critical damping of the penalty spring, [0, 1]
+  double damping = 0.25;           ///< fraction of critical damping of the penalty spring, [0, 1]
 };
 
 struct Scene {
