@@ -3,6 +3,7 @@ add_library(foisph_shells
   mesh.cpp
   preload.cpp
   shell_model.cpp
+  shell_fields.cpp
   shell_part_spec.cpp)
 target_include_directories(foisph_shells PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_shells PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)

@@ -115,3 +115,79 @@ TEST(ShellModel, StrainLimitErosion) {
   ASSERT_FALSE(m.erosion_log().empty());
   EXPECT_NE(m.erosion_log().front().reason.find("strain"), std::string::npos);
 }
+
+// Fan-blade generator: twisted, tapered strip. The chord at the root lies
+// along the axis (zero twist), the tip chord is turned by the tip twist,
+// ply 90 deg is radial; a [(90_3/0)_4/90/0]s 36-ply composite blade (C3 ply
+// data) preloads at Omega = 226.8 rad/s, its radial (90 deg) plies carry
+// tension, and a spinning run from the preload keeps the steady state
+// (root stress from the hub force within 2% over 1 ms).
+TEST(FanBlade, TwistedTaperedCompositeBladePreloads) {
+  FanBlade g{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.30, .chord_tip = 0.15, .twist_root_deg = 0.0,
+             .twist_tip_deg = 30.0, .element_size = 0.05};
+  ShellPartSpec s;
+  s.name = "composite-blade";
+  s.geometry = g;
+  s.formulation.hourglass_coefficient = 0.05;
+  std::vector<PlySpec> half;
+  for (int r = 0; r < 4; ++r) {
+    for (int k = 0; k < 3; ++k) half.push_back({90.0, 0.2e-3, "graphite-epoxy-C3"});
+    half.push_back({0.0, 0.2e-3, "graphite-epoxy-C3"});
+  }
+  half.push_back({90.0, 0.2e-3, "graphite-epoxy-C3"});
+  half.push_back({0.0, 0.2e-3, "graphite-epoxy-C3"});
+  LayupSection lay;
+  lay.plies = half;
+  lay.plies.insert(lay.plies.end(), half.rbegin(), half.rend());
+  ASSERT_EQ(lay.plies.size(), 36u);
+  s.section = lay;
+  s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "root", .box = {}, .ids = {}},
+                                     .axis_point = Eigen::Vector3d::Zero(),
+                                     .axis = Eigen::Vector3d::UnitZ(),
+                                     .omega = 226.8};
+  ShellModel m = build_shell_model(s, builtin_materials());
+  // geometry
+  const auto& root = m.node_set("root");
+  const auto& tip = m.node_set("tip");
+  const Eigen::Vector3d root_chord = m.positions()[root.back()] - m.positions()[root.front()];
+  const Eigen::Vector3d tip_chord = m.positions()[tip.back()] - m.positions()[tip.front()];
+  EXPECT_NEAR(root_chord.norm(), 0.30, 1e-12);
+  EXPECT_NEAR(tip_chord.norm(), 0.15, 1e-12);
+  EXPECT_NEAR(root_chord.normalized().dot(Eigen::Vector3d::UnitZ()), 1.0, 1e-12);
+  EXPECT_NEAR(tip_chord.normalized().dot(Eigen::Vector3d::UnitZ()), std::cos(30.0 * std::numbers::pi / 180), 1e-12);
+  EXPECT_NEAR(std::abs(m.element_normal(0).dot(Eigen::Vector3d::UnitY())), 1.0, 1e-2);
+  double area = 0.0;
+  for (int e = 0; e < m.n_elements(); ++e) area += m.element_area(e);
+  EXPECT_NEAR(area / (0.5 * (0.30 + 0.15) * 1.0), 1.0, 0.01);  // twist adds < 1% for this pitch
+
+  RelaxationSettings rs;
+  rs.tolerance = 1e-4;  // bending-torsion modes of the twisted blade relax slowly
+  const PreloadState pre = centrifugal_preload(m, rs);
+  ASSERT_TRUE(pre.relaxation.converged);
+  apply_preload(m, pre);
+  auto root_force = [&](const ShellModel& mm) {
+    double F = 0.0;
+    for (int n : mm.node_set("root")) {
+      Eigen::Vector3d r = mm.positions()[n];
+      r.z() = 0.0;
+      F += mm.forces()[n].dot(r.normalized());
+    }
+    return F;
+  };
+  // the hub carries the centrifugal force of the blade mass beyond the root row
+  const double F0 = root_force(m);
+  EXPECT_GT(F0, 0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  double worst = 0.0;
+  run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr,
+            [&](const ShellModel& mm) { worst = std::max(worst, std::abs(root_force(mm) / F0 - 1.0)); });
+  EXPECT_LT(worst, 0.02);
+  // radial plies in tension at mid span
+  const int e_mid = m.n_elements() / 2;
+  EXPECT_GT(m.layer_stress(e_mid, 0)[0], 1e6);
+  const ShellFields f = element_fields(m, true);
+  EXPECT_EQ(f.layer_modes.size(), static_cast<std::size_t>(m.n_elements()) * 36);
+  for (double d : f.damage[2]) EXPECT_EQ(d, 0.0);
+  std::printf("composite blade: %d elements x 36 plies, preload %d steps, root force %.1f kN, worst drift %.2e\n",
+              m.n_elements(), pre.relaxation.steps, F0 / 1e3, worst);
+}
