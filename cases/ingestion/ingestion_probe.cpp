@@ -41,16 +41,22 @@ Region IngestionProbe::region(const Eigen::Vector3d& x) const {
   return Region::outside;
 }
 
+IngestionProbe::Track& IngestionProbe::track(std::uint32_t id) {
+  return id < dense_.size() ? dense_[id] : sparse_[id];
+}
+
 void IngestionProbe::update(double time, std::span<const std::uint32_t> ids,
                             std::span<const Eigen::Vector3d> positions, std::span<const double> masses) {
   if (ids.size() != positions.size() || ids.size() != masses.size())
     throw std::invalid_argument("IngestionProbe::update: ids, positions and masses differ in length");
+  if (dense_limit_ == 0) dense_limit_ = std::max<std::size_t>(std::size_t{1} << 20, 16 * ids.size());
   if (!ids.empty()) {
-    const std::uint32_t max_id = *std::max_element(ids.begin(), ids.end());
-    if (max_id >= tracks_.size()) tracks_.resize(static_cast<std::size_t>(max_id) + 1);
+    const std::size_t max_id = *std::max_element(ids.begin(), ids.end());
+    if (max_id >= dense_.size() && dense_.size() < dense_limit_)
+      dense_.resize(std::min(dense_limit_, max_id + 1));
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
-    Track& t = tracks_[ids[i]];
+    Track& t = track(ids[i]);
     const Eigen::Vector3d& x = positions[i];
     const double d = signed_distance(x);
     if (t.seen && !t.counted && t.distance < 0.0 && d >= 0.0) {

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <span>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include <Eigen/Core>
@@ -85,7 +86,14 @@ class IngestionProbe {
 
   IngestionProbeParams params_;
   Eigen::Vector3d unit_normal_;
-  std::vector<Track> tracks_;  // indexed by id
+  Track& track(std::uint32_t id);
+
+  // Ids below dense_limit_ (fixed at the first update, a few times the
+  // particle count) index a vector; any larger id goes to a hash map, so a
+  // stray huge id cannot blow up memory.
+  std::size_t dense_limit_ = 0;
+  std::vector<Track> dense_;
+  std::unordered_map<std::uint32_t, Track> sparse_;
   MassGrid grid_;
   double core_kg_ = 0.0, bypass_kg_ = 0.0, outside_kg_ = 0.0;
   std::size_t n_core_ = 0, n_bypass_ = 0, n_outside_ = 0;

@@ -160,6 +160,18 @@ TEST(IngestionProbe, RandomStraightPathsMatchGeometry) {
   EXPECT_LE(probe.core_mass() + probe.bypass_mass() + probe.outside_mass(), total);
 }
 
+// Ids far beyond the particle count (here up to 4e9) are tracked too,
+// without a table sized by the largest id.
+TEST(IngestionProbe, HugeIds) {
+  IngestionProbe probe(inlet());
+  const std::vector<std::uint32_t> ids{3, 4000000000u};
+  const std::vector<double> m{1.0, 2.0};
+  probe.update(0, ids, std::vector<Vector3d>{{0.4, 0, 0}, {0.4, 0.2, 0}}, m);
+  probe.update(1, ids, std::vector<Vector3d>{{0.6, 0, 0}, {0.6, 0.2, 0}}, m);
+  EXPECT_EQ(probe.core_mass(), 1.0);
+  EXPECT_EQ(probe.bypass_mass(), 2.0);
+}
+
 TEST(IngestionProbe, RejectsBadParameters) {
   IngestionProbeParams p = inlet();
   p.normal = Vector3d::Zero();

@@ -233,7 +233,10 @@ int run(const Options& o) {
     std::stringstream ss(o.vdb);
     std::string item;
     while (std::getline(ss, item, ','))
-      if (!item.empty()) vdb_snapshots.insert(std::stoull(item));
+      if (!item.empty()) {
+        if (item.size() > 12) throw InputError("--vdb: snapshot index '" + item + "' out of range");
+        vdb_snapshots.insert(std::stoull(item));
+      }
     std::set<std::size_t> present;
     for (const std::string& n : names) present.insert(std::stoull(n.substr(9)));
     for (std::size_t k : vdb_snapshots)
