@@ -38,8 +38,9 @@ History sum_of_sines(bool uneven) {
 }
 
 // Edge region excluded from the checks: two cut-off periods. Any filter of a
-// finite record must guess the signal beyond its ends; force histories start
-// and end at zero force, so there the guess costs nothing (tested below).
+// finite record must guess the signal beyond its ends (this one continues
+// each end value); force histories start and end at zero force, where the
+// guess is exact (tested below).
 constexpr double edge = 2.0 / cutoff;
 
 void check_sum_of_sines(const History& h, double dt) {
@@ -105,16 +106,48 @@ TEST(LowPassFilter, ForcePulseKeepsPeakAndTiming) {
   EXPECT_LT(std::abs(out.time(i) - 0.7e-3), out.dt);
 }
 
-// A constant and a straight line pass unchanged (the trend is removed and
-// restored exactly). Tolerance 1e-9 relative.
-TEST(LowPassFilter, LinePassesUnchanged) {
+// A constant passes unchanged (the pad continues it). Tolerance 1e-9 relative.
+TEST(LowPassFilter, ConstantPassesUnchanged) {
   std::vector<double> t, f;
   for (int i = 0; i < 500; ++i) {
     t.push_back(i * 2e-6);
-    f.push_back(3e5 + 7e8 * t.back());
+    f.push_back(5.2e5);
   }
   const UniformSeries out = low_pass_filter(t, f, cutoff);
-  for (std::size_t i = 0; i < out.size(); ++i) EXPECT_NEAR(out.values[i], 3e5 + 7e8 * out.time(i), 1e-9 * 1e6);
+  for (double v : out.values) EXPECT_NEAR(v, 5.2e5, 1e-9 * 5.2e5);
+}
+
+// A bird-like wall force (zero until first contact at 36 µs, a 4.7 MN spike
+// decaying in 30 µs to a 0.5 MN plateau, 40 kHz noise of 0.2 MN) cut off at
+// 0.5 ms, mid-plateau, as a short run is. Reference: the same filter on a
+// record 3 ms longer that holds the true continuation (plateau to 3 ms, then
+// rest), where the ends are far away. The truncated record must agree within
+// 0.5% of the peak everywhere but the last two cut-off periods, and its peak
+// within 0.1%.
+TEST(LowPassFilter, TruncatedBirdForceMatchesLongRecord) {
+  auto force = [](double t) {
+    if (t < 36e-6 || t > 3e-3) return 0.0;
+    const double s = t - 36e-6;
+    return std::min(1.0, s / 10e-6) * (5e5 + 4.2e6 * std::exp(-s / 30e-6)) + 2e5 * std::sin(2 * pi * f_high * t);
+  };
+  std::vector<double> t_short, f_short, t_long, f_long;
+  for (int i = -1000; i <= 5000; ++i) {
+    const double t = i * 1e-6;
+    t_long.push_back(t);
+    f_long.push_back(force(t));
+    if (i >= 0 && i <= 500) {
+      t_short.push_back(t);
+      f_short.push_back(force(t));
+    }
+  }
+  const UniformSeries s = low_pass_filter(t_short, f_short, cutoff, {.dt = 1e-6});
+  const UniformSeries l = low_pass_filter(t_long, f_long, cutoff, {.dt = 1e-6});
+  const double peak = l.values[index_of_peak(l.values)];
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.time(i) > 0.5e-3 - edge) break;
+    EXPECT_NEAR(s.values[i], l.values[i + 1000], 0.005 * peak) << "t = " << s.time(i);
+  }
+  EXPECT_NEAR(s.values[index_of_peak(s.values)], peak, 1e-3 * peak);
 }
 
 TEST(LowPassFilter, BadInputThrows) {

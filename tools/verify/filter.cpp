@@ -39,21 +39,6 @@ double low_pass_gain(double f, double cutoff, double taper) {
   return 0.5 * (1.0 + std::cos(std::numbers::pi * (f - lo) / (hi - lo)));
 }
 
-// Least-squares line through y[first, first+count), evaluated at index `at`:
-// an end value with content above the cut-off averaged out over one
-// cut-off period.
-double line_fit_at(const std::vector<double>& y, std::size_t first, std::size_t count, std::size_t at) {
-  const double x0 = static_cast<double>(first) + 0.5 * static_cast<double>(count - 1);  // centred: well conditioned
-  double sy = 0.0, sxx = 0.0, sxy = 0.0;
-  for (std::size_t i = first; i < first + count; ++i) {
-    const double x = static_cast<double>(i) - x0;
-    sy += y[i];
-    sxx += x * x;
-    sxy += x * y[i];
-  }
-  return sy / static_cast<double>(count) + sxy / sxx * (static_cast<double>(at) - x0);
-}
-
 }  // namespace
 
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
@@ -69,24 +54,25 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   const std::size_t n = u.size();
   if (n < 4) return u;
 
-  // Trend line through estimates of the low-passed end values; reflecting
-  // about the raw end samples instead would turn the high-frequency content
-  // at the ends into steps that ring through the record.
+  // Pad with the end values: the record is taken to stay at its first value
+  // before it and at its last value after it (zero force before contact and
+  // after rebound, the plateau of a truncated run), joined by a raised
+  // cosine in the middle of the pad, far from the data, so the periodic
+  // signal the FFT sees has no jump. Mirroring would add an image of the
+  // first-contact spike; reflecting about the end sample turns content above
+  // the cut-off there into a step that rings through the record.
   const double samples_per_period = 1.0 / (cutoff_hz * u.dt);
-  const std::size_t m_end = samples_per_period >= static_cast<double>(n / 4)
-                                ? n / 4
-                                : static_cast<std::size_t>(std::lround(samples_per_period));
-  const double a = m_end >= 3 ? line_fit_at(u.values, 0, m_end, 0) : u.values.front();
-  const double a_end = m_end >= 3 ? line_fit_at(u.values, n - m_end, m_end, n - 1) : u.values.back();
-  const double b = (a_end - a) / static_cast<double>(n - 1);
-
-  // Odd extension about both ends, period 2(n−1): continuous in value and
-  // slope for the low-frequency part, so no wrap-around jump.
-  const std::size_t m = 2 * (n - 1);
+  const std::size_t n_pad = std::max(n, static_cast<std::size_t>(std::min(8.0 * samples_per_period, 1e9)));
+  const std::size_t m = n + n_pad;
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);
-  for (std::size_t i = 0; i < n; ++i) y[i] = u.values[i] - (a + b * static_cast<double>(i));
-  for (std::size_t k = 1; k + 1 < n; ++k) y[n - 1 + k] = -y[n - 1 - k];
+  std::copy(u.values.begin(), u.values.end(), y.get());
+  const double first = u.values.front(), last = u.values.back();
+  for (std::size_t k = 0; k < n_pad; ++k) {
+    const double s = (static_cast<double>(k) + 0.5) / static_cast<double>(n_pad);
+    const double w = s < 0.25 ? 0.0 : s > 0.75 ? 1.0 : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * (s - 0.25)));
+    y[n + k] = (1.0 - w) * last + w * first;
+  }
 
   const int mi = static_cast<int>(m);
   Plan forward(fftw_plan_dft_r2c_1d(mi, y.get(), spec.get(), FFTW_ESTIMATE));
@@ -103,7 +89,7 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   }
   fftw_execute(inverse.get());  // c2r overwrites its input; spec is not reused
 
-  for (std::size_t i = 0; i < n; ++i) u.values[i] = y[i] + a + b * static_cast<double>(i);
+  std::copy(y.get(), y.get() + n, u.values.begin());
   return u;
 }
 

@@ -16,12 +16,13 @@ struct LowPassOptions {
 };
 
 /// FFT low-pass with a real gain (so no phase shift): resample to a uniform
-/// step, remove the line through the end values (each a least-squares line
-/// over one cut-off period), extend oddly (periodic, continuous slope, so no
-/// wrap-around jump), gain 1 below cutoff·(1−taper), raised cosine to 0 at
-/// cutoff·(1+taper) (½ at the cut-off), inverse FFT, add the line back.
-/// Within ~2 cut-off periods of either end the result depends on that guess
-/// of the signal beyond the record (force histories start and end at zero).
+/// step, pad with the end values (a constant continuation of each end, joined
+/// smoothly far from the data, so no wrap-around jump), gain 1 below
+/// cutoff·(1−taper), raised cosine to 0 at cutoff·(1+taper) (½ at the
+/// cut-off), inverse FFT. Within ~2 cut-off periods of an end where the
+/// signal is not at rest the result depends on that guess of the signal
+/// beyond the record; force histories start (and, run long enough, end) at
+/// zero force, where the guess is exact.
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options = {});
 
