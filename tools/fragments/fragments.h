@@ -31,7 +31,7 @@ struct Fragment {
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< mass-weighted, momentum / mass [m/s]
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero();   ///< particle-position bounds [m]
   Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
-  std::size_t n_particles = 0;
+  std::size_t n_particles = 0;             ///< kept when particle_ids is released
   std::int32_t material = 0;               ///< material holding most of its mass (smaller index on ties)
   std::vector<std::uint32_t> particle_ids; ///< ascending
 };
@@ -49,8 +49,11 @@ struct FragmentSet {
 };
 
 /// Connected components of the graph linking particles i, j when
-/// |x_i - x_j| < link_length (union-find over sph::CellList candidates).
-/// Throws std::invalid_argument on mismatched spans or bad options.
+/// |x_i - x_j| < link_length: union-find over sph::CellList candidates, or
+/// over a hashed grid when the cloud is so spread out that the cell list
+/// widens its cells. The result does not depend on the particle order.
+/// Throws std::invalid_argument on mismatched spans, bad options or a
+/// non-finite position.
 FragmentSet find_fragments(const ParticleView& particles, const FragmentOptions& options);
 
 }  // namespace foisph::fragments
