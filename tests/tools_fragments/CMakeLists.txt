@@ -10,3 +10,4 @@ foisph_test(test_ingestion_probe LABEL unit
   SOURCES test_ingestion_probe.cpp LIBS foisph_ingestion)
 foisph_test(test_fragments_command LABEL unit
   SOURCES test_fragments_command.cpp LIBS foisph_fragments HDF5::HDF5 nlohmann_json::nlohmann_json OpenVDB::openvdb)
+target_compile_definitions(test_fragments_command PRIVATE FOISPH_FRAGMENTS_PYTHON="${FOISPH_PYTHON_EXE}")

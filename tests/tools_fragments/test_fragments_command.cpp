@@ -4,6 +4,7 @@
 // spray mass (1e-6 relative, float voxels); bad input returns 2.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -180,6 +181,18 @@ TEST(FragmentsCommand, IngestionProbeFromSnapshots) {
   EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,1,0,0,0.2,0.1"}), 2);  // outer < splitter
   EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,0,0,0,0.1,0.2"}), 2);  // no normal
   EXPECT_EQ(fragments_command({dir.string(), "--probe", "0,0,0,1,0,0"}), 2);          // too few values
+  fs::remove_all(dir);
+}
+
+// Without --no-plot the command draws fragments.png when the interpreter it
+// uses has matplotlib (skipped otherwise).
+TEST(FragmentsCommand, PlotsWhenMatplotlibIsPresent) {
+  const std::string probe = std::string("'") + FOISPH_FRAGMENTS_PYTHON + "' -c 'import matplotlib' >/dev/null 2>&1";
+  if (std::system(probe.c_str()) != 0) GTEST_SKIP() << "no matplotlib for " << FOISPH_FRAGMENTS_PYTHON;
+  const fs::path dir = make_run_dir("plot");
+  ASSERT_EQ(fragments_command({dir.string()}), 0);
+  EXPECT_TRUE(fs::exists(dir / "fragments.png"));
+  EXPECT_GT(fs::file_size(dir / "fragments.png"), 1000u);
   fs::remove_all(dir);
 }
 

@@ -25,6 +25,9 @@
 #ifndef FOISPH_PLOT_FRAGMENTS_SCRIPT
 #define FOISPH_PLOT_FRAGMENTS_SCRIPT "tools/plot_fragments.py"
 #endif
+#ifndef FOISPH_FRAGMENTS_PYTHON
+#define FOISPH_FRAGMENTS_PYTHON "python3"
+#endif
 
 namespace foisph::fragments {
 
@@ -346,9 +349,10 @@ int run(const Options& o) {
   }
 
   bool plotted = false;
-  if (o.plot && std::system("python3 -c 'import matplotlib' >/dev/null 2>&1") == 0) {
-    const std::string cmd = "python3 " + shell_quote(FOISPH_PLOT_FRAGMENTS_SCRIPT) + " " +
-                            shell_quote(o.run_dir.string());
+  const std::string python = shell_quote(FOISPH_FRAGMENTS_PYTHON);
+  if (o.plot && std::system((python + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) {
+    const std::string cmd = python + " " + shell_quote(FOISPH_PLOT_FRAGMENTS_SCRIPT) + " " +
+                            shell_quote(o.run_dir.string()) + " >/dev/null";
     plotted = std::system(cmd.c_str()) == 0;
     if (plotted) written.push_back("fragments.png");
     else std::cerr << "foisph fragments: plot failed (" << cmd << ")\n";
