@@ -1,0 +1,17 @@
+# The scene-to-run path: scene-driven physics in process (cases::Simulation),
+# and the `foisph run` command end to end (exit codes, files, summary,
+# thread determinism, output size).
+foisph_test(test_scene_physics LABEL unit
+  SOURCES test_scene_physics.cpp
+  LIBS foisph_cases foisph_scene
+  TIMEOUT 120)
+
+find_package(nlohmann_json REQUIRED)
+if(TARGET foisph)
+  foisph_test(test_cli LABEL unit
+    SOURCES test_cli.cpp
+    LIBS foisph_scene nlohmann_json::nlohmann_json
+    TIMEOUT 180)
+  target_compile_definitions(test_cli PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
+  add_dependencies(test_cli foisph)
+endif()

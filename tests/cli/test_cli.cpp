@@ -1,0 +1,371 @@
+// The `foisph run` command end to end (tools/run_command.cpp), run as a
+// child process in a temporary folder.
+//
+// References and tolerances:
+// - Bad input (issue 2, "Bad scenes ... give the documented error and exit
+//   code 2, and write nothing half-done"): exit code exactly 2; stderr names
+//   the file, the line and the key (cases/scene_error.h message format
+//   "FILE:LINE: key ..."), or "command line" for a --set override; the
+//   --out folder does not exist afterwards.
+// - A short run: exit code 0; summary.json holds every key issue 2 lists;
+//   mass and momentum equal the scene's 2.5 kg and 2.5 x 228 N s to 1e-12
+//   relative; history.csv has a header and one row per step
+//   (history_every = 1); particles.h5 is an HDF5 file, particles.xdmf
+//   points into it.
+// - Thread determinism (issue 2, style.md "Tests"): every figure of
+//   summary.json except timings agrees between --threads 1 and
+//   --threads 2 to 1e-10 relative (integers exactly).
+// - Output bound (issue 2: the default scene's run directory stays under
+//   50 MB): estimated from a short run of the default scene at its own
+//   pitch and fields, scaled to the full scene's snapshot count and steps.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cases/scene_loader.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kBirdScene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
+
+std::string read_file(const fs::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string shell_quote(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) {
+    if (c == '\'') out += "'\\''";
+    else out += c;
+  }
+  return out + "'";
+}
+
+struct Result {
+  int code = -1;
+  std::string out, err;
+};
+
+/// A fresh temporary folder per test, removed afterwards.
+class Cli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+    tmp_ = fs::temp_directory_path() /
+           ("foisph_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    fs::remove_all(tmp_);
+    fs::create_directories(tmp_);
+  }
+  void TearDown() override {
+    if (!HasFailure()) fs::remove_all(tmp_);
+  }
+
+  Result foisph(const std::vector<std::string>& args) {
+    std::string cmd = shell_quote(FOISPH_EXE);
+    for (const auto& a : args) {
+      cmd += ' ';
+      cmd += shell_quote(a);
+    }
+    const fs::path out = tmp_ / "stdout.txt", err = tmp_ / "stderr.txt";
+    cmd.append(" >").append(shell_quote(out.string())).append(" 2>").append(shell_quote(err.string()));
+    const int status = std::system(cmd.c_str());
+    Result r;
+    r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    r.out = read_file(out);
+    r.err = read_file(err);
+    fs::remove(out);
+    fs::remove(err);
+    return r;
+  }
+
+  /// `foisph run SCENE --out DIR --threads N --quiet` with overrides; plots off
+  /// (force.png depends on matplotlib being installed).
+  Result run(const std::string& scene, const fs::path& out, std::vector<std::string> overrides, int threads = 1) {
+    std::vector<std::string> args{"run", scene, "--out", out.string(), "--threads", std::to_string(threads),
+                                  "--set", "output.plots=false"};
+    for (auto& o : overrides) {
+      args.push_back("--set");
+      args.push_back(std::move(o));
+    }
+    return foisph(args);
+  }
+
+  fs::path tmp_;
+};
+
+// ---------------------------------------------------------------------------
+// Bad scenes: bird_plate.toml with one line changed.
+
+struct BadEdit {
+  std::string name;                    ///< file stem
+  std::string line;                    ///< the line of bird_plate.toml to replace (exact, trimmed of comment)
+  std::vector<std::string> with;       ///< replacement lines
+  int error_line_offset;               ///< which replacement line the error names
+  std::vector<std::string> expect;     ///< fragments stderr must hold (besides file and line)
+};
+
+/// Writes the edited scene; returns the 1-based line the error must name.
+int write_edited_scene(const BadEdit& edit, const fs::path& path) {
+  std::ifstream in(kBirdScene);
+  std::ofstream out(path);
+  int line_no = 0, error_line = 0;
+  bool done = false;
+  for (std::string line; std::getline(in, line);) {
+    const std::string code = line.substr(0, line.find('#'));
+    if (!done && code.rfind(edit.line, 0) == 0) {
+      for (std::size_t k = 0; k < edit.with.size(); ++k) {
+        out << edit.with[k] << "\n";
+        ++line_no;
+        if (static_cast<int>(k) == edit.error_line_offset) error_line = line_no;
+      }
+      done = true;
+      continue;
+    }
+    out << line << "\n";
+    ++line_no;
+  }
+  return done ? error_line : -1;
+}
+
+TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
+  const std::vector<BadEdit> edits{
+      {"unknown_key", "shape = \"cylinder\"", {"shape = \"cylinder\"", "colour = \"red\""}, 1,
+       {"unknown key 'colour'", "[[body]]"}},
+      {"negative_density", "density = \"900 kg/m^3\"", {"density = \"-900 kg/m^3\""}, 0, {"density", "-900"}},
+      {"pitch_zero", "pitch = \"8 mm\"", {"pitch = \"0 mm\""}, 0, {"body.bird.pitch", "(0, 1] m"}},
+      {"pitch_negative", "pitch = \"8 mm\"", {"pitch = \"-8 mm\""}, 0, {"body.bird.pitch", "(0, 1] m"}},
+      {"cfl_one", "cfl = 0.3", {"cfl = 1.0"}, 0, {"run.cfl", "(0, 1)"}},
+      {"cfl_above_one", "cfl = 0.3", {"cfl = 1.5"}, 0, {"run.cfl", "(0, 1)"}},
+      {"missing_material", "material = \"bird\"", {"material = \"pigeon\""}, 0,
+       {"material", "'pigeon'", "no [[material]]"}},
+  };
+  for (const BadEdit& edit : edits) {
+    SCOPED_TRACE(edit.name);
+    const fs::path scene = tmp_ / (edit.name + ".toml");
+    const int line = write_edited_scene(edit, scene);
+    ASSERT_GT(line, 0) << "bird_plate.toml has no line starting with '" << edit.line << "'";
+    const fs::path out = tmp_ / ("out_" + edit.name);
+    const Result r = run(scene.string(), out, {});
+    EXPECT_EQ(r.code, 2) << r.err;
+    const std::string where = scene.string() + ":" + std::to_string(line) + ":";
+    EXPECT_NE(r.err.find(where), std::string::npos) << "stderr must name '" << where << "': " << r.err;
+    for (const auto& e : edit.expect) EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "a refused scene must leave no output folder";
+  }
+  // Nothing else appeared either (no default runs/ folder, no partial files).
+  for (const auto& entry : fs::directory_iterator(tmp_))
+    EXPECT_EQ(entry.path().extension(), ".toml") << "left behind: " << entry.path();
+}
+
+TEST_F(Cli, BadCommandLineExitsWithCode2AndWritesNothing) {
+  struct Case {
+    std::vector<std::string> args;  ///< after "run"
+    std::vector<std::string> expect;
+  };
+  const std::string out = (tmp_ / "out").string();
+  const std::vector<Case> cases{
+      {{kBirdScene, "--out", out, "--set", "body.pigeon.pitch=\"8 mm\""}, {"command line", "'pigeon'"}},
+      {{kBirdScene, "--out", out, "--set", "run.nonsense=1"}, {"command line", "'nonsense'"}},
+      {{kBirdScene, "--out", out, "--set", "run.cfl=1.0"}, {"command line", "run.cfl"}},
+      {{kBirdScene, "--out", out, "--set", "body.bird.pitch=\"-8 mm\""}, {"command line", "body.bird.pitch"}},
+      {{kBirdScene, "--out", out, "--threads", "0"}, {"--threads 0"}},
+      {{kBirdScene, "--out", out, "--threads", "two"}, {"--threads two"}},
+      {{kBirdScene, "--out", out, "--threads"}, {"--threads"}},
+      {{kBirdScene, "--out", out, "--frobnicate"}, {"--frobnicate"}},
+      {{(tmp_ / "no_such_scene.toml").string(), "--out", out}, {"no_such_scene.toml"}},
+  };
+  for (const Case& c : cases) {
+    std::vector<std::string> args{"run"};
+    args.insert(args.end(), c.args.begin(), c.args.end());
+    std::string shown;
+    for (const auto& a : c.args) shown += a + " ";
+    SCOPED_TRACE(shown);
+    const Result r = foisph(args);
+    EXPECT_EQ(r.code, 2) << r.err;
+    for (const auto& e : c.expect) EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << "refused input must leave no output folder";
+  }
+  EXPECT_EQ(foisph({}).code, 2);                  // no command
+  EXPECT_EQ(foisph({"frobnicate"}).code, 2);      // unknown command
+}
+
+// ---------------------------------------------------------------------------
+// A short run and its files.
+
+const std::vector<std::string> kSummaryKeys{
+    "scene",     "particles",  "steps",        "wall_s",       "ns_per_particle_step", "sim_time_s",
+    "mass_kg",   "momentum_Ns", "impulse_Ns",  "peak_force_N", "max_wall_pressure_Pa", "energy_error",
+    "stage_seconds"};
+const std::vector<std::string> kStages{"neighbour_search", "eos", "sph_rates", "contact", "integration", "output"};
+
+json read_summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return json();
+  return json::parse(in);
+}
+
+/// Data lines of history.csv (after comment lines and the header).
+struct Csv {
+  std::vector<std::string> comments;
+  std::string header;
+  std::vector<std::string> rows;
+};
+Csv read_csv(const fs::path& path) {
+  Csv csv;
+  std::ifstream in(path);
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    if (line[0] == '#') csv.comments.push_back(line);
+    else if (csv.header.empty()) csv.header = line;
+    else csv.rows.push_back(line);
+  }
+  return csv;
+}
+std::size_t n_columns(const std::string& line) { return 1 + std::count(line.begin(), line.end(), ','); }
+
+TEST_F(Cli, ShortRunWritesSummaryHistoryAndSnapshots) {
+  const fs::path out = tmp_ / "run";
+  const Result r = run(kBirdScene, out, {"run.end_time=\"0.1 ms\"", "body.bird.pitch=\"16 mm\""});
+  ASSERT_EQ(r.code, 0) << r.err;
+
+  const json s = read_summary(out);
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  for (const auto& key : kSummaryKeys) EXPECT_TRUE(s.contains(key)) << "summary.json lacks '" << key << "'";
+  ASSERT_TRUE(s["stage_seconds"].is_object());
+  for (const auto& stage : kStages) {
+    ASSERT_TRUE(s["stage_seconds"].contains(stage)) << "stage_seconds lacks '" << stage << "'";
+    EXPECT_GE(s["stage_seconds"][stage].get<double>(), 0.0) << stage;
+  }
+  EXPECT_EQ(s["scene"].get<std::string>(), kBirdScene);
+  EXPECT_EQ(s["status"], "ok");
+  EXPECT_GT(s["particles"].get<std::size_t>(), 100u);
+  EXPECT_GT(s["steps"].get<std::size_t>(), 5u);
+  EXPECT_NEAR(s["sim_time_s"].get<double>(), 1e-4, 1e-12);
+  EXPECT_NEAR(s["mass_kg"].get<double>(), 2.5, 2.5e-12);
+  EXPECT_NEAR(s["momentum_Ns"].get<double>(), 2.5 * 228.0, 570.0 * 1e-12);
+  EXPECT_GT(s["wall_s"].get<double>(), 0.0);
+  EXPECT_GT(s["ns_per_particle_step"].get<double>(), 0.0);
+  // The 16 mm bird (first layer 16 mm above the plate, gap 8 mm) is in
+  // contact after ~35 us: a force and an impulse, less than the momentum.
+  EXPECT_GT(s["peak_force_N"].get<double>(), 0.0);
+  EXPECT_GT(s["impulse_Ns"].get<double>(), 0.0);
+  EXPECT_LT(s["impulse_Ns"].get<double>(), s["momentum_Ns"].get<double>());
+  EXPECT_GE(s["max_wall_pressure_Pa"].get<double>(), 0.0);
+  EXPECT_GE(s["energy_error"].get<double>(), 0.0);
+  EXPECT_EQ(s["threads"], 1);
+
+  const Csv csv = read_csv(out / "history.csv");
+  ASSERT_FALSE(csv.header.empty()) << "history.csv has no header";
+  for (const char* col : {"time_s", "dt_s", "force_N", "kinetic_J", "internal_J", "total_J"})
+    EXPECT_NE(csv.header.find(col), std::string::npos) << "history.csv header lacks " << col << ": " << csv.header;
+  EXPECT_EQ(csv.rows.size(), s["steps"].get<std::size_t>()) << "history_every = 1: one row per step";
+  for (const auto& row : csv.rows) ASSERT_EQ(n_columns(row), n_columns(csv.header)) << row;
+
+  ASSERT_TRUE(fs::exists(out / "particles.h5"));
+  const std::string h5 = read_file(out / "particles.h5");
+  ASSERT_GE(h5.size(), 8u);
+  EXPECT_EQ(h5.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8)) << "not an HDF5 file";
+  ASSERT_TRUE(fs::exists(out / "particles.xdmf"));
+  const std::string xdmf = read_file(out / "particles.xdmf");
+  EXPECT_NE(xdmf.find("Xdmf"), std::string::npos);
+  EXPECT_NE(xdmf.find("particles.h5"), std::string::npos);
+  EXPECT_FALSE(fs::exists(out / "summary.json.tmp"));
+  EXPECT_GE(s.value("snapshots", 0), 2) << "a snapshot at t = 0 and at the end";
+}
+
+TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
+  // The default scene at its own 8 mm pitch, through first contact (~17 us)
+  // to 0.1 ms.
+  const std::vector<std::string> overrides{"run.end_time=\"0.1 ms\""};
+  const Result r1 = run(kBirdScene, tmp_ / "t1", overrides, 1);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const Result r2 = run(kBirdScene, tmp_ / "t2", overrides, 2);
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const json a = read_summary(tmp_ / "t1"), b = read_summary(tmp_ / "t2");
+  EXPECT_EQ(a["threads"], 1);
+  EXPECT_EQ(b["threads"], 2);
+  ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
+
+  auto same = [](const json& x, const json& y, double rel) {
+    if (x.is_number_integer() && y.is_number_integer()) return x == y;
+    if (!x.is_number() || !y.is_number()) return x == y;
+    const double u = x.get<double>(), v = y.get<double>();
+    return std::abs(u - v) <= rel * std::max(std::abs(u), std::abs(v));
+  };
+  for (const char* key : {"impulse_Ns", "peak_force_N", "energy_error", "steps", "max_wall_pressure_Pa", "particles"}) {
+    ASSERT_TRUE(a.contains(key)) << key;
+    EXPECT_TRUE(same(a[key], b[key], 1e-10)) << key << ": " << a[key] << " vs " << b[key];
+  }
+  // Every other figure too, except timings and the thread count.
+  const std::set<std::string> timing{"wall_s", "ns_per_particle_step", "stage_seconds", "threads"};
+  std::size_t n_compared = 0;
+  for (const auto& [key, value] : a.items()) {
+    if (timing.count(key)) continue;
+    ASSERT_TRUE(b.contains(key)) << key;
+    if (value.is_number()) {
+      EXPECT_TRUE(same(value, b[key], 1e-10)) << key << ": " << value << " vs " << b[key];
+      ++n_compared;
+    } else if (value.is_object()) {
+      for (const auto& [sub, v] : value.items())
+        EXPECT_TRUE(same(v, b[key][sub], 1e-10)) << key << "." << sub << ": " << v << " vs " << b[key][sub];
+    }
+  }
+  EXPECT_GT(n_compared, 15u);
+}
+
+TEST_F(Cli, DefaultSceneOutputStaysUnder50MB) {
+  // Bytes per snapshot and per history row from a short run of the default
+  // scene (its own pitch and fields), times what the full scene writes.
+  const fs::path out = tmp_ / "run";
+  const Result r = run(kBirdScene, out, {"run.end_time=\"0.1 ms\""});
+  ASSERT_EQ(r.code, 0) << r.err;
+  const json s = read_summary(out);
+  const double snapshots_short = s.at("snapshots").get<double>();
+  ASSERT_GE(snapshots_short, 2.0);
+  const double h5_per_snapshot = static_cast<double>(fs::file_size(out / "particles.h5")) / snapshots_short;
+  const double xdmf_per_snapshot = static_cast<double>(fs::file_size(out / "particles.xdmf")) / snapshots_short;
+  const Csv csv = read_csv(out / "history.csv");
+  ASSERT_FALSE(csv.rows.empty());
+  const double history_bytes = static_cast<double>(fs::file_size(out / "history.csv"));
+  const double bytes_per_row = history_bytes / static_cast<double>(csv.rows.size());
+
+  const foisph::cases::Scene full = foisph::cases::load_scene(kBirdScene);
+  const double end = full.run.end_time, interval = full.output.snapshot_interval;
+  ASSERT_GT(interval, 0.0);
+  // One at t = 0, one per interval, and a final one when the end time is
+  // not a whole number of intervals.
+  const double n_intervals = std::floor(end / interval * (1.0 + 1e-9));
+  const double snapshots_full = n_intervals + 1.0 + (std::abs(n_intervals * interval - end) > 1e-9 * end ? 1.0 : 0.0);
+  // Steps: the short run's rate, doubled for the smaller steps under impact.
+  const double steps_full = 2.0 * s.at("steps").get<double>() * end / s.at("sim_time_s").get<double>();
+  const double rows_full = steps_full / std::max(1, full.output.history_every);
+  const double summary_bytes = static_cast<double>(fs::file_size(out / "summary.json"));
+  const double plot_allowance = 1e6;  // force.png, when matplotlib is present
+  const double total = h5_per_snapshot * snapshots_full + xdmf_per_snapshot * snapshots_full +
+                       bytes_per_row * rows_full + summary_bytes + plot_allowance;
+  std::printf("default scene output estimate: %.0f snapshots x %.0f B + %.0f history rows x %.0f B -> %.2f MB\n",
+              snapshots_full, h5_per_snapshot + xdmf_per_snapshot, rows_full, bytes_per_row, total / 1e6);
+  EXPECT_EQ(snapshots_full, 21.0);  // 2 ms at 0.1 ms
+  EXPECT_LT(total, 50e6);
+}
+
+}  // namespace
