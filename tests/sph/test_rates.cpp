@@ -17,6 +17,7 @@
 // sum_i m_i a_i = 0 and sum_i m_i (v_i . a_i + de_i) = 0 to 1e-10 of
 // sum_i m_i |a_i| and sum_i m_i (|v_i . a_i| + |de_i|).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,14 @@
 
 namespace foisph::sph {
 namespace {
+
+/// Pins the thread count (style.md "Tests": a test pins its thread count;
+/// also keeps the suite fast on a shared machine).
+class OneThread : public ::testing::Environment {
+ public:
+  void SetUp() override { omp_set_num_threads(1); }
+};
+[[maybe_unused]] ::testing::Environment* const kOneThread = ::testing::AddGlobalTestEnvironment(new OneThread);
 
 Material water_like(double viscosity, double av_a = 1.0, double av_b = 2.0) {
   Material m;
