@@ -830,9 +830,12 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   for (int e = 0; e < ne; ++e) {
     const double A = m.element_area(e);
     m.elem_mass_[e] = m.areal_density_ * A;
-    // Rotary inertia m (t^2/12 + A/12): the A/12 part keeps the transverse
-    // shear and drilling-free rotations stable at the membrane time step.
-    m.elem_inertia_[e] = 0.25 * m.elem_mass_[e] * (m.thickness_ * m.thickness_ / 12.0 + A / 12.0);
+    // Rotary inertia m (t^2/12 + A/6). The stiffest rotational mode is all
+    // nodes turning together against the transverse shear,
+    // omega^2 = kappa G t A / I; the stable step of Eq. 55 needs
+    // I >= m L^2 kappa (G/E)(1 - nu^2) / 4, at most 0.104 m L^2 (isotropic,
+    // nu = 0), so A/6 >= L^2/6 leaves a margin.
+    m.elem_inertia_[e] = 0.25 * m.elem_mass_[e] * (m.thickness_ * m.thickness_ / 12.0 + A / 6.0);
     for (int I = 0; I < 4; ++I) {
       m.m_[m.conn_[e][I]] += 0.25 * m.elem_mass_[e];
       m.inertia_[m.conn_[e][I]] += m.elem_inertia_[e];

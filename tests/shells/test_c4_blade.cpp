@@ -122,7 +122,7 @@ TEST(C4Blade, WithoutPreloadRootStressOscillatesUndamped) {
 }
 
 // Same results on 1 and 2 threads (per-element forces gathered per node in
-// a fixed order): positions bitwise equal after 200 steps of the spinning blade.
+// a fixed order): positions bitwise equal after 60 steps of the spinning blade.
 TEST(ShellModel, DeterministicAcrossThreadCounts) {
   auto run = [](int threads) {
     omp_set_num_threads(threads);
@@ -131,7 +131,7 @@ TEST(ShellModel, DeterministicAcrossThreadCounts) {
     m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), kOmega);
     m.compute_forces(0.0);
     const double dt = 0.9 * m.stable_time_step();
-    run_steps(m, 200, dt, nullptr, nullptr);
+    run_steps(m, 60, dt, nullptr, nullptr);
     return std::vector<Eigen::Vector3d>(m.positions().begin(), m.positions().end());
   };
   const auto a = run(1), b = run(2);

@@ -131,3 +131,40 @@ TEST(SimplySupportedPlate, FirstNaturalFrequency) {
     EXPECT_LT(std::abs(hg) / ie_peak, 0.10) << name;
   }
 }
+
+// Large deflection (co-rotational kinematics): cantilever under a dead tip
+// load with P L^2 / (E I) = 1. Inextensible elastica (Mattiasson 1981,
+// Int. J. Numer. Meth. Eng. 17, Table 1): tip deflection w/L = 0.30172,
+// tip shortening u/L = 0.05643. nu = 0 so strip and beam bending agree.
+// Tolerance 3% on w, 5% on u (a difference of two lengths).
+TEST(CantileverPlate, LargeDeflectionElastica) {
+  MaterialLibrary lib = steel_library();
+  lib["steel-nu0"] = ElasticLinearHardening{.E = kE, .nu = 0.0, .rho = kRho};
+  for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    ShellPartSpec s = cantilever_spec(f);
+    s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-nu0", .n_points = 5};
+    ShellModel m = build_shell_model(s, lib);
+    const double I = 0.1 * std::pow(0.01, 3) / 12.0, P = kE * I;  // L = 1
+    const auto& tip = m.node_set("x_max");
+    std::vector<double> share(tip.size(), 1.0 / (tip.size() - 1));
+    share.front() *= 0.5;
+    share.back() *= 0.5;
+    auto load = [&](ShellModel& sm) {
+      auto fr = sm.forces();
+      for (std::size_t k = 0; k < tip.size(); ++k) fr[tip[k]].z() += P * share[k];
+    };
+    RelaxationSettings rs;
+    rs.tolerance = 1e-8;
+    const RelaxationResult res = relax_to_static(m, load, rs);
+    double w = 0.0, u = 0.0;
+    for (int n : tip) {
+      w += m.positions()[n].z() / tip.size();
+      u += (1.0 - m.positions()[n].x()) / tip.size();
+    }
+    const char* name = f == ElementFormulation::reduced_bt ? "reduced_bt" : "full_2x2";
+    std::printf("elastica %s: w/L %.5f (0.30172), u/L %.5f (0.05643), %d steps\n", name, w, u, res.steps);
+    EXPECT_TRUE(res.converged) << name;
+    EXPECT_NEAR(w / 0.30172, 1.0, 0.03) << name;
+    EXPECT_NEAR(u / 0.05643, 1.0, 0.05) << name;
+  }
+}
