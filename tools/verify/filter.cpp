@@ -39,6 +39,14 @@ double low_pass_gain(double f, double cutoff, double taper) {
   return 0.5 * (1.0 + std::cos(std::numbers::pi * (f - lo) / (hi - lo)));
 }
 
+template <class It>
+double median_of(It begin, It end) {
+  std::vector<double> v(begin, end);
+  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
+  std::nth_element(v.begin(), mid, v.end());
+  return *mid;
+}
+
 }  // namespace
 
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
@@ -60,14 +68,19 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   // cosine in the middle of the pad, far from the data, so the periodic
   // signal the FFT sees has no jump. Mirroring would add an image of the
   // first-contact spike; reflecting about the end sample turns content above
-  // the cut-off there into a step that rings through the record.
+  // the cut-off there into a step that rings through the record. Each end
+  // value is the median over a quarter cut-off period: exact for a signal at
+  // rest, and one odd sample at an end cannot set the level of the pad.
   const double samples_per_period = 1.0 / (cutoff_hz * u.dt);
+  const std::size_t n_end =
+      std::clamp<std::size_t>(static_cast<std::size_t>(std::min(0.25 * samples_per_period, 1e9) + 0.5), 1, n / 4);
+  const double first = median_of(u.values.begin(), u.values.begin() + static_cast<std::ptrdiff_t>(n_end));
+  const double last = median_of(u.values.end() - static_cast<std::ptrdiff_t>(n_end), u.values.end());
   const std::size_t n_pad = std::max(n, static_cast<std::size_t>(std::min(8.0 * samples_per_period, 1e9)));
   const std::size_t m = n + n_pad;
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);
   std::copy(u.values.begin(), u.values.end(), y.get());
-  const double first = u.values.front(), last = u.values.back();
   for (std::size_t k = 0; k < n_pad; ++k) {
     const double s = (static_cast<double>(k) + 0.5) / static_cast<double>(n_pad);
     const double w = s < 0.25 ? 0.0 : s > 0.75 ? 1.0 : 0.5 * (1.0 - std::cos(2.0 * std::numbers::pi * (s - 0.25)));
