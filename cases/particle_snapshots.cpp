@@ -57,11 +57,38 @@ FieldInfo field_info(const std::string& field) {
 }  // namespace
 
 ParticleSnapshotWriter::ParticleSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
-                                               std::vector<std::string> fields)
+                                               std::vector<std::string> fields, std::size_t resume_count)
     : h5_path_(std::move(h5_path)), xdmf_path_(std::move(xdmf_path)), fields_(std::move(fields)) {
   for (const std::string& f : fields_) field_info(f);  // validate early
-  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_.string());
+  if (resume_count == 0) {
+    file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+    if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_.string());
+    return;
+  }
+  file_ = H5Fopen(h5_path_.c_str(), H5F_ACC_RDWR, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot reopen " + h5_path_.string() + " to continue the run");
+  for (std::size_t k = 0;; ++k) {
+    char name[32];
+    std::snprintf(name, sizeof name, "snapshot_%06zu", k);
+    if (H5Lexists(file_, name, H5P_DEFAULT) <= 0) break;
+    if (k >= resume_count) {  // written after the restart point: the continued run writes it again
+      H5Ldelete(file_, name, H5P_DEFAULT);
+      continue;
+    }
+    const hid_t group = H5Gopen2(file_, name, H5P_DEFAULT);
+    double time = 0.0;
+    const hid_t attr = H5Aopen(group, "time", H5P_DEFAULT);
+    H5Aread(attr, H5T_NATIVE_DOUBLE, &time);
+    H5Aclose(attr);
+    const hid_t set = H5Dopen2(group, "id", H5P_DEFAULT);
+    const hid_t space = H5Dget_space(set);
+    hsize_t n = 0;
+    H5Sget_simple_extent_dims(space, &n, nullptr);
+    H5Sclose(space);
+    H5Dclose(set);
+    H5Gclose(group);
+    snapshots_.push_back({name, time, static_cast<std::size_t>(n)});
+  }
 }
 
 ParticleSnapshotWriter::~ParticleSnapshotWriter() {

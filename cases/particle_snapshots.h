@@ -17,8 +17,10 @@ namespace foisph::cases {
 /// the XDMF rewritten atomically, so a stopped run leaves both readable.
 class ParticleSnapshotWriter {
  public:
+  /// resume_count > 0 reopens an existing file (restart), keeps its first
+  /// resume_count snapshots and drops later ones.
   ParticleSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
-                         std::vector<std::string> fields);
+                         std::vector<std::string> fields, std::size_t resume_count = 0);
   ~ParticleSnapshotWriter();
   ParticleSnapshotWriter(const ParticleSnapshotWriter&) = delete;
   ParticleSnapshotWriter& operator=(const ParticleSnapshotWriter&) = delete;

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "cases/particle_snapshots.h"
+#include "cases/restart_file.h"
 #include "cases/simulation.h"
 
 namespace foisph::cases {
@@ -18,7 +19,8 @@ void write_json_atomically(const std::filesystem::path& path, const nlohmann::js
   std::filesystem::rename(tmp, path);
 }
 
-RunOutput::RunOutput(std::filesystem::path directory) : dir_(std::move(directory)) {
+RunOutput::RunOutput(std::filesystem::path directory, std::size_t resume_snapshots)
+    : dir_(std::move(directory)), resume_snapshots_(resume_snapshots) {
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("cannot create output directory " + dir_.string() + ": " + ec.message());
@@ -33,7 +35,14 @@ void RunOutput::begin(const Simulation& sim) {
   history_ = std::fopen((dir_ / "history.csv").c_str(), "w");
   if (!history_) throw std::runtime_error("cannot create " + (dir_ / "history.csv").string());
   write_history_header(sim);
-  snapshots_ = std::make_unique<ParticleSnapshotWriter>(dir_ / "particles.h5", dir_ / "particles.xdmf", out.fields);
+  snapshots_ = std::make_unique<ParticleSnapshotWriter>(dir_ / "particles.h5", dir_ / "particles.xdmf", out.fields,
+                                                        resume_snapshots_);
+  if (resume_snapshots_ > 0) {  // continuing: history so far, next snapshot after the restart time
+    write_history_rows(sim);
+    last_snapshot_time_ = sim.time();
+    next_snapshot_time_ = out.snapshot_interval * static_cast<double>(resume_snapshots_);
+    return;
+  }
   if (out.snapshot_interval > 0.0) {
     write_snapshot(sim);
     next_snapshot_time_ = out.snapshot_interval;
@@ -76,6 +85,8 @@ void RunOutput::after_step(const Simulation& sim) {
   if (interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9)) {
     write_snapshot(sim);
     while (next_snapshot_time_ <= sim.time() * (1.0 + 1e-9)) next_snapshot_time_ += interval;
+    std::fflush(history_);
+    write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, snapshots_->count());
   }
 }
 

@@ -4,6 +4,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -21,7 +22,15 @@ class ParticleSnapshotWriter;
 class RunOutput {
  public:
   /// Creates the directory. Throws std::runtime_error if it cannot.
-  explicit RunOutput(std::filesystem::path directory);
+  /// resume_snapshots > 0 continues a restarted run in place: the history
+  /// is rewritten from the restored one and the snapshot file keeps its
+  /// first resume_snapshots snapshots.
+  explicit RunOutput(std::filesystem::path directory, std::size_t resume_snapshots = 0);
+
+  /// Where the scene came from; stored in restart.h5 (written at every
+  /// snapshot interval) so `foisph run --restart DIR` can continue the run.
+  std::string scene_path;
+  std::vector<std::string> scene_overrides;
   ~RunOutput();
 
   /// Called with the summary before it is written, to add figures
@@ -49,6 +58,7 @@ class RunOutput {
   std::unique_ptr<ParticleSnapshotWriter> snapshots_;
   double next_snapshot_time_ = 0.0;
   double last_snapshot_time_ = -1.0;
+  std::size_t resume_snapshots_ = 0;
 };
 
 /// Writes `json` to `path` through a temporary file and a rename.

@@ -120,8 +120,8 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
   history_.wall_disc_pressure.resize(walls_.size());
 
   for (std::size_t i = 0; i < particles_.size(); ++i) {
-    initial_mass_ += particles_.m[i];
-    initial_momentum_ += particles_.m[i] * particles_.v[i];
+    state_.initial_mass += particles_.m[i];
+    state_.initial_momentum += particles_.m[i] * particles_.v[i];
   }
   initialise_rates();
 }
@@ -139,15 +139,15 @@ void Simulation::initialise_rates() {
   }
   // A safe first step: a fraction of the CFL estimate on the initial state
   // (the source had to set it by hand, physics.md §2).
-  first_dt_ = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
-  dt_ = first_dt_;
+  state_.first_dt = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
+  state_.dt = state_.first_dt;
   evaluate_rates();
   double kinetic = 0.0, internal = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     kinetic += 0.5 * particles_.m[i] * particles_.v[i].squaredNorm();
     internal += particles_.m[i] * particles_.e[i];
   }
-  initial_energy_ = kinetic + internal;
+  state_.initial_energy = kinetic + internal;
 }
 
 void Simulation::evaluate_rates() {
@@ -165,7 +165,7 @@ void Simulation::evaluate_rates() {
     std::fill(P.f_ext.begin(), P.f_ext.end(), Vec3::Zero());
     std::fill(wall_loads_.begin(), wall_loads_.end(), contact::WallLoad{});
     for (const ContactPair& c : contacts_)
-      wall_loads_[c.wall] += contact::apply_wall_contact(P, walls_[c.wall], c.params, dt_);
+      wall_loads_[c.wall] += contact::apply_wall_contact(P, walls_[c.wall], c.params, state_.dt);
   }
   {
     auto t = timer_.time(Stage::SphRates);
@@ -189,7 +189,7 @@ void Simulation::update_smoothing_lengths() {
 void Simulation::step() {
   sph::ParticleSet& P = particles_;
   const std::size_t n = P.size();
-  const double dt = dt_;
+  const double dt = state_.dt;
   const bool leapfrog = scene_.run.integrator == "leapfrog";
   {
     auto t = timer_.time(Stage::Integration);
@@ -254,34 +254,37 @@ void Simulation::step() {
     }
     update_smoothing_lengths();
   }
-  external_work_ += work;
-  time_ += dt;
-  ++steps_;
+  state_.external_work += work;
+  state_.time += dt;
+  ++state_.steps;
   record_history();
+  remove_escaped_particles();
   check_state();
-  dt_ = next_time_step();
+  state_.dt = next_time_step();
 }
 
 double Simulation::next_time_step() const {
   const double dt_cfl = sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
-  return std::min(dt_cfl, scene_.run.max_dt_growth * dt_);
+  return std::min(dt_cfl, scene_.run.max_dt_growth * state_.dt);
 }
 
 void Simulation::record_history() {
   const sph::ParticleSet& P = particles_;
-  double kinetic = 0.0, internal = 0.0, p_max = max_particle_pressure_;
+  double kinetic = 0.0, internal = 0.0, p_max = state_.max_particle_pressure;
   for (std::size_t i = 0; i < P.size(); ++i) {
     kinetic += 0.5 * P.m[i] * P.v[i].squaredNorm();
     internal += P.m[i] * P.e[i];
     p_max = std::max(p_max, P.p[i]);
   }
-  max_particle_pressure_ = p_max;
-  const double contact_energy = -external_work_;  // absorbed by the walls' springs
+  state_.max_particle_pressure = p_max;
+  state_.sound_speed_clamps = eos_counters_.sound_speed_clamps;
+  state_.tension_clips = eos_counters_.tension_clips;
+  const double contact_energy = -state_.external_work;  // absorbed by the walls' springs
   const double total = kinetic + internal + contact_energy;
   History& H = history_;
   // Forces act at the step midpoint.
-  H.time.push_back(time_ - 0.5 * dt_);
-  H.dt.push_back(dt_);
+  H.time.push_back(state_.time - 0.5 * state_.dt);
+  H.dt.push_back(state_.dt);
   double force = 0.0;
   for (std::size_t w = 0; w < walls_.size(); ++w) {
     const contact::WallLoad& load = wall_loads_[w];
@@ -289,16 +292,48 @@ void Simulation::record_history() {
     H.wall_force[w].push_back(load.normal_force);
     const double r = walls_[w].pressure_disc_radius;
     H.wall_disc_pressure[w].push_back(r > 0.0 ? load.disc_force / (std::numbers::pi * r * r) : 0.0);
-    max_penetration_ = std::max(max_penetration_, load.max_penetration);
+    state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
   }
   H.force.push_back(force);
-  if (force > 0.0 && first_contact_time_ < 0.0) first_contact_time_ = time_ - dt_;
+  if (force > 0.0 && state_.first_contact_time < 0.0) state_.first_contact_time = state_.time - state_.dt;
   H.kinetic.push_back(kinetic);
   H.internal.push_back(internal);
   H.contact.push_back(contact_energy);
   H.total.push_back(total);
-  if (initial_energy_ > 0.0)
-    max_energy_error_ = std::max(max_energy_error_, std::abs(total - initial_energy_) / initial_energy_);
+  if (state_.initial_energy > 0.0)
+    state_.max_energy_error = std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
+}
+
+void Simulation::remove_escaped_particles() {
+  // Particles that leave the scene's domain are removed; their mass and
+  // momentum are counted so the balances still close.
+  sph::ParticleSet& P = particles_;
+  const Vec3 lo = to_vec(scene_.run.domain_min), hi = to_vec(scene_.run.domain_max);
+  std::vector<char> keep;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    const bool inside = (P.x[i].array() >= lo.array()).all() && (P.x[i].array() <= hi.array()).all();
+    if (inside) continue;
+    if (keep.empty()) keep.assign(P.size(), 1);
+    keep[i] = 0;
+    state_.removed_mass += P.m[i];
+    state_.removed_momentum += P.m[i] * P.v[i];
+    ++state_.removed_particles;
+  }
+  if (!keep.empty()) {
+    P.compact(keep);
+    if (P.size() == 0) throw RunAborted("every particle has left the domain at t = " + std::to_string(state_.time) + " s");
+  }
+}
+
+void Simulation::restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
+                         const std::vector<Vec3>& neighbour_reference, double neighbour_h_max,
+                         std::size_t neighbour_builds) {
+  particles_ = particles;
+  state_ = state;
+  history_ = history;
+  eos_counters_.sound_speed_clamps = state.sound_speed_clamps;
+  eos_counters_.tension_clips = state.tension_clips;
+  neighbours_.restore(particles_, skin_, neighbour_reference, neighbour_h_max, neighbour_builds);
 }
 
 void Simulation::check_state() const {
@@ -312,43 +347,57 @@ void Simulation::check_state() const {
     else if (!std::isfinite(P.p[i])) field = "pressure";
     if (field) {
       std::ostringstream msg;
-      msg << "non-finite or invalid " << field << " at step " << steps_ << ", t = " << time_
+      msg << "non-finite or invalid " << field << " at step " << state_.steps << ", t = " << state_.time
           << " s, particle id " << P.id[i] << " at (" << P.x[i].transpose() << ")";
       throw RunAborted(msg.str());
     }
   }
-  if (dt_ < scene_.run.min_dt_fraction * first_dt_) {
+  // Smoothing lengths held at the lower bound mean compression beyond any
+  // physical state (h = 0.2 h0 is rho/rho0 = 125): the run has collapsed.
+  std::size_t at_lower_bound = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.h[i] <= scene_.run.h_min_ratio * P.h0[i] * (1.0 + 1e-12)) ++at_lower_bound;
+  if (at_lower_bound > std::max<std::size_t>(1, P.size() / 100)) {
     std::ostringstream msg;
-    msg << "time step collapsed to " << dt_ << " s (< " << scene_.run.min_dt_fraction
-        << " x first step " << first_dt_ << " s) at step " << steps_ << ", t = " << time_ << " s";
+    msg << at_lower_bound << " of " << P.size() << " particles have their smoothing length at the lower bound "
+        << scene_.run.h_min_ratio << " h0 at step " << state_.steps << ", t = " << state_.time << " s";
+    throw RunAborted(msg.str());
+  }
+  if (state_.dt < scene_.run.min_dt_fraction * state_.first_dt) {
+    std::ostringstream msg;
+    msg << "time step collapsed to " << state_.dt << " s (< " << scene_.run.min_dt_fraction
+        << " x first step " << state_.first_dt << " s) at step " << state_.steps << ", t = " << state_.time << " s";
     throw RunAborted(msg.str());
   }
 }
 
 void Simulation::run(RunOutput* output) {
   const auto start = std::chrono::steady_clock::now();
-  auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); };
+  const double earlier = state_.wall_seconds;  // a restarted run adds to the time already spent
+  auto elapsed = [&] {
+    return earlier + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
   if (output) {
     auto t = timer_.time(Stage::Output);
     output->begin(*this);
   }
   const double end = scene_.run.end_time;
   try {
-    while (time_ < end * (1.0 - 1e-12)) {
-      dt_ = std::min(dt_, end - time_);
+    while (state_.time < end * (1.0 - 1e-12)) {
+      state_.dt = std::min(state_.dt, end - state_.time);
       step();
-      wall_seconds_ = elapsed();
+      state_.wall_seconds = elapsed();
       if (output) {
         auto t = timer_.time(Stage::Output);
         output->after_step(*this);
       }
     }
   } catch (const RunAborted& e) {
-    wall_seconds_ = elapsed();
+    state_.wall_seconds = elapsed();
     if (output) output->finish(*this, "aborted", e.what());
     throw;
   }
-  wall_seconds_ = elapsed();
+  state_.wall_seconds = elapsed();
   if (output) {
     auto t = timer_.time(Stage::Output);
     output->finish(*this, "ok", "");
@@ -361,13 +410,13 @@ nlohmann::json Simulation::summary() const {
   j["scene"] = scene_.path;
   j["name"] = scene_.run.name;
   j["particles"] = particles_.size();
-  j["steps"] = steps_;
-  j["wall_s"] = wall_seconds_;
-  const double particle_steps = static_cast<double>(steps_) * static_cast<double>(particles_.size());
-  j["ns_per_particle_step"] = particle_steps > 0 ? 1e9 * wall_seconds_ / particle_steps : 0.0;
-  j["sim_time_s"] = time_;
-  j["mass_kg"] = initial_mass_;
-  j["momentum_Ns"] = initial_momentum_.norm();
+  j["steps"] = state_.steps;
+  j["wall_s"] = state_.wall_seconds;
+  const double particle_steps = static_cast<double>(state_.steps) * static_cast<double>(particles_.size());
+  j["ns_per_particle_step"] = particle_steps > 0 ? 1e9 * state_.wall_seconds / particle_steps : 0.0;
+  j["sim_time_s"] = state_.time;
+  j["mass_kg"] = state_.initial_mass;
+  j["momentum_Ns"] = state_.initial_momentum.norm();
   j["impulse_Ns"] = impulse(H.force, H.dt);
   j["peak_force_N"] = H.force.empty() ? 0.0 : *std::max_element(H.force.begin(), H.force.end());
   j["peak_force_window_s"] = scene_.output.peak_window;
@@ -376,24 +425,25 @@ nlohmann::json Simulation::summary() const {
   for (const auto& series : H.wall_disc_pressure)
     for (double p : series) p_wall = std::max(p_wall, p);
   j["max_wall_pressure_Pa"] = p_wall;
-  j["max_particle_pressure_Pa"] = max_particle_pressure_;
-  j["max_penetration_m"] = max_penetration_;
-  j["first_contact_s"] = first_contact_time_;
-  if (first_contact_time_ >= 0.0)
-    j["impulse_95_after_contact_s"] = time_to_impulse_fraction(H.time, H.force, H.dt, 0.95, first_contact_time_);
-  j["energy_initial_J"] = initial_energy_;
-  j["energy_error"] = initial_energy_ > 0.0 && !H.total.empty()
-                          ? std::abs(H.total.back() - initial_energy_) / initial_energy_
+  j["max_particle_pressure_Pa"] = state_.max_particle_pressure;
+  j["max_penetration_m"] = state_.max_penetration;
+  j["first_contact_s"] = state_.first_contact_time;
+  if (state_.first_contact_time >= 0.0)
+    j["impulse_95_after_contact_s"] = time_to_impulse_fraction(H.time, H.force, H.dt, 0.95, state_.first_contact_time);
+  j["energy_initial_J"] = state_.initial_energy;
+  j["energy_error"] = state_.initial_energy > 0.0 && !H.total.empty()
+                          ? std::abs(H.total.back() - state_.initial_energy) / state_.initial_energy
                           : 0.0;
-  j["energy_error_max"] = max_energy_error_;
+  j["energy_error_max"] = state_.max_energy_error;
   if (!H.total.empty()) {
     j["energy_final_J"] = {{"kinetic", H.kinetic.back()},
                            {"internal", H.internal.back()},
                            {"contact", H.contact.back()},
                            {"total", H.total.back()}};
   }
-  j["removed_particles"] = removed_particles_;
-  j["removed_mass_kg"] = removed_mass_;
+  j["removed_particles"] = state_.removed_particles;
+  j["removed_mass_kg"] = state_.removed_mass;
+  j["removed_momentum_Ns"] = state_.removed_momentum.norm();
   j["sound_speed_clamps"] = eos_counters_.sound_speed_clamps;
   j["tension_clips"] = eos_counters_.tension_clips;
   j["neighbour_builds"] = neighbours_.n_builds();

@@ -29,6 +29,26 @@ struct History {
   std::vector<double> kinetic, internal, contact, total;  ///< J
 };
 
+/// The scalars of a run that, with the particles and the history, make up
+/// its full state (what a restart file holds).
+struct RunState {
+  double time = 0.0, dt = 0.0, first_dt = 0.0;
+  std::uint64_t steps = 0;
+  double external_work = 0.0;  ///< J, work done on particles by contact forces
+  double initial_energy = 0.0;
+  double max_energy_error = 0.0;
+  double max_particle_pressure = 0.0;
+  double max_penetration = 0.0;
+  double first_contact_time = -1.0;
+  double wall_seconds = 0.0;
+  double removed_mass = 0.0;
+  std::uint64_t removed_particles = 0;
+  double initial_mass = 0.0;
+  sph::Vec3 initial_momentum = sph::Vec3::Zero();
+  sph::Vec3 removed_momentum = sph::Vec3::Zero();
+  std::uint64_t sound_speed_clamps = 0, tension_clips = 0;
+};
+
 /// Built bodies, for reporting.
 struct BodyInfo {
   std::string name;
@@ -62,9 +82,18 @@ class Simulation {
   const History& history() const { return history_; }
   const sph::RateCounters& rate_counters() const { return rate_counters_; }
   const StageTimer& timer() const { return timer_; }
-  double time() const { return time_; }
-  double dt() const { return dt_; }
-  std::uint64_t steps() const { return steps_; }
+  double time() const { return state_.time; }
+  double dt() const { return state_.dt; }
+  std::uint64_t steps() const { return state_.steps; }
+  const RunState& state() const { return state_; }
+  const sph::NeighbourList& neighbour_list() const { return neighbours_; }
+
+  /// Replaces the run's state by a saved one (restart): particles in their
+  /// saved order, scalars, history and the neighbour list's reference
+  /// positions, so the continued run repeats the uninterrupted one.
+  void restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
+               const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max,
+               std::size_t neighbour_builds);
   /// Shell data allocated for this scene (0 for a scene without shells).
   std::size_t shell_bytes() const { return 0; }
 
@@ -77,6 +106,7 @@ class Simulation {
   void update_smoothing_lengths();
   void record_history();
   void check_state() const;
+  void remove_escaped_particles();
   double next_time_step() const;
 
   Scene scene_;
@@ -95,22 +125,10 @@ class Simulation {
   sph::EosCounters eos_counters_;
   StageTimer timer_;
   History history_;
+  double skin_ = 0.0;
   std::vector<contact::WallLoad> wall_loads_;  // current evaluation
 
-  double time_ = 0.0, dt_ = 0.0, first_dt_ = 0.0;
-  std::uint64_t steps_ = 0;
-  double skin_ = 0.0;
-  double external_work_ = 0.0;      // J, work done on particles by contact forces
-  double initial_energy_ = 0.0;
-  double max_energy_error_ = 0.0;
-  double max_particle_pressure_ = 0.0;
-  double max_penetration_ = 0.0;
-  double first_contact_time_ = -1.0;
-  double wall_seconds_ = 0.0;
-  double removed_mass_ = 0.0;
-  std::size_t removed_particles_ = 0;
-  double initial_mass_ = 0.0;
-  sph::Vec3 initial_momentum_ = sph::Vec3::Zero();
+  RunState state_;
 };
 
 }  // namespace foisph::cases

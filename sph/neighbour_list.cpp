@@ -20,12 +20,25 @@ void NeighbourList::build(ParticleSet& particles, double skin) {
   skin_ = skin;
   h_max_at_build_ = max_of(particles.h);
   const double radius = Kernel3D::kSupport * h_max_at_build_ + skin;
-  const std::size_t n = particles.size();
 
   cells_.build(particles.x, radius);
   particles.permute(cells_.order());
-  cells_.build(particles.x, radius);  // rebin the sorted particles (now in cell order)
+  list_pairs(particles, radius);
+  x_at_build_ = particles.x;
+}
 
+void NeighbourList::restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build,
+                            double h_max_at_build, std::size_t n_builds) {
+  skin_ = skin;
+  h_max_at_build_ = h_max_at_build;
+  n_builds_ = n_builds;
+  list_pairs(particles, Kernel3D::kSupport * std::max(h_max_at_build, max_of(particles.h)) + skin);
+  x_at_build_ = x_at_build;
+}
+
+void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
+  const std::size_t n = particles.size();
+  cells_.build(particles.x, radius);  // bins the particles in their current order
   const double radius2 = radius * radius;
   std::vector<std::uint32_t> counts(n, 0);
   offsets_.assign(n + 1, 0);
@@ -51,7 +64,6 @@ void NeighbourList::build(ParticleSet& particles, double skin) {
     // Ascending neighbour order: memory-friendly and independent of cell walk.
     std::sort(indices_.begin() + offsets_[i], indices_.begin() + offsets_[i + 1]);
   }
-  x_at_build_ = particles.x;
 }
 
 bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {

@@ -18,6 +18,15 @@ class NeighbourList {
   /// then lists all pairs closer than 2 h_max + skin.
   void build(ParticleSet& particles, double skin);
 
+  /// Lists the pairs for the particles in their current order (no
+  /// reordering) and takes the given reference state, so a restarted run
+  /// rebuilds exactly when the uninterrupted one did.
+  void restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build,
+               double h_max_at_build, std::size_t n_builds);
+
+  const std::vector<Vec3>& reference_positions() const { return x_at_build_; }
+  double reference_h_max() const { return h_max_at_build_; }
+
   /// True when some pair may have come inside the kernel support without
   /// being listed: relative displacement since the build plus the growth
   /// of h_max has used up the skin.
@@ -32,6 +41,8 @@ class NeighbourList {
   bool empty() const { return offsets_.empty(); }
 
  private:
+  void list_pairs(const ParticleSet& particles, double radius);
+
   CellList cells_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;

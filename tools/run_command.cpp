@@ -10,9 +10,11 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <optional>
 #include <stdexcept>
 
 #include "cases/run_guard.h"
+#include "cases/restart_file.h"
 #include "cases/run_output.h"
 #include "cases/scene_loader.h"
 #include "cases/simulation.h"
@@ -28,6 +30,7 @@ struct RunOptions {
   std::string scene;
   std::vector<std::string> overrides;
   std::string out;
+  std::string restart;  ///< run directory to continue
   int threads = 0;
   bool quiet = false;
 };
@@ -44,6 +47,7 @@ RunOptions parse_options(const std::vector<std::string>& args) {
     if (a == "--set") o.overrides.push_back(value());
     else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
     else if (a == "--out") o.out = value();
+    else if (a == "--restart") o.restart = value();
     else if (a == "--threads") {
       const std::string& v = value();
       try {
@@ -58,7 +62,9 @@ RunOptions parse_options(const std::vector<std::string>& args) {
     else if (o.scene.empty()) o.scene = a;
     else throw std::invalid_argument("more than one scene given ('" + o.scene + "', '" + a + "')");
   }
-  if (o.scene.empty()) throw std::invalid_argument("no scene file given");
+  if (o.scene.empty() && o.restart.empty()) throw std::invalid_argument("no scene file given");
+  if (!o.scene.empty() && !o.restart.empty())
+    throw std::invalid_argument("give either a scene or --restart RUNDIR (the run knows its scene)");
   return o;
 }
 
@@ -148,15 +154,34 @@ int scene_help_command() {
 int run_command(const std::vector<std::string>& args) {
   RunOptions options;
   std::unique_ptr<cases::Simulation> sim;
+  std::size_t resume_snapshots = 0;
+  std::vector<std::string> overrides;
   try {
     options = parse_options(args);
-    const cases::Scene scene = cases::load_scene(options.scene, options.overrides);
+    overrides = options.overrides;
+    std::optional<cases::RestartData> restart;
+    if (!options.restart.empty()) {
+      restart = cases::read_restart(std::filesystem::path(options.restart) / "restart.h5");
+      options.scene = restart->scene_path;
+      // The saved overrides first, then any given now (e.g. a later end time).
+      overrides.insert(overrides.begin(), restart->overrides.begin(), restart->overrides.end());
+      options.out = options.restart;
+    }
+    const cases::Scene scene = cases::load_scene(options.scene, overrides);
     if (options.threads > 0) omp_set_num_threads(options.threads);
     sim = std::make_unique<cases::Simulation>(scene);
+    if (restart) {
+      sim->restore(restart->particles, restart->state, restart->history, restart->neighbour_reference,
+                   restart->neighbour_h_max, restart->neighbour_builds);
+      resume_snapshots = restart->snapshots;
+    }
   } catch (const cases::SceneError& e) {
     std::fprintf(stderr, "foisph: %s\n", e.what());
     return 2;
   } catch (const std::invalid_argument& e) {
+    std::fprintf(stderr, "foisph run: %s\n", e.what());
+    return 2;
+  } catch (const std::runtime_error& e) {  // unreadable restart file
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
   }
@@ -164,11 +189,13 @@ int run_command(const std::vector<std::string>& args) {
 
   std::unique_ptr<cases::RunOutput> output;
   try {
-    output = std::make_unique<cases::RunOutput>(options.out);
+    output = std::make_unique<cases::RunOutput>(options.out, resume_snapshots);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
   }
+  output->scene_path = std::filesystem::absolute(options.scene).string();
+  output->scene_overrides = overrides;
   const double cutoff = sim->scene().output.filter_cutoff;
   output->summary_hook = [cutoff](nlohmann::json& summary, const cases::Simulation& s) {
     summary["threads"] = omp_get_max_threads();

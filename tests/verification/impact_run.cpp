@@ -7,6 +7,7 @@
 
 #include "cases/force_metrics.h"
 #include "cases/scene_loader.h"
+#include "sph/eos_update.h"
 
 namespace foisph::verification {
 
@@ -33,13 +34,18 @@ ImpactFigures run_impact(const std::string& scene_file, const std::vector<std::s
 
   double first_contact = -1.0;
   const double early = 2.0 * body.pitch / fig.speed;
+  const double release = 0.5 * sim.bodies().at(0).diameter / sph::reference_sound_speed(sim.materials().at(0), 0.0);
   while (sim.time() < scene.run.end_time * (1 - 1e-12)) {
     sim.step();
     const sph::ParticleSet& P = sim.particles();
     if (first_contact < 0 && sim.history().force.back() > 0) first_contact = sim.time() - sim.history().dt.back();
     for (std::size_t i = 0; i < P.size(); ++i) {
       fig.p_max = std::max(fig.p_max, P.p[i]);
-      if (first_layer[P.id[i]]) fig.first_layer_p_max = std::max(fig.first_layer_p_max, P.p[i]);
+      const bool hugoniot_phase = first_contact >= 0 && sim.time() - first_contact < release;
+      if (hugoniot_phase && first_layer[P.id[i]] && P.p[i] > fig.first_layer_p_max) {
+        fig.first_layer_p_max = P.p[i];
+        fig.first_layer_p_max_time = sim.time() - first_contact;
+      }
       if (first_contact >= 0 && sim.time() - first_contact < early) fig.p_max_early = std::max(fig.p_max_early, P.p[i]);
     }
   }

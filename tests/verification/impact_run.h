@@ -18,7 +18,12 @@ struct ImpactFigures {
   double length = 0;            ///< m
   double first_contact = 0;     ///< s
   double peak_windowed = 0;     ///< N, highest 10 µs mean of the wall force
-  double first_layer_p_max = 0; ///< Pa, highest pressure of any particle of the nose layer
+  /// Pa, highest pressure of any particle of the nose layer while the
+  /// Hugoniot state holds at the wall centre: from first contact until the
+  /// lateral release wave reaches the axis, t < (D/2)/c0 (Wilbeck's
+  /// soft-body theory; later peaks belong to the stagnation flow).
+  double first_layer_p_max = 0;
+  double first_layer_p_max_time = 0;  ///< s after contact when it occurred
   double p_max = 0;             ///< Pa, highest pressure of any particle, any time
   double p_max_early = 0;       ///< Pa, highest pressure of any particle within 2 pitch/v of contact
   double mean_force_window = 0; ///< N, mean wall force over 0.3-0.8 L/v after contact

@@ -1,0 +1,36 @@
+#pragma once
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "cases/simulation.h"
+
+namespace foisph::cases {
+
+/// Everything a run needs to continue exactly where it was (issue: a
+/// restarted run matches an uninterrupted one to 1e-12 with the same
+/// thread count): the scene it came from, every particle array in double
+/// precision and in its current order, the run's scalars, its history and
+/// the neighbour list's reference state.
+struct RestartData {
+  std::string scene_path;
+  std::vector<std::string> overrides;
+  std::uint64_t snapshots = 0;  ///< snapshots written up to this state
+  sph::ParticleSet particles;
+  RunState state;
+  History history;
+  std::vector<sph::Vec3> neighbour_reference;
+  double neighbour_h_max = 0.0;
+  std::uint64_t neighbour_builds = 0;
+};
+
+/// Writes `path` through a temporary file and a rename, so a stopped run
+/// always leaves the previous or the new restart file, never half of one.
+void write_restart(const std::filesystem::path& path, const Simulation& sim, const std::string& scene_path,
+                   const std::vector<std::string>& overrides, std::uint64_t snapshots);
+
+/// Throws std::runtime_error naming the file and what is missing.
+RestartData read_restart(const std::filesystem::path& path);
+
+}  // namespace foisph::cases
