@@ -74,6 +74,10 @@ class Cli : public ::testing::Test {
            ("foisph_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(tmp_);
     fs::create_directories(tmp_);
+    // Idle OpenMP threads sleep instead of spinning: on a machine shared
+    // with other tests a spinning 2-thread run is ten times slower. Results
+    // do not depend on it.
+    ::setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(tmp_);
@@ -116,33 +120,44 @@ class Cli : public ::testing::Test {
 // Bad scenes: bird_plate.toml with one line changed.
 
 struct BadEdit {
-  std::string name;                    ///< file stem
-  std::string line;                    ///< the line of bird_plate.toml to replace (exact, trimmed of comment)
-  std::vector<std::string> with;       ///< replacement lines
-  int error_line_offset;               ///< which replacement line the error names
-  std::vector<std::string> expect;     ///< fragments stderr must hold (besides file and line)
+  std::string name;                 ///< file stem
+  std::string line;                 ///< replace the first line of bird_plate.toml starting with this
+  std::vector<std::string> with;    ///< replacement lines (none: delete)
+  int error_offset;                 ///< the replacement line the error names, or -1: see error_at
+  std::vector<std::string> expect;  ///< fragments stderr must hold (besides file and line)
+  std::string drop_until = {};      ///< also delete the lines after it, up to one starting with this
+  std::string error_at = {};        ///< error_offset -1: the error names the first line starting with this
 };
 
-/// Writes the edited scene; returns the 1-based line the error must name.
+/// Writes the edited scene; returns the 1-based line the error must name
+/// (-1 when the line to edit was not found).
 int write_edited_scene(const BadEdit& edit, const fs::path& path) {
   std::ifstream in(kBirdScene);
-  std::ofstream out(path);
-  int line_no = 0, error_line = 0;
-  bool done = false;
+  std::vector<std::string> lines;
+  bool done = false, dropping = false;
+  int error_line = 0;
   for (std::string line; std::getline(in, line);) {
     const std::string code = line.substr(0, line.find('#'));
+    if (dropping) {
+      if (code.rfind(edit.drop_until, 0) != 0) continue;
+      dropping = false;
+    }
     if (!done && code.rfind(edit.line, 0) == 0) {
       for (std::size_t k = 0; k < edit.with.size(); ++k) {
-        out << edit.with[k] << "\n";
-        ++line_no;
-        if (static_cast<int>(k) == edit.error_line_offset) error_line = line_no;
+        lines.push_back(edit.with[k]);
+        if (static_cast<int>(k) == edit.error_offset) error_line = static_cast<int>(lines.size());
       }
       done = true;
+      dropping = !edit.drop_until.empty();
       continue;
     }
-    out << line << "\n";
-    ++line_no;
+    lines.push_back(line);
   }
+  if (edit.error_offset < 0)
+    for (std::size_t k = 0; k < lines.size() && error_line == 0; ++k)
+      if (lines[k].rfind(edit.error_at, 0) == 0) error_line = static_cast<int>(k + 1);
+  std::ofstream out(path);
+  for (const auto& l : lines) out << l << "\n";
   return done ? error_line : -1;
 }
 
@@ -155,14 +170,19 @@ TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
       {"pitch_negative", "pitch = \"8 mm\"", {"pitch = \"-8 mm\""}, 0, {"body.bird.pitch", "(0, 1] m"}},
       {"cfl_one", "cfl = 0.3", {"cfl = 1.0"}, 0, {"run.cfl", "(0, 1)"}},
       {"cfl_above_one", "cfl = 0.3", {"cfl = 1.5"}, 0, {"run.cfl", "(0, 1)"}},
-      {"missing_material", "material = \"bird\"", {"material = \"pigeon\""}, 0,
+      // Missing material, three ways: the body names one that does not
+      // exist, the body names none, the scene defines none.
+      {"unknown_material", "material = \"bird\"", {"material = \"pigeon\""}, 0,
        {"material", "'pigeon'", "no [[material]]"}},
+      {"body_without_material", "material = \"bird\"", {}, -1, {"missing key 'material'", "[[body]]"}, "", "[[body]]"},
+      {"no_material_table", "[[material]]", {}, -1, {"material", "no [[material]]"}, "[[body]]", "material = "},
   };
   for (const BadEdit& edit : edits) {
     SCOPED_TRACE(edit.name);
     const fs::path scene = tmp_ / (edit.name + ".toml");
     const int line = write_edited_scene(edit, scene);
-    ASSERT_GT(line, 0) << "bird_plate.toml has no line starting with '" << edit.line << "'";
+    ASSERT_GT(line, 0) << "bird_plate.toml has no line starting with '" << edit.line << "' (or '" << edit.error_at
+                       << "')";
     const fs::path out = tmp_ / ("out_" + edit.name);
     const Result r = run(scene.string(), out, {});
     EXPECT_EQ(r.code, 2) << r.err;
@@ -292,19 +312,9 @@ TEST_F(Cli, ShortRunWritesSummaryHistoryAndSnapshots) {
   EXPECT_GE(s.value("snapshots", 0), 2) << "a snapshot at t = 0 and at the end";
 }
 
-TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
-  // The default scene at its own 8 mm pitch, through first contact (~17 us)
-  // to 0.1 ms.
-  const std::vector<std::string> overrides{"run.end_time=\"0.1 ms\""};
-  const Result r1 = run(kBirdScene, tmp_ / "t1", overrides, 1);
-  ASSERT_EQ(r1.code, 0) << r1.err;
-  const Result r2 = run(kBirdScene, tmp_ / "t2", overrides, 2);
-  ASSERT_EQ(r2.code, 0) << r2.err;
-  const json a = read_summary(tmp_ / "t1"), b = read_summary(tmp_ / "t2");
-  EXPECT_EQ(a["threads"], 1);
-  EXPECT_EQ(b["threads"], 2);
-  ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
-
+/// Every figure of two summaries agrees to 1e-10 relative (integers
+/// exactly), except timings and the thread count.
+void expect_same_figures(const json& a, const json& b) {
   auto same = [](const json& x, const json& y, double rel) {
     if (x.is_number_integer() && y.is_number_integer()) return x == y;
     if (!x.is_number() || !y.is_number()) return x == y;
@@ -315,7 +325,6 @@ TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
     ASSERT_TRUE(a.contains(key)) << key;
     EXPECT_TRUE(same(a[key], b[key], 1e-10)) << key << ": " << a[key] << " vs " << b[key];
   }
-  // Every other figure too, except timings and the thread count.
   const std::set<std::string> timing{"wall_s", "ns_per_particle_step", "stage_seconds", "threads"};
   std::size_t n_compared = 0;
   for (const auto& [key, value] : a.items()) {
@@ -330,6 +339,36 @@ TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
     }
   }
   EXPECT_GT(n_compared, 15u);
+}
+
+TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
+  // The default scene at its own 8 mm pitch (viscous kernel), through first
+  // contact (~17 us) to 0.1 ms.
+  const std::vector<std::string> overrides{"run.end_time=\"0.1 ms\""};
+  const Result r1 = run(kBirdScene, tmp_ / "t1", overrides, 1);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const Result r2 = run(kBirdScene, tmp_ / "t2", overrides, 2);
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const json a = read_summary(tmp_ / "t1"), b = read_summary(tmp_ / "t2");
+  EXPECT_EQ(a["threads"], 1);
+  EXPECT_EQ(b["threads"], 2);
+  ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
+  expect_same_figures(a, b);
+}
+
+TEST_F(Cli, SameFiguresAtOneAndTwoThreadsInviscidTabulatedIce) {
+  // C2 tabulated ice (inviscid kernel, per-particle EOS history) at 2 mm to 50 us.
+  const std::string scene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/ice_plate_tabulated_213.toml";
+  const std::vector<std::string> overrides{"run.end_time=\"50 us\"", "body.ice.pitch=\"2 mm\""};
+  const Result r1 = run(scene, tmp_ / "t1", overrides, 1);
+  ASSERT_EQ(r1.code, 0) << r1.err;
+  const Result r2 = run(scene, tmp_ / "t2", overrides, 2);
+  ASSERT_EQ(r2.code, 0) << r2.err;
+  const json a = read_summary(tmp_ / "t1"), b = read_summary(tmp_ / "t2");
+  EXPECT_EQ(a["rate_kernel"], "inviscid");
+  EXPECT_EQ(b["threads"], 2);
+  ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
+  expect_same_figures(a, b);
 }
 
 TEST_F(Cli, DefaultSceneOutputStaysUnder50MB) {
