@@ -327,13 +327,16 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     const double t = thickness_, A = fr.area, Q = hg_coef_;
     double Qh[5];
     if (hourglass_ == HourglassControl::viscous) {
-      // r = 4 Q rho c t sqrt(A): Q is the fraction of critical damping of the
-      // one-element membrane hourglass mode.
+      // Q is the fraction of critical damping of each one-element hourglass
+      // mode (membrane, out-of-plane w, rotation), each with its own
+      // frequency: r_m = 4 Q rho c t sqrt(A), r_w = 4 Q rho c t^2,
+      // r_theta = Q rho c t^2 A / 2 (c the bar wave speed of the section).
       const double rho = areal_density_ / t;
       const double c = std::sqrt(E_hg_ / rho);
       const double rm = 4.0 * Q * rho * c * t * std::sqrt(A);
-      const double rt = rm * t * t / 12.0;
-      const double rr[5] = {rm, rm, rm, rt, rt};
+      const double rw = 4.0 * Q * rho * c * t * t;
+      const double rt = 0.5 * Q * rho * c * t * t * A;
+      const double rr[5] = {rm, rm, rw, rt, rt};
       for (int k = 0; k < 5; ++k) {
         Qh[k] = rr[k] * qd[k];
         dW_hg += Qh[k] * qd[k] * dt;

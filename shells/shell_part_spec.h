@@ -49,7 +49,9 @@ enum class HourglassControl { viscous, stiffness };
 struct FormulationSpec {
   ElementFormulation kind = ElementFormulation::reduced_bt;
   HourglassControl hourglass = HourglassControl::viscous;
-  double hourglass_coefficient = 0.1;  ///< allowed (0, 0.5]
+  /// viscous: fraction of critical damping of each one-element hourglass mode;
+  /// stiffness: fraction of the mode stiffness. Allowed (0, 0.5].
+  double hourglass_coefficient = 0.05;
 };
 
 /// One ply: angle from element edge 1->2 about the element normal.

@@ -168,3 +168,50 @@ TEST(CantileverPlate, LargeDeflectionElastica) {
     EXPECT_NEAR(u / 0.05643, 1.0, 0.05) << name;
   }
 }
+
+// Energy health under an impact-like load (physics.md §9): a clamped
+// Al-6061-T6 plate (Johnson-Cook) given a smooth 100 m/s velocity bump.
+// With no external work, kinetic + internal + hourglass (+ eroded) stays
+// within 3% of the initial kinetic energy; hourglass work < 10% of internal
+// energy for the reduced element (viscous, default coefficient); the
+// reduced and full elements agree on the internal energy within 10%.
+TEST(PlateImpact, EnergyHealthBothFormulations) {
+  double ie[2] = {0.0, 0.0};
+  for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    ShellPartSpec s;
+    s.name = "al-plate";
+    s.geometry = RectangularPlate{.length = 0.2, .width = 0.2, .element_size = 0.005};
+    s.formulation.kind = f;
+    s.section = IsotropicSection{.thickness_m = 0.002, .material = "Al-6061-T6", .n_points = 5};
+    for (const char* e : {"x_min", "x_max", "y_min", "y_max"})
+      s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = e, .box = {}, .ids = {}}});
+    ShellModel m = build_shell_model(s, builtin_materials());
+    for (int i = 0; i < m.n_nodes(); ++i) {
+      const auto& x = m.positions()[i];
+      const double r = std::hypot(x.x() - 0.1, x.y() - 0.1);
+      if (r < 0.03) m.velocities()[i].z() = 100.0 * std::pow(std::cos(0.5 * std::numbers::pi * r / 0.03), 2);
+    }
+    m.compute_forces(0.0);
+    const double e0 = m.energies().kinetic;
+    double dt = 0.9 * m.stable_time_step();
+    int n = 0;
+    while (m.time() < 1e-3) {
+      run_steps(m, 1, dt, nullptr, nullptr);
+      if (++n % 16 == 0) dt = 0.9 * m.stable_time_step();
+    }
+    const ShellEnergies en = m.energies();
+    const double sum = en.kinetic + en.internal + en.hourglass + en.eroded();
+    double ep = 0.0;
+    for (int e = 0; e < m.n_elements(); ++e) ep = std::max(ep, m.element_plastic_strain(e));
+    const int k = f == ElementFormulation::reduced_bt ? 0 : 1;
+    ie[k] = en.internal;
+    std::printf("plate impact %s: KE0 %.3f J, KE %.3f IE %.3f HG %.3f eroded %.3f J, balance %.4f, HG/IE %.3f, "
+                "max eps_p %.3f\n",
+                k ? "full_2x2" : "reduced_bt", e0, en.kinetic, en.internal, en.hourglass, en.eroded(), sum / e0,
+                en.hourglass / en.internal, ep);
+    EXPECT_NEAR(sum / e0, 1.0, 0.03);
+    EXPECT_LT(en.hourglass / en.internal, 0.10);
+    EXPECT_GT(ep, 0.01);
+  }
+  EXPECT_NEAR(ie[0] / ie[1], 1.0, 0.10);
+}
