@@ -15,5 +15,5 @@ add_library(foisph_cases
   simulation.cpp
 )
 target_include_directories(foisph_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foisph_cases PUBLIC foisph_scene foisph_contact foisph_sph
+target_link_libraries(foisph_cases PUBLIC foisph_scene foisph_contact foisph_sph foisph_ingestion
   nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5)

@@ -96,6 +96,12 @@ void RunOutput::finish(const Simulation& sim, const std::string& status, const s
     std::fflush(history_);
   }
   if (snapshots_ && sim.time() != last_snapshot_time_) write_snapshot(sim);
+  for (std::size_t k = 0; k < sim.probes().size(); ++k) {
+    const std::string name = sim.scene().probes[k].name;
+    sim.probes()[k].write_history_csv((dir_ / (name + "_ingestion.csv")).string());
+    sim.probes()[k].grid().write((dir_ / (name + "_ingestion.vdb")).string(),
+                                 {{"units", "kg"}, {"probe", name}});
+  }
   nlohmann::json summary = sim.summary();
   summary["status"] = status;
   if (!reason.empty()) summary["reason"] = reason;

@@ -87,6 +87,20 @@ struct ContactSpec {
   double damping = 0.25;           ///< fraction of critical damping of the penalty spring, [0, 1]
 };
 
+/// An ingestion probe (issue: fragments and ingestion accounting): a plane
+/// that counts the mass crossing it along its normal, split into the core
+/// (within splitter_radius of the probe axis through `point`) and the bypass
+/// (out to outer_radius), with a sparse OpenVDB grid of crossing mass.
+struct ProbeSpec {
+  std::string name;
+  std::string type = "ingestion";
+  std::array<double, 3> point{0, 0, 0};   ///< m, centre of the plane (on the engine axis)
+  std::array<double, 3> normal{0, 0, -1}; ///< unit, direction of the flow counted as ingestion
+  double splitter_radius = 0.0;           ///< m, core / bypass boundary, > 0
+  double outer_radius = 0.0;              ///< m, outer edge of the bypass, >= splitter_radius
+  double voxel_size = 0.0;                ///< m, crossing-mass grid voxel, > 0
+};
+
 struct Scene {
   std::string path;  ///< the file it came from
   RunSettings run;
@@ -95,6 +109,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<WallSpec> walls;
   std::vector<ContactSpec> contacts;
+  std::vector<ProbeSpec> probes;
 };
 
 }  // namespace foisph::cases

@@ -215,6 +215,22 @@ const ParameterSchema& contact_schema() {
   return s;
 }
 
+const ParameterSchema& probe_schema() {
+  static const ParameterSchema s = [] {
+    const ProbeSpec d;
+    ParameterSchema p("[[probe]]");
+    p.required_string("name", {}, "probe name (summary keys and file names)")
+        .string("type", d.type, {"ingestion"}, "what the probe measures")
+        .vector3("point", D::length, d.point, "centre of the probe plane, on the engine axis")
+        .vector3("normal", D::dimensionless, d.normal, "direction of the flow counted as ingestion (normalised)")
+        .required_real("splitter_radius", D::length, Range::open(0, 1e3), "core / bypass boundary radius")
+        .required_real("outer_radius", D::length, Range::open(0, 1e3), "outer edge of the bypass")
+        .real("voxel_size", D::length, 5e-3, Range::open(0, 1), "voxel of the crossing-mass grid");
+    return p;
+  }();
+  return s;
+}
+
 struct TopTable {
   const char* name;
   bool array;  // [[name]] rather than [name]
@@ -224,6 +240,7 @@ struct TopTable {
 const TopTable kTopTables[] = {
     {"run", false, run_schema},         {"output", false, output_schema}, {"material", true, material_schema},
     {"body", true, body_schema},        {"wall", true, wall_schema},      {"contact", true, contact_schema},
+    {"probe", true, probe_schema},
 };
 
 const TopTable* find_top(const std::string& name) {
@@ -279,7 +296,7 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     if (s.empty()) fail("empty segment in key path '" + path + "'");
 
   const TopTable* top = find_top(seg[0]);
-  if (!top) fail("unknown table '" + seg[0] + "' in key path '" + path + "' (allowed: run, output, material, body, wall, contact)");
+  if (!top) fail("unknown table '" + seg[0] + "' in key path '" + path + "' (allowed: run, output, material, body, wall, contact, probe)");
 
   toml::table* target = nullptr;
   std::string key;
@@ -625,6 +642,24 @@ WallSpec read_wall(const toml::table& t, const SceneSource& src, const std::stri
   return w;
 }
 
+ProbeSpec read_probe(const toml::table& t, const SceneSource& src, const std::string& name) {
+  ParameterReader r(t, probe_schema(), src, "probe." + name, "[[probe]] '" + name + "'");
+  r.check_keys();
+  ProbeSpec p;
+  p.name = r.string("name");
+  check_name(r, "name", p.name);
+  p.type = r.string("type");
+  p.point = r.vector3("point");
+  p.normal = unit_vector(r, "normal");
+  p.splitter_radius = r.real("splitter_radius");
+  p.outer_radius = r.real("outer_radius");
+  p.voxel_size = r.real("voxel_size");
+  if (p.outer_radius < p.splitter_radius)
+    r.fail_at("outer_radius", "probe." + name + ".outer_radius = " + format_number(p.outer_radius) +
+                                  " m: must be >= splitter_radius (" + format_number(p.splitter_radius) + " m)");
+  return p;
+}
+
 ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std::string& name,
                          const std::vector<BodySpec>& bodies, const std::vector<WallSpec>& walls) {
   ParameterReader r(t, contact_schema(), src, "contact." + name, "[[contact]] '" + name + "'");
@@ -718,6 +753,7 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
   for (const auto& [t, name] : elements(root, "wall", src)) scene.walls.push_back(read_wall(*t, src, name));
   for (const auto& [t, name] : elements(root, "contact", src))
     scene.contacts.push_back(read_contact(*t, src, name, scene.bodies, scene.walls));
+  for (const auto& [t, name] : elements(root, "probe", src)) scene.probes.push_back(read_probe(*t, src, name));
   return scene;
 }
 

@@ -115,6 +115,9 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
     contacts_.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty_scale,
                               c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
   }
+  for (const ProbeSpec& p : scene_.probes)
+    probes_.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal),
+                                                         p.splitter_radius, p.outer_radius, p.voxel_size});
   wall_loads_.resize(walls_.size());
   history_.wall_force.resize(walls_.size());
   history_.wall_disc_pressure.resize(walls_.size());
@@ -258,6 +261,7 @@ void Simulation::step() {
   state_.time += dt;
   ++state_.steps;
   record_history();
+  update_probes();
   remove_escaped_particles();
   check_state();
   state_.dt = next_time_step();
@@ -302,6 +306,13 @@ void Simulation::record_history() {
   H.total.push_back(total);
   if (state_.initial_energy > 0.0)
     state_.max_energy_error = std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
+}
+
+void Simulation::update_probes() {
+  if (probes_.empty()) return;
+  auto t = timer_.time(Stage::Output);
+  for (ingestion::IngestionProbe& probe : probes_)
+    probe.update(state_.time, particles_.id, particles_.x, particles_.m);
 }
 
 void Simulation::remove_escaped_particles() {
@@ -450,6 +461,20 @@ nlohmann::json Simulation::summary() const {
   j["neighbour_pairs"] = neighbours_.n_pairs();
   j["rate_kernel"] = rate_counters_.viscous_passes > 0 ? "viscous" : "inviscid";
   j["shell_bytes"] = shell_bytes();
+  if (!probes_.empty()) {
+    double core = 0.0, bypass = 0.0;
+    nlohmann::json probes = nlohmann::json::object();
+    for (std::size_t k = 0; k < probes_.size(); ++k) {
+      core += probes_[k].core_mass();
+      bypass += probes_[k].bypass_mass();
+      probes[scene_.probes[k].name] = {{"core_kg", probes_[k].core_mass()},
+                                       {"bypass_kg", probes_[k].bypass_mass()},
+                                       {"outside_kg", probes_[k].outside_mass()}};
+    }
+    j["ingested_core_kg"] = core;
+    j["ingested_bypass_kg"] = bypass;
+    j["ingestion_probes"] = probes;
+  }
   nlohmann::json stages;
   for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
     stages[std::string(kStageNames[s])] = timer_.seconds(static_cast<Stage>(s));

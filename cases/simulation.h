@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/scene.h"
+#include "cases/ingestion/ingestion_probe.h"
 #include "cases/stage_timer.h"
 #include "contact/rigid_wall.h"
 #include "sph/eos_update.h"
@@ -80,6 +81,7 @@ class Simulation {
   const std::vector<BodyInfo>& bodies() const { return bodies_; }
   const std::vector<contact::RigidWall>& walls() const { return walls_; }
   const History& history() const { return history_; }
+  const std::vector<ingestion::IngestionProbe>& probes() const { return probes_; }
   const sph::RateCounters& rate_counters() const { return rate_counters_; }
   const StageTimer& timer() const { return timer_; }
   double time() const { return state_.time; }
@@ -107,6 +109,7 @@ class Simulation {
   void record_history();
   void check_state() const;
   void remove_escaped_particles();
+  void update_probes();
   double next_time_step() const;
 
   Scene scene_;
@@ -127,6 +130,7 @@ class Simulation {
   History history_;
   double skin_ = 0.0;
   std::vector<contact::WallLoad> wall_loads_;  // current evaluation
+  std::vector<ingestion::IngestionProbe> probes_;
 
   RunState state_;
 };

@@ -4,3 +4,4 @@ foisph_test(test_c1_bird_plate LABEL verification SOURCES test_c1_bird_plate.cpp
   LIBS foisph_cases TIMEOUT 900)
 foisph_test(test_c2_ice_plate LABEL verification SOURCES test_c2_ice_plate.cpp impact_run.cpp
   LIBS foisph_cases TIMEOUT 900)
+foisph_test(test_ingestion_in_run LABEL unit SOURCES test_ingestion_in_run.cpp LIBS foisph_cases)
