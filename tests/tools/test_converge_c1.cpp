@@ -21,9 +21,7 @@ TEST(ConvergeC1, ThreePitchSweepConverges) {
   fs::remove_all(out);  // a fresh sweep: this test checks the engine, not resuming
   const std::string scene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
   const int rc = converge_command({scene, "--set-sweep", "body.bird.pitch=16e-3,12e-3,9e-3", "--set",
-                                   "run.end_time=0.5e-3", "--set", "output.snapshot_interval=0.5e-3", "--set",
-                                   "output.plots=false", "--cutoff", "10e3", "--threads", "2", "--out",
-                                   out.string()},
+                                   "run.end_time=0.5e-3", "--cutoff", "10e3", "--threads", "2", "--out", out.string()},
                                   FOISPH_EXE);
   ASSERT_EQ(rc, 0) << "see the logs in " << out;
   const CsvTable t = read_csv(out / "convergence.csv");
