@@ -1,0 +1,191 @@
+#include "contact/particle_shell.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace foisph::contact {
+
+namespace {
+// Projections this far outside [-1, 1] still count, so that a particle over
+// a shared edge is never in neither segment.
+constexpr double kEdgeTolerance = 1e-6;
+}  // namespace
+
+ShellLoad& ShellLoad::operator+=(const ShellLoad& o) {
+  force += o.force;
+  normal_force += o.normal_force;
+  max_penetration = std::max(max_penetration, o.max_penetration);
+  power += o.power;
+  n_contacts += o.n_contacts;
+  n_far_side += o.n_far_side;
+  return *this;
+}
+
+QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3) {
+  // X(s, t) = sum N_a x_a = c + s a + t b + s t w (bilinear, Eq. 40-43).
+  const Vec3 c = 0.25 * (x0 + x1 + x2 + x3);
+  const Vec3 a = 0.25 * (-x0 + x1 + x2 - x3);
+  const Vec3 b = 0.25 * (-x0 - x1 + x2 + x3);
+  const Vec3 w = 0.25 * (x0 - x1 + x2 - x3);
+  QuadProjection q;
+  double s = 0.0, t = 0.0;
+  for (int it = 0; it < 6; ++it) {
+    const Vec3 X = c + s * a + t * b + s * t * w;
+    const Vec3 Xs = a + t * w, Xt = b + s * w;
+    const Vec3 r = p - X;
+    const double A = Xs.dot(Xs), B = Xs.dot(Xt), C = Xt.dot(Xt);
+    const double det = A * C - B * B;
+    if (!(det > 0.0)) break;
+    const double rs = Xs.dot(r), rt = Xt.dot(r);
+    const double ds = (C * rs - B * rt) / det, dt = (A * rt - B * rs) / det;
+    s += ds;
+    t += dt;
+    if (std::abs(ds) + std::abs(dt) < 1e-12) break;
+    // Far outside the quad the answer only has to say "outside".
+    if (std::abs(s) > 4.0 || std::abs(t) > 4.0) break;
+  }
+  q.s = s;
+  q.t = t;
+  q.point = c + s * a + t * b + s * t * w;
+  const Vec3 n = (a + t * w).cross(b + s * w);
+  const double nn = n.norm();
+  q.normal = nn > 0.0 ? Vec3(n / nn) : Vec3::UnitZ();
+  return q;
+}
+
+double ParticleShellContact::reach(const shells::ShellModel& shell) const {
+  // A margin of one offset beyond the contact surface: far more than a
+  // particle moves in one step, so the side is set before contact.
+  return 2.0 * offset(shell) + 0.5 * shell.thickness();
+}
+
+std::size_t ParticleShellContact::bytes() const {
+  return centroid_.capacity() * sizeof(Vec3) + segment_element_.capacity() * sizeof(int) +
+         side_.capacity() * sizeof(std::int8_t) + hits_.capacity() * sizeof(Hit) +
+         cells_.n_cells() * sizeof(std::uint32_t) + centroid_.capacity() * sizeof(std::uint32_t);
+}
+
+ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& shell, double dt) {
+  ShellLoad load;
+  const auto xs = shell.positions();
+  const auto vs = shell.velocities();
+  const auto conn = shell.connectivity();
+
+  // Broad phase over the live segments.
+  centroid_.clear();
+  segment_element_.clear();
+  double radius = 0.0;  // largest centroid-to-node distance
+  for (int e = 0; e < shell.n_elements(); ++e) {
+    if (!shell.element_active(e)) continue;
+    const auto& q = conn[e];
+    const Vec3 c = 0.25 * (xs[q[0]] + xs[q[1]] + xs[q[2]] + xs[q[3]]);
+    for (int k = 0; k < 4; ++k) radius = std::max(radius, (xs[q[k]] - c).norm());
+    centroid_.push_back(c);
+    segment_element_.push_back(e);
+  }
+  if (centroid_.empty()) {
+    std::fill(side_.begin(), side_.end(), std::int8_t{0});
+    return load;
+  }
+  const double off = offset(shell), reach_d = reach(shell);
+  cells_.build(centroid_, radius + reach_d);
+  const double search2 = (radius + reach_d) * (radius + reach_d);
+
+  // Scratch sized outside the particle loop.
+  const std::size_t n = P.size();
+  std::uint32_t max_id = 0;
+  for (std::size_t i = 0; i < n; ++i) max_id = std::max(max_id, P.id[i]);
+  if (side_.size() <= max_id) side_.resize(static_cast<std::size_t>(max_id) + 1, 0);
+  if (hits_.size() < n) hits_.resize(n);
+
+  const double kpm = params_.penalty_scale / (dt * dt);                     // k / m
+  const double cpm = 2.0 * params_.damping * std::sqrt(kpm);                 // c / m
+  const std::uint16_t body = params_.body;
+
+#pragma omp parallel for schedule(static)
+  for (std::size_t i = 0; i < n; ++i) {
+    Hit& hit = hits_[i];
+    hit.element = -1;
+    if (P.body[i] != body) continue;
+    const Vec3 p = P.x[i];
+    // Narrow phase: the nearest segment whose projection lies inside it.
+    double best = std::numeric_limits<double>::infinity();
+    int best_seg = -1;
+    QuadProjection best_q;
+    cells_.for_each_candidate(p, [&](std::uint32_t k) {
+      if ((centroid_[k] - p).squaredNorm() > search2) return;
+      const auto& q = conn[segment_element_[k]];
+      const QuadProjection pr = project_on_quad(p, xs[q[0]], xs[q[1]], xs[q[2]], xs[q[3]]);
+      if (std::abs(pr.s) > 1.0 + kEdgeTolerance || std::abs(pr.t) > 1.0 + kEdgeTolerance) return;
+      const double dist = std::abs((p - pr.point).dot(pr.normal));
+      if (dist >= reach_d) return;
+      if (dist < best || (dist == best && static_cast<int>(k) < best_seg)) {
+        best = dist;
+        best_seg = static_cast<int>(k);
+        best_q = pr;
+      }
+    });
+    std::int8_t& side = side_[P.id[i]];
+    if (best_seg < 0) {
+      side = 0;  // out of reach: the side is free again
+      continue;
+    }
+    const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
+    if (side == 0) side = d >= 0.0 ? 1 : -1;
+    const Vec3 n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
+    const double penetration = off - static_cast<double>(side) * d;
+    hit.far_side = static_cast<double>(side) * d < 0.0;
+    if (penetration <= 0.0) {
+      if (hit.far_side) hit.element = -2;  // counted, no force
+      continue;
+    }
+    const int e = segment_element_[best_seg];
+    const auto& q = conn[e];
+    const auto N = quad_shape_functions(best_q.s, best_q.t);
+    const Vec3 v_seg = N[0] * vs[q[0]] + N[1] * vs[q[1]] + N[2] * vs[q[2]] + N[3] * vs[q[3]];
+    const Vec3 v_rel = P.v[i] - v_seg;
+    const double vn = v_rel.dot(n_out);
+    const double fn = std::max(0.0, P.m[i] * (kpm * penetration - cpm * vn));
+    if (fn == 0.0) {
+      if (hit.far_side) hit.element = -2;
+      continue;
+    }
+    Vec3 f = fn * n_out;
+    if (params_.friction > 0.0) {
+      const Vec3 vt = v_rel - vn * n_out;
+      const double speed = vt.norm();
+      if (speed > 0.0) f -= std::min(params_.friction * fn, P.m[i] * speed / dt) * (vt / speed);
+    }
+    hit.element = e;
+    hit.s = best_q.s;
+    hit.t = best_q.t;
+    hit.force = f;
+    hit.normal_force = fn;
+    hit.penetration = penetration;
+  }
+
+  // Serial scatter in particle order: thread-count independent sums.
+  auto forces = shell.forces();
+  for (std::size_t i = 0; i < n; ++i) {
+    const Hit& hit = hits_[i];
+    if (hit.element == -1) continue;
+    if (hit.far_side) ++load.n_far_side;
+    if (hit.element < 0) continue;
+    const auto& q = conn[hit.element];
+    const auto N = quad_shape_functions(hit.s, hit.t);
+    P.f_ext[i] += hit.force;
+    for (int a = 0; a < 4; ++a) {
+      const Vec3 fa = -N[a] * hit.force;
+      forces[q[a]] += fa;
+      load.power += fa.dot(vs[q[a]]);
+    }
+    load.force -= hit.force;
+    load.normal_force += hit.normal_force;
+    load.max_penetration = std::max(load.max_penetration, hit.penetration);
+    ++load.n_contacts;
+  }
+  return load;
+}
+
+}  // namespace foisph::contact

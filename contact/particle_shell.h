@@ -1,0 +1,115 @@
+#pragma once
+// Node-to-segment penalty contact of SPH particles (slave) against the
+// 4-node quads of a shell part (master), physics.md §7.
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Geometry>
+
+#include "shells/shell_model.h"
+#include "sph/cell_list.h"
+#include "sph/particles.h"
+
+namespace foisph::contact {
+
+using sph::Vec3;
+
+/// Penalty parameters of one particle body against one shell part.
+struct ShellContactParams {
+  std::uint16_t body = 0;      ///< slave body index
+  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
+  double gap = 0.0;            ///< m; particle gap added to half the shell thickness
+  double friction = 0.0;       ///< Coulomb coefficient
+  double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
+};
+
+/// What one shell part felt in one evaluation.
+struct ShellLoad {
+  Vec3 force = Vec3::Zero();     ///< total force on the part's nodes, N
+  double normal_force = 0.0;     ///< N, sum of the compressive normal forces (>= 0)
+  double max_penetration = 0.0;  ///< m, deepest penetration past the contact surface (offset)
+  double power = 0.0;            ///< W, sum over nodes of contact force . node velocity
+  std::size_t n_contacts = 0;
+  /// Particles past the mid-surface of an intact segment, on the side
+  /// opposite the one they approached from (leakage in progress).
+  std::size_t n_far_side = 0;
+
+  ShellLoad& operator+=(const ShellLoad& o);
+};
+
+/// Penalty contact of one particle body against one shell part.
+///
+/// Contact surface: both faces of the mid-surface, offset by half the
+/// thickness plus the particle gap. The spring k = SF m_i / dt^2 acts only
+/// in compression along the segment normal, with optional viscous damping
+/// c = 2 zeta sqrt(k m_i) on the normal relative velocity (the force never
+/// pulls) and optional Coulomb friction on the tangential relative velocity,
+/// limited to what stops it in one step. Each particle meets at most one
+/// segment, the nearest one whose bilinear projection lies inside it.
+///
+/// Side: the face a particle is pushed towards is the side it stood on when
+/// it came within reach of the part (offset + reach margin), kept while it
+/// stays within reach, so that a particle driven past the mid-surface is
+/// pushed back, not through.
+///
+/// The particle gets f (added to f_ext); the segment's nodes get -N_a(s, t) f
+/// at the projection point (bilinear shape functions, Eq. 40-43), so forces
+/// and moments about any point balance. Broad phase: a cell list over the
+/// centroids of the live segments (eroded elements leave the search),
+/// cells at least the segment radius + reach wide.
+///
+/// Deterministic: the per-particle search runs in parallel into
+/// per-particle slots, the node forces and the load are summed serially in
+/// particle order. Scratch arrays grow only outside the particle loop.
+class ParticleShellContact {
+ public:
+  explicit ParticleShellContact(const ShellContactParams& params) : params_(params) {}
+
+  /// Adds the contact forces to particles.f_ext and shell.forces(); returns
+  /// the load on the shell.
+  ShellLoad apply(sph::ParticleSet& particles, shells::ShellModel& shell, double dt);
+
+  const ShellContactParams& params() const { return params_; }
+  /// Contact-surface offset from the mid-surface for this shell: t/2 + gap.
+  double offset(const shells::ShellModel& shell) const { return 0.5 * shell.thickness() + params_.gap; }
+  /// Distance from the mid-surface within which a particle's side is held.
+  double reach(const shells::ShellModel& shell) const;
+  /// Side (+1 along the segment normal, -1 against, 0 not within reach) of
+  /// the particle with original id `id` at the last evaluation.
+  int side_of(std::uint32_t id) const { return id < side_.size() ? side_[id] : 0; }
+  std::size_t bytes() const;
+
+ private:
+  struct Hit {
+    int element = -1;
+    double s = 0.0, t = 0.0;  ///< parametric coordinates of the projection
+    Vec3 force = Vec3::Zero();  ///< on the particle
+    double normal_force = 0.0, penetration = 0.0;
+    bool far_side = false;
+  };
+
+  ShellContactParams params_;
+  std::vector<Vec3> centroid_;
+  std::vector<int> segment_element_;
+  sph::CellList cells_;
+  std::vector<std::int8_t> side_;  ///< by particle id
+  std::vector<Hit> hits_;          ///< by particle slot
+};
+
+/// Projection of point p onto the bilinear quad x[0..3] (Gauss-Newton on the
+/// parametric coordinates, from the centre). Returns the point X(s, t), the
+/// unit normal (dX/ds x dX/dt, normalised) and the coordinates.
+struct QuadProjection {
+  Vec3 point = Vec3::Zero(), normal = Vec3::UnitZ();
+  double s = 0.0, t = 0.0;
+};
+QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
+
+/// Bilinear shape functions N_a = (1 +- s)(1 +- t)/4, nodes in the order
+/// (-1,-1), (1,-1), (1,1), (-1,1) (physics.md §6, Eq. 40-43).
+inline std::array<double, 4> quad_shape_functions(double s, double t) {
+  return {0.25 * (1 - s) * (1 - t), 0.25 * (1 + s) * (1 - t), 0.25 * (1 + s) * (1 + t), 0.25 * (1 - s) * (1 + t)};
+}
+
+}  // namespace foisph::contact

@@ -1,0 +1,1 @@
+foisph_test(test_contact_particle_shell LABEL unit SOURCES test_particle_shell.cpp LIBS foisph_contact)

@@ -1,0 +1,218 @@
+// Particle-shell penalty contact (physics.md §7): one particle against one
+// quad, and a particle cluster against a free plate for the momentum balance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "contact/particle_shell.h"
+#include "shells/shells.h"
+
+using namespace foisph;
+using contact::ParticleShellContact;
+using contact::ShellContactParams;
+using contact::ShellLoad;
+using sph::Vec3;
+
+namespace {
+
+constexpr double kThickness = 2e-3;
+constexpr double kGap = 1e-3;
+
+shells::ShellModel make_plate(double size, double element, bool clamped) {
+  shells::ShellPartSpec s;
+  s.name = "plate";
+  s.geometry = shells::RectangularPlate{.length = size, .width = size, .element_size = element};
+  s.section = shells::IsotropicSection{.thickness_m = kThickness, .material = "Al-6061-T6", .n_points = 3};
+  if (clamped)
+    for (const char* set : {"x_min", "x_max", "y_min", "y_max"})
+      s.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
+  shells::ShellModel m = shells::build_shell_model(s, shells::builtin_materials());
+  m.compute_forces(0.0);
+  return m;
+}
+
+sph::ParticleSet particles(const std::vector<Vec3>& x, const Vec3& v, double mass) {
+  sph::ParticleSet P;
+  P.resize(x.size(), false, false);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    P.x[i] = x[i];
+    P.v[i] = v;
+    P.m[i] = mass;
+    P.rho[i] = 900.0;
+    P.h[i] = P.h0[i] = 1e-3;
+    P.body[i] = 0;
+    P.id[i] = static_cast<std::uint32_t>(i);
+    P.f_ext[i] = P.a[i] = Vec3::Zero();
+  }
+  return P;
+}
+
+ShellContactParams params(double damping = 0.0) {
+  return ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.0, .damping = damping};
+}
+
+void zero_forces(shells::ShellModel& m) {
+  for (auto& f : m.forces()) f.setZero();
+}
+
+}  // namespace
+
+// One particle 0.1 mm inside the upper contact surface (offset t/2 + gap) of
+// a single flat quad, at rest: f = SF m pen / dt^2 along +z (k = SF m / dt^2,
+// physics.md §7); node forces are -N_a f (sum = -f), and the moments of the
+// pair about the origin cancel (force applied at the projection point).
+TEST(ParticleShellContact, SingleQuadNormalForceEqualOppositeMomentBalance) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  ASSERT_EQ(m.n_elements(), 1);
+  const double offset = 0.5 * kThickness + kGap, pen = 1e-4, dt = 1e-6, mass = 1e-3;
+  sph::ParticleSet P = particles({Vec3(0.013, 0.006, offset - pen)}, Vec3::Zero(), mass);
+  zero_forces(m);
+  ParticleShellContact c(params());
+  const ShellLoad load = c.apply(P, m, dt);
+  const double fn = 0.1 * mass * pen / (dt * dt);
+  ASSERT_EQ(load.n_contacts, 1u);
+  EXPECT_NEAR(P.f_ext[0].z(), fn, 1e-9 * fn);
+  EXPECT_NEAR(P.f_ext[0].head<2>().norm(), 0.0, 1e-9 * fn);
+  EXPECT_NEAR(load.normal_force, fn, 1e-9 * fn);
+  EXPECT_NEAR(load.max_penetration, pen, 1e-12);
+
+  Vec3 node_sum = Vec3::Zero(), moment = P.x[0].cross(P.f_ext[0]);
+  const auto x = m.positions();
+  const auto f = m.forces();
+  for (int a = 0; a < m.n_nodes(); ++a) {
+    node_sum += f[a];
+    moment += x[a].cross(f[a]);
+  }
+  EXPECT_LT((node_sum + P.f_ext[0]).norm(), 1e-12 * fn);
+  EXPECT_LT((load.force + P.f_ext[0]).norm(), 1e-12 * fn);
+  EXPECT_LT(moment.norm(), 1e-12 * fn * 0.02);
+  // Bilinear weights at (s, t) = (0.3, -0.4): node 2 (+1, +1) carries (1.3)(0.6)/4 of it.
+  const auto conn = m.connectivity()[0];
+  EXPECT_NEAR(-f[conn[2]].z(), 0.25 * 1.3 * 0.6 * fn, 1e-9 * fn);
+}
+
+// The lower face is a contact surface too: mirror image of the case above.
+TEST(ParticleShellContact, BothFacesAreContactSurfaces) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  const double offset = 0.5 * kThickness + kGap, pen = 2e-4, dt = 1e-6, mass = 1e-3;
+  sph::ParticleSet P = particles({Vec3(0.01, 0.01, -(offset - pen))}, Vec3::Zero(), mass);
+  zero_forces(m);
+  ParticleShellContact c(params());
+  const ShellLoad load = c.apply(P, m, dt);
+  EXPECT_EQ(load.n_contacts, 1u);
+  EXPECT_NEAR(P.f_ext[0].z(), -0.1 * mass * pen / (dt * dt), 1e-6);
+  EXPECT_EQ(c.side_of(0), -1);
+}
+
+// No force outside the contact surface, and (with damping) none on a particle
+// leaving faster than the spring pushes: the force never pulls.
+TEST(ParticleShellContact, NoForceWhenSeparating) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  const double offset = 0.5 * kThickness + kGap, dt = 1e-6, mass = 1e-3;
+  {
+    sph::ParticleSet P = particles({Vec3(0.01, 0.01, offset + 1e-5)}, Vec3(0, 0, -10), mass);
+    zero_forces(m);
+    ParticleShellContact c(params(0.25));
+    EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
+    EXPECT_EQ(P.f_ext[0].norm(), 0.0);
+  }
+  {
+    // pen 1e-5 m: spring SF m pen/dt^2 = 1000 N; damping 2 zeta sqrt(SF)/dt m v = 158 v N
+    sph::ParticleSet P = particles({Vec3(0.01, 0.01, offset - 1e-5)}, Vec3(0, 0, 50), mass);
+    zero_forces(m);
+    ParticleShellContact c(params(0.25));
+    EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
+    EXPECT_EQ(P.f_ext[0].norm(), 0.0);
+    for (const auto& f : m.forces()) EXPECT_EQ(f.norm(), 0.0);
+  }
+}
+
+// A particle that came within reach from above and is then driven past the
+// mid-surface is pushed back up (its side is held), never through.
+TEST(ParticleShellContact, SideIsHeldSoAParticleIsNotPulledThrough) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  const double offset = 0.5 * kThickness + kGap, dt = 1e-6, mass = 1e-3;
+  sph::ParticleSet P = particles({Vec3(0.01, 0.01, offset + 1e-4)}, Vec3::Zero(), mass);
+  ParticleShellContact c(params());
+  zero_forces(m);
+  c.apply(P, m, dt);
+  EXPECT_EQ(c.side_of(0), 1);
+  P.x[0].z() = -0.3e-3;  // past the mid-surface
+  P.f_ext[0].setZero();
+  zero_forces(m);
+  const ShellLoad load = c.apply(P, m, dt);
+  EXPECT_GT(P.f_ext[0].z(), 0.0);
+  EXPECT_NEAR(load.max_penetration, offset + 0.3e-3, 1e-12);
+  EXPECT_EQ(load.n_far_side, 1u);
+  // Out of reach the side is forgotten; approached from below it is -1.
+  P.x[0].z() = -0.05;
+  c.apply(P, m, dt);
+  EXPECT_EQ(c.side_of(0), 0);
+  P.x[0].z() = -(offset + 1e-4);
+  c.apply(P, m, dt);
+  EXPECT_EQ(c.side_of(0), -1);
+}
+
+// A particle beside the plate (projection outside every quad) is not in contact.
+TEST(ParticleShellContact, OutsideTheSegmentsNoContact) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  sph::ParticleSet P = particles({Vec3(0.03, 0.01, 0.0)}, Vec3::Zero(), 1e-3);
+  ParticleShellContact c(params());
+  zero_forces(m);
+  EXPECT_EQ(c.apply(P, m, 1e-6).n_contacts, 0u);
+}
+
+// Momentum: a 5 x 5 cluster of free particles (no SPH forces) strikes a free
+// (unsupported) plate at 40 m/s and bounces. Over the whole contact the
+// particles' momentum change is minus the recorded impulse on the plate and
+// the plate's momentum change is the impulse, each within 1% (issue 5);
+// particle + plate momentum is conserved.
+TEST(ParticleShellContact, MomentumOfParticlesAndShellBalancesTheImpulse) {
+  shells::ShellModel m = make_plate(0.1, 0.01, false);
+  std::vector<Vec3> x;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) x.push_back(Vec3(0.03 + 0.01 * i + 0.0013, 0.03 + 0.01 * j + 0.0027, 0.004));
+  const double mass = 2e-3;
+  sph::ParticleSet P = particles(x, Vec3(0, 0, -40), mass);
+  ParticleShellContact c(params(0.25));
+  auto momentum_p = [&] {
+    Vec3 s = Vec3::Zero();
+    for (std::size_t i = 0; i < P.size(); ++i) s += P.m[i] * P.v[i];
+    return s;
+  };
+  auto momentum_s = [&] {
+    Vec3 s = Vec3::Zero();
+    for (int a = 0; a < m.n_nodes(); ++a) s += m.masses()[a] * m.velocities()[a];
+    return s;
+  };
+  const Vec3 p0 = momentum_p(), s0 = momentum_s();
+  const double dt = 0.5 * m.stable_time_step();
+  Vec3 impulse = Vec3::Zero();
+  std::size_t contacts = 0;
+  int quiet = 0;
+  for (int step = 0; step < 20000 && quiet < 50; ++step) {
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.v[i] += 0.5 * dt * P.f_ext[i] / P.m[i];
+      P.x[i] += dt * P.v[i];
+      P.f_ext[i].setZero();
+    }
+    m.kick(0.5 * dt);
+    m.drift(dt);
+    m.compute_forces(dt);
+    const ShellLoad load = c.apply(P, m, dt);
+    impulse += load.force * dt;
+    contacts += load.n_contacts;
+    quiet = contacts > 0 && load.n_contacts == 0 ? quiet + 1 : 0;
+    m.kick(0.5 * dt);
+    for (std::size_t i = 0; i < P.size(); ++i) P.v[i] += 0.5 * dt * P.f_ext[i] / P.m[i];
+  }
+  ASSERT_GT(contacts, 0u);
+  ASSERT_LT(impulse.z(), 0.0);  // the plate is pushed down
+  // Particles have left: no force pending.
+  for (std::size_t i = 0; i < P.size(); ++i) ASSERT_EQ(P.f_ext[i].norm(), 0.0);
+  const Vec3 dp = momentum_p() - p0, ds = momentum_s() - s0;
+  EXPECT_NEAR(dp.z(), -impulse.z(), 0.01 * std::abs(impulse.z()));
+  EXPECT_NEAR(ds.z(), impulse.z(), 0.01 * std::abs(impulse.z()));
+  EXPECT_LT((dp + impulse).norm(), 0.01 * impulse.norm());
+  EXPECT_LT((dp + ds).norm(), 1e-9 * impulse.norm());
+}
