@@ -14,7 +14,8 @@
 //   points into it.
 // - Thread determinism (issue 2, style.md "Tests"): every figure of
 //   summary.json except timings agrees between --threads 1 and
-//   --threads 2 to 1e-10 relative (integers exactly).
+//   --threads 2 to 1e-10 relative (integers exactly), and every history.csv
+//   entry to 1e-10 of its column's largest magnitude.
 // - Output bound (issue 2: the default scene's run directory stays under
 //   50 MB): estimated from a short run of the default scene at its own
 //   pitch and fields, scaled to the full scene's snapshot count and steps.
@@ -78,6 +79,7 @@ class Cli : public ::testing::Test {
     // with other tests a spinning 2-thread run is ten times slower. Results
     // do not depend on it.
     ::setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+    ASSERT_TRUE(fs::exists(FOISPH_EXE)) << FOISPH_EXE << " is not built";
   }
   void TearDown() override {
     if (!HasFailure()) fs::remove_all(tmp_);
@@ -341,6 +343,37 @@ void expect_same_figures(const json& a, const json& b) {
   EXPECT_GT(n_compared, 15u);
 }
 
+std::vector<std::vector<double>> parse_rows(const Csv& csv) {
+  std::vector<std::vector<double>> rows;
+  for (const auto& line : csv.rows) {
+    std::vector<double> row;
+    std::stringstream ss(line);
+    for (std::string cell; std::getline(ss, cell, ',');) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+/// history.csv of the two runs: same rows, every entry within 1e-10 of its
+/// column's largest magnitude.
+void expect_same_history(const fs::path& a_dir, const fs::path& b_dir) {
+  const Csv a = read_csv(a_dir / "history.csv"), b = read_csv(b_dir / "history.csv");
+  ASSERT_EQ(a.header, b.header);
+  const auto ra = parse_rows(a), rb = parse_rows(b);
+  ASSERT_EQ(ra.size(), rb.size());
+  ASSERT_FALSE(ra.empty());
+  const std::size_t n_cols = ra[0].size();
+  std::vector<double> scale(n_cols, 0.0);
+  for (const auto* rows : {&ra, &rb})
+    for (const auto& row : *rows)
+      for (std::size_t c = 0; c < n_cols && c < row.size(); ++c) scale[c] = std::max(scale[c], std::abs(row[c]));
+  for (std::size_t k = 0; k < ra.size(); ++k) {
+    ASSERT_EQ(ra[k].size(), rb[k].size()) << "row " << k;
+    for (std::size_t c = 0; c < ra[k].size(); ++c)
+      ASSERT_LE(std::abs(ra[k][c] - rb[k][c]), 1e-10 * scale[c]) << "row " << k << ", column " << c;
+  }
+}
+
 TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
   // The default scene at its own 8 mm pitch (viscous kernel), through first
   // contact (~17 us) to 0.1 ms.
@@ -354,6 +387,7 @@ TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
   EXPECT_EQ(b["threads"], 2);
   ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
   expect_same_figures(a, b);
+  expect_same_history(tmp_ / "t1", tmp_ / "t2");
 }
 
 TEST_F(Cli, SameFiguresAtOneAndTwoThreadsInviscidTabulatedIce) {
@@ -369,6 +403,7 @@ TEST_F(Cli, SameFiguresAtOneAndTwoThreadsInviscidTabulatedIce) {
   EXPECT_EQ(b["threads"], 2);
   ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
   expect_same_figures(a, b);
+  expect_same_history(tmp_ / "t1", tmp_ / "t2");
 }
 
 TEST_F(Cli, DefaultSceneOutputStaysUnder50MB) {
