@@ -18,7 +18,10 @@
 //   entry to 1e-10 of its column's largest magnitude.
 // - Output bound (issue 2: the default scene's run directory stays under
 //   50 MB): estimated from a short run of the default scene at its own
-//   pitch and fields, scaled to the full scene's snapshot count and steps.
+//   pitch and fields, scaled to the full scene's snapshot count and steps
+//   (the steps doubled for the smaller time steps under impact). For scale:
+//   the estimate is 10.6 MB; a full 2 ms run of the default scene wrote
+//   9.4 MB (21 snapshots of 5,400 particles, 1,274 history rows).
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
