@@ -12,6 +12,7 @@ add_library(foisph_cases
   particle_snapshots.cpp
   restart_file.cpp
   run_output.cpp
+  shell_stage.cpp
   simulation.cpp
 )
 target_include_directories(foisph_cases PUBLIC ${PROJECT_SOURCE_DIR})

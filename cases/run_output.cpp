@@ -5,6 +5,7 @@
 
 #include "cases/particle_snapshots.h"
 #include "cases/restart_file.h"
+#include "cases/shell_stage.h"
 #include "cases/simulation.h"
 
 namespace foisph::cases {
@@ -55,7 +56,13 @@ void RunOutput::write_history_header(const Simulation& sim) {
   for (const auto& w : sim.walls()) std::fprintf(history_, ",force_%s_N", w.name.c_str());
   for (const auto& w : sim.walls())
     if (w.pressure_disc_radius > 0.0) std::fprintf(history_, ",disc_pressure_%s_Pa", w.name.c_str());
-  std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J\n");
+  if (const ShellStage* shells = sim.shells())
+    for (std::size_t k = 0; k < shells->n_parts(); ++k)
+      std::fprintf(history_, ",force_%s_N", shells->part_name(k).c_str());
+  std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J");
+  // Shell energies after the particle columns (shell-less files are unchanged).
+  if (sim.shells()) std::fprintf(history_, ",shell_kinetic_J,shell_internal_J,hourglass_J,eroded_J");
+  std::fprintf(history_, "\n");
 }
 
 void RunOutput::write_history_rows(const Simulation& sim) {
@@ -68,7 +75,12 @@ void RunOutput::write_history_rows(const Simulation& sim) {
     for (const auto& series : H.wall_force) std::fprintf(history_, ",%.17g", series[n]);
     for (std::size_t w = 0; w < sim.walls().size(); ++w)
       if (sim.walls()[w].pressure_disc_radius > 0.0) std::fprintf(history_, ",%.17g", H.wall_disc_pressure[w][n]);
-    std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g\n", H.kinetic[n], H.internal[n], H.contact[n], H.total[n]);
+    for (const auto& series : H.shell_force) std::fprintf(history_, ",%.17g", series[n]);
+    std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.kinetic[n], H.internal[n], H.contact[n], H.total[n]);
+    if (sim.shells())
+      std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.shell_kinetic[n], H.shell_internal[n], H.hourglass[n],
+                   H.eroded[n]);
+    std::fprintf(history_, "\n");
   }
 }
 

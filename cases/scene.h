@@ -21,7 +21,8 @@ struct RunSettings {
   double h_factor = 1.2;                ///< h0 = h_factor * pitch, [1, 2]
   double h_min_ratio = 0.2;             ///< h bounded to [h_min_ratio, h_max_ratio] * h0
   double h_max_ratio = 2.0;
-  double neighbour_skin = 0.3;          ///< Verlet skin as a fraction of h0 (0, 1]
+  double neighbour_skin = 0.4;          ///< Verlet skin as a fraction of h0 (0, 1]
+  double shell_dt_factor = 0.9;         ///< TSSFAC on the shells' stable step (physics.md §2, Eq. 56), (0, 1]
   std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
   std::array<double, 3> domain_max{1e30, 1e30, 1e30};
 };
@@ -80,7 +81,7 @@ struct WallSpec {
 /// A contact pair: particle body (slave) against a master part.
 struct ContactSpec {
   std::string slave;               ///< body name
-  std::string master;              ///< wall (or shell part) name
+  std::string master;              ///< wall or [[shell]] part name
   double penalty_scale = 0.1;      ///< SF in k = SF m / dt^2 (physics.md §7), (0, 1]
   double offset_factor = 0.5;      ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
   double friction = 0.0;           ///< Coulomb coefficient, >= 0
@@ -101,6 +102,38 @@ struct ProbeSpec {
   double voxel_size = 0.0;                ///< m, crossing-mass grid voxel, > 0
 };
 
+/// A Lagrangian shell part (physics.md §6) from a generator: a flat plate
+/// or a twisted, tapered fan blade. Plain data; cases/shell_stage turns it
+/// into a shells::ShellPartSpec.
+struct ShellSpec {
+  std::string name;
+  std::string where;                  ///< file:line of the table, for messages
+  std::string generator = "plate";    ///< "plate" | "blade"
+  double element_size = 0.0;          ///< m, target edge length, > 0
+  // plate: origin + a e_length + b e_width, a in [0, length], b in [0, width]
+  double length = 0.0, width = 0.0;   ///< m
+  std::array<double, 3> origin{0, 0, 0};
+  std::array<double, 3> e_length{1, 0, 0}, e_width{0, 1, 0};
+  // blade
+  double r_root = 0.0, r_tip = 0.0, chord_root = 0.0, chord_tip = 0.0;  ///< m
+  double twist_root_deg = 0.0, twist_tip_deg = 0.0;
+  std::array<double, 3> hub_centre{0, 0, 0}, axis{0, 0, 1}, radial{1, 0, 0};
+  double omega = 0.0;                 ///< rad/s, hub rotation of the blade root (0 = clamped root)
+  // section: a metal of the shells' material library with a thickness, or plies
+  std::string material;               ///< shells material name (e.g. "Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3")
+  double thickness = 0.0;             ///< m, metal section
+  int thickness_points = 5;           ///< Gauss-Lobatto points through a metal section
+  std::vector<double> layup_deg;      ///< ply angles from the bottom surface; non-empty = laminate
+  double ply_thickness = 0.0;         ///< m, per ply
+  std::string formulation = "reduced_bt";  ///< "reduced_bt" | "full_2x2"
+  std::string hourglass = "viscous";       ///< "viscous" | "stiffness"
+  double hourglass_coefficient = 0.05;
+  std::vector<std::string> clamp;     ///< node sets fixed in all six dofs ("all", "x_min", "root", ...)
+  int erosion_failed_layers = 0;      ///< erode when this many layers failed (0 = all)
+  double erosion_strain_limit = 0.0;  ///< erode at this surface strain (0 = off)
+  double mass_damping = 0.0;          ///< 1/s
+};
+
 struct Scene {
   std::string path;  ///< the file it came from
   RunSettings run;
@@ -109,6 +142,7 @@ struct Scene {
   std::vector<BodySpec> bodies;
   std::vector<WallSpec> walls;
   std::vector<ContactSpec> contacts;
+  std::vector<ShellSpec> shells;
   std::vector<ProbeSpec> probes;
 };
 

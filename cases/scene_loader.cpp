@@ -7,6 +7,7 @@
 #include <map>
 #include <numbers>
 #include <set>
+#include <span>
 #include <sstream>
 
 #include <toml++/toml.h>
@@ -31,7 +32,7 @@ const ParameterSchema& run_schema() {
         .required_real("end_time", D::time, Range::positive(), "simulated time")
         .real("cfl", D::dimensionless, d.cfl, Range::open(0, 1), "Courant factor C_cfl (physics.md §2, Eq. 57)")
         .string("integrator", d.integrator, {"leapfrog", "velocity_verlet"},
-                "time integrator (leapfrog = kick-drift-kick)")
+                "time integrator (leapfrog = drift-kick-drift; scenes with [[shell]] parts use velocity_verlet)")
         .real("first_step_factor", D::dimensionless, d.first_step_factor, Range::open_closed(0, 1),
               "first dt = factor * CFL estimate (safe first step)")
         .real("max_dt_growth", D::dimensionless, d.max_dt_growth, Range::open_closed(1, 2),
@@ -45,6 +46,8 @@ const ParameterSchema& run_schema() {
               "upper bound of h as a multiple of h0 (source §4.5.2: 2.0)")
         .real("neighbour_skin", D::dimensionless, d.neighbour_skin, Range::open_closed(0, 1),
               "Verlet skin as a fraction of h0")
+        .real("shell_dt_factor", D::dimensionless, d.shell_dt_factor, Range::open_closed(0, 1),
+              "TSSFAC: dt <= factor * shells' stable step (physics.md §2, Eq. 55-56)")
         .vector3("domain_min", D::length, d.domain_min, "lower corner of the domain; particles outside are removed")
         .vector3("domain_max", D::length, d.domain_max, "upper corner of the domain");
     return p;
@@ -202,7 +205,7 @@ const ParameterSchema& contact_schema() {
     const ContactSpec d;
     ParameterSchema p("[[contact]]");
     p.required_string("slave", {}, "name of a [[body]]")
-        .required_string("master", {}, "name of a [[wall]]")
+        .required_string("master", {}, "name of a [[wall]] or a [[shell]] part")
         .real("penalty_scale", D::dimensionless, d.penalty_scale, Range::open_closed(0, 1),
               "SF in k = SF m / dt^2 (physics.md §7)")
         .real("offset_factor", D::dimensionless, d.offset_factor, Range::closed(0, 2),
@@ -231,6 +234,51 @@ const ParameterSchema& probe_schema() {
   return s;
 }
 
+const std::vector<std::string> kShellMaterials{"Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3"};
+
+const ParameterSchema& shell_schema() {
+  static const ParameterSchema s = [] {
+    const ShellSpec d;
+    ParameterSchema p("[[shell]]");
+    p.required_string("name", {}, "shell part name, referenced by [[contact]] master")
+        .string("generator", d.generator, {"plate", "blade"}, "mesh generator")
+        .required_real("element_size", D::length, Range::open_closed(0, 1), "target element edge length")
+        .real("length", D::length, d.length, Range::non_negative(), "plate: edge along e_length")
+        .real("width", D::length, d.width, Range::non_negative(), "plate: edge along e_width")
+        .vector3("origin", D::length, d.origin, "plate: corner of the plate")
+        .vector3("e_length", D::dimensionless, d.e_length, "plate: direction of the length edge (ply angle 0)")
+        .vector3("e_width", D::dimensionless, d.e_width, "plate: direction of the width edge")
+        .real("r_root", D::length, d.r_root, Range::non_negative(), "blade: root radius")
+        .real("r_tip", D::length, d.r_tip, Range::non_negative(), "blade: tip radius")
+        .real("chord_root", D::length, d.chord_root, Range::non_negative(), "blade: chord at the root")
+        .real("chord_tip", D::length, d.chord_tip, Range::non_negative(), "blade: chord at the tip")
+        .real("twist_root", D::dimensionless, d.twist_root_deg, Range::closed(-90, 90), "blade: twist at the root, degrees")
+        .real("twist_tip", D::dimensionless, d.twist_tip_deg, Range::closed(-90, 90), "blade: twist at the tip, degrees")
+        .vector3("hub_centre", D::length, d.hub_centre, "blade: hub centre on the rotation axis")
+        .vector3("axis", D::dimensionless, d.axis, "blade: rotation axis")
+        .vector3("radial", D::dimensionless, d.radial, "blade: stacking line direction")
+        .real("omega", D::dimensionless, d.omega, Range::any(), "blade: hub speed, rad/s (root nodes on the rotating hub)")
+        .required_string("material", kShellMaterials, "material of the section or of every ply")
+        .real("thickness", D::length, d.thickness, Range::non_negative(), "metal section thickness")
+        .integer("thickness_points", d.thickness_points, Range::closed(2, 9), "metal: Gauss-Lobatto points")
+        .custom("layup", Presence::optional, "ply angles in degrees from the bottom surface, e.g. [0, 90, 90, 0]")
+        .real("ply_thickness", D::length, d.ply_thickness, Range::non_negative(), "laminate: thickness of each ply")
+        .string("formulation", d.formulation, {"reduced_bt", "full_2x2"}, "element formulation (physics.md §6)")
+        .string("hourglass", d.hourglass, {"viscous", "stiffness"}, "hourglass control of reduced_bt")
+        .real("hourglass_coefficient", D::dimensionless, d.hourglass_coefficient, Range::open_closed(0, 0.5),
+              "hourglass coefficient")
+        .string_list("clamp", d.clamp, {"all", "x_min", "x_max", "y_min", "y_max", "root", "tip", "leading_edge", "trailing_edge"},
+                     "node sets fixed in all six dofs")
+        .integer("erosion_failed_layers", d.erosion_failed_layers, Range::closed(0, 1000),
+                 "erode an element when this many layers failed (0 = all)")
+        .real("erosion_strain_limit", D::dimensionless, d.erosion_strain_limit, Range::non_negative(),
+              "erode at this effective surface strain (0 = off)")
+        .real("mass_damping", D::dimensionless, d.mass_damping, Range::non_negative(), "mass damping alpha, 1/s");
+    return p;
+  }();
+  return s;
+}
+
 struct TopTable {
   const char* name;
   bool array;  // [[name]] rather than [name]
@@ -240,7 +288,7 @@ struct TopTable {
 const TopTable kTopTables[] = {
     {"run", false, run_schema},         {"output", false, output_schema}, {"material", true, material_schema},
     {"body", true, body_schema},        {"wall", true, wall_schema},      {"contact", true, contact_schema},
-    {"probe", true, probe_schema},
+    {"probe", true, probe_schema},      {"shell", true, shell_schema},
 };
 
 const TopTable* find_top(const std::string& name) {
@@ -296,7 +344,7 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     if (s.empty()) fail("empty segment in key path '" + path + "'");
 
   const TopTable* top = find_top(seg[0]);
-  if (!top) fail("unknown table '" + seg[0] + "' in key path '" + path + "' (allowed: run, output, material, body, wall, contact, probe)");
+  if (!top) fail("unknown table '" + seg[0] + "' in key path '" + path + "' (allowed: run, output, material, body, wall, contact, probe, shell)");
 
   toml::table* target = nullptr;
   std::string key;
@@ -408,6 +456,7 @@ RunSettings read_run(const toml::table& t, const SceneSource& src, const std::st
   s.h_min_ratio = r.real("h_min_ratio");
   s.h_max_ratio = r.real("h_max_ratio");
   s.neighbour_skin = r.real("neighbour_skin");
+  s.shell_dt_factor = r.real("shell_dt_factor");
   s.domain_min = r.vector3("domain_min");
   s.domain_max = r.vector3("domain_max");
   for (int k = 0; k < 3; ++k)
@@ -660,8 +709,96 @@ ProbeSpec read_probe(const toml::table& t, const SceneSource& src, const std::st
   return p;
 }
 
+ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::string& name) {
+  ParameterReader r(t, shell_schema(), src, "shell." + name, "[[shell]] '" + name + "'");
+  r.check_keys();
+  ShellSpec s;
+  s.name = r.string("name");
+  check_name(r, "name", s.name);
+  s.where = r.where_table();
+  s.generator = r.string("generator");
+  s.element_size = r.real("element_size");
+  const bool plate = s.generator == "plate";
+  const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
+  const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
+                              "hub_centre", "axis", "radial", "omega"};
+  for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
+    if (r.has(k))
+      r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
+                       s.name + "'");
+  if (plate) {
+    s.length = r.real("length");
+    s.width = r.real("width");
+    if (!(s.length > 0.0)) r.fail_value("length", "must be > 0 m for a plate");
+    if (!(s.width > 0.0)) r.fail_value("width", "must be > 0 m for a plate");
+    s.origin = r.vector3("origin");
+    s.e_length = unit_vector(r, "e_length");
+    s.e_width = unit_vector(r, "e_width");
+    double dot = 0.0;
+    for (int k = 0; k < 3; ++k) dot += s.e_length[k] * s.e_width[k];
+    if (std::abs(dot) > 1e-9) r.fail_value("e_width", "must be perpendicular to e_length");
+    if (s.element_size > std::min(s.length, s.width))
+      r.fail_value("element_size", "must not exceed the plate's smaller edge (" +
+                                       format_number(std::min(s.length, s.width)) + " m)");
+  } else {
+    s.r_root = r.real("r_root");
+    s.r_tip = r.real("r_tip");
+    s.chord_root = r.real("chord_root");
+    s.chord_tip = r.real("chord_tip");
+    if (!(s.r_tip > s.r_root)) r.fail_value("r_tip", "must exceed r_root (" + format_number(s.r_root) + " m)");
+    if (!(s.chord_root > 0.0)) r.fail_value("chord_root", "must be > 0 m for a blade");
+    if (!(s.chord_tip > 0.0)) r.fail_value("chord_tip", "must be > 0 m for a blade");
+    s.twist_root_deg = r.real("twist_root");
+    s.twist_tip_deg = r.real("twist_tip");
+    s.hub_centre = r.vector3("hub_centre");
+    s.axis = unit_vector(r, "axis");
+    s.radial = unit_vector(r, "radial");
+    s.omega = r.real("omega");
+  }
+  s.material = r.string("material");
+  s.thickness = r.real("thickness");
+  s.thickness_points = static_cast<int>(r.integer("thickness_points"));
+  s.ply_thickness = r.real("ply_thickness");
+  if (const toml::node* layup = r.node("layup")) {
+    const toml::array* arr = layup->as_array();
+    if (!arr || arr->empty()) r.fail_value("layup", "must be a non-empty array of ply angles in degrees");
+    for (const auto& v : *arr) {
+      std::optional<double> a;
+      if (auto i = v.as_integer()) a = static_cast<double>(i->get());
+      if (auto f = v.as_floating_point()) a = f->get();
+      if (!a || !(std::abs(*a) <= 180.0)) r.fail_value("layup", "every ply angle must be a number in [-180, 180] degrees");
+      s.layup_deg.push_back(*a);
+    }
+  }
+  const bool ply_material = s.material == "graphite-epoxy-C3";
+  if (ply_material) {
+    if (s.layup_deg.empty()) r.fail_table("missing key 'layup' in [[shell]] '" + s.name + "' (material '" + s.material + "' is a ply material)");
+    if (r.has("thickness")) r.fail_at("thickness", "give ply_thickness and layup for a laminate, not thickness");
+    if (!(s.ply_thickness > 0.0)) r.fail_value("ply_thickness", "must be > 0 m for a laminate");
+  } else {
+    if (r.has("layup") || r.has("ply_thickness"))
+      r.fail_at(r.has("layup") ? "layup" : "ply_thickness", "material '" + s.material + "' is a metal: give thickness, not a lay-up");
+    if (!(s.thickness > 0.0)) r.fail_value("thickness", "must be > 0 m for a metal section");
+  }
+  s.formulation = r.string("formulation");
+  s.hourglass = r.string("hourglass");
+  s.hourglass_coefficient = r.real("hourglass_coefficient");
+  s.clamp = r.string_list("clamp");
+  for (const auto& set : s.clamp) {
+    const bool plate_set = set == "all" || set.rfind("x_", 0) == 0 || set.rfind("y_", 0) == 0;
+    const bool blade_set = set == "all" || !plate_set;
+    if ((plate && !plate_set) || (!plate && !blade_set))
+      r.fail_value("clamp", "node set '" + set + "' does not exist on a " + s.generator);
+  }
+  s.erosion_failed_layers = static_cast<int>(r.integer("erosion_failed_layers"));
+  s.erosion_strain_limit = r.real("erosion_strain_limit");
+  s.mass_damping = r.real("mass_damping");
+  return s;
+}
+
 ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std::string& name,
-                         const std::vector<BodySpec>& bodies, const std::vector<WallSpec>& walls) {
+                         const std::vector<BodySpec>& bodies, const std::vector<WallSpec>& walls,
+                         const std::vector<ShellSpec>& shells) {
   ParameterReader r(t, contact_schema(), src, "contact." + name, "[[contact]] '" + name + "'");
   r.check_keys();
   ContactSpec c;
@@ -682,13 +819,19 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
     names.push_back(w.name);
     if (w.name == c.master) wall = &w;
   }
-  if (!wall)
-    r.fail_at("master", "contact '" + name + "' names master '" + c.master + "' which no [[wall]] defines (defined: " +
-                            join(names) + ")");
+  const ShellSpec* shell = nullptr;
+  for (const auto& s : shells) {
+    names.push_back(s.name);
+    if (s.name == c.master) shell = &s;
+  }
+  if (!wall && !shell)
+    r.fail_at("master", "contact '" + name + "' names master '" + c.master +
+                            "' which no [[wall]] or [[shell]] defines (defined: " + join(names) + ")");
   c.penalty_scale = r.real("penalty_scale");
   c.offset_factor = r.real("offset_factor");
   c.friction = r.real("friction");
   c.damping = r.real("damping");
+  if (!wall) return c;  // a shell part has two contact faces: no side to start on
   double gap = 0.0;
   for (int k = 0; k < 3; ++k) gap += (body->position[k] - wall->point[k]) * wall->normal[k];
   if (gap < 0.0)
@@ -751,8 +894,23 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
   if (bodies.empty()) throw SceneError(path + ": no [[body]] defined; a scene needs at least one particle body");
   for (const auto& [t, name] : bodies) scene.bodies.push_back(read_body(*t, src, name, scene.materials));
   for (const auto& [t, name] : elements(root, "wall", src)) scene.walls.push_back(read_wall(*t, src, name));
+  for (const auto& [t, name] : elements(root, "shell", src)) {
+    scene.shells.push_back(read_shell(*t, src, name));
+    for (const auto& w : scene.walls)
+      if (w.name == scene.shells.back().name)
+        throw SceneError(scene.shells.back().where + ": [[shell]] '" + w.name +
+                         "' has the name of a [[wall]]; contact masters must be unique");
+  }
+  if (!scene.shells.empty() && scene.run.integrator == "leapfrog") {
+    // Shells step kick-drift-kick; the coupled step needs velocity Verlet.
+    if (run->contains("integrator"))
+      throw SceneError(ParameterReader(*run, run_schema(), src, "run", "[run]").where("integrator") +
+                       ": run.integrator = \"leapfrog\": a scene with [[shell]] parts needs \"velocity_verlet\" "
+                       "(shells step kick-drift-kick, and contact forces must act at the same time level on both sides)");
+    scene.run.integrator = "velocity_verlet";
+  }
   for (const auto& [t, name] : elements(root, "contact", src))
-    scene.contacts.push_back(read_contact(*t, src, name, scene.bodies, scene.walls));
+    scene.contacts.push_back(read_contact(*t, src, name, scene.bodies, scene.walls, scene.shells));
   for (const auto& [t, name] : elements(root, "probe", src)) scene.probes.push_back(read_probe(*t, src, name));
   return scene;
 }

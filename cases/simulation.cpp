@@ -10,6 +10,7 @@
 #include "cases/force_metrics.h"
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
+#include "cases/shell_stage.h"
 #include "sph/generators.h"
 #include "sph/time_step.h"
 
@@ -109,8 +110,16 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
 
   for (const WallSpec& w : scene_.walls)
     walls_.push_back({w.name, to_vec(w.point), to_vec(w.normal).normalized(), w.pressure_disc_radius});
+  if (!scene_.shells.empty()) {
+    if (scene_.run.integrator != "velocity_verlet")
+      throw std::invalid_argument("a scene with [[shell]] parts needs run.integrator = \"velocity_verlet\" "
+                                  "(shells step kick-drift-kick)");
+    shells_ = std::make_unique<ShellStage>(scene_);
+    history_.shell_force.resize(shells_->n_parts());
+  }
   for (const ContactSpec& c : scene_.contacts) {
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
+    if (shells_ && shells_->handles_contact(c)) continue;  // particle-shell: the shell stage's
     const std::size_t wi = index_of(walls_, c.master, "wall");
     contacts_.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty_scale,
                               c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
@@ -143,12 +152,19 @@ void Simulation::initialise_rates() {
   // A safe first step: a fraction of the CFL estimate on the initial state
   // (the source had to set it by hand, physics.md §2).
   state_.first_dt = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
+  if (shells_)
+    state_.first_dt = std::min(state_.first_dt, scene_.run.shell_dt_factor * shells_->stable_time_step());
   state_.dt = state_.first_dt;
   evaluate_rates();
   double kinetic = 0.0, internal = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     kinetic += 0.5 * particles_.m[i] * particles_.v[i].squaredNorm();
     internal += particles_.m[i] * particles_.e[i];
+  }
+  if (shells_) {
+    const shells::ShellEnergies e = shells_->energies();
+    kinetic += e.kinetic;
+    internal += e.internal + e.hourglass + e.eroded();
   }
   state_.initial_energy = kinetic + internal;
 }
@@ -163,12 +179,17 @@ void Simulation::evaluate_rates() {
     auto t = timer_.time(Stage::Eos);
     sph::update_pressure(P, materials_, eos_counters_);
   }
-  if (!contacts_.empty()) {
+  if (!contacts_.empty() || shells_) {
     auto t = timer_.time(Stage::Contact);
     std::fill(P.f_ext.begin(), P.f_ext.end(), Vec3::Zero());
     std::fill(wall_loads_.begin(), wall_loads_.end(), contact::WallLoad{});
     for (const ContactPair& c : contacts_)
       wall_loads_[c.wall] += contact::apply_wall_contact(P, walls_[c.wall], c.params, state_.dt);
+  }
+  if (shells_) {
+    // Shell internal forces, then particle-shell contact on top of them.
+    auto t = timer_.time(Stage::Shells);
+    shells_->evaluate(P, state_.dt);
   }
   {
     auto t = timer_.time(Stage::SphRates);
@@ -227,6 +248,11 @@ void Simulation::step() {
     }
     update_smoothing_lengths();
   }
+  if (shells_) {
+    auto t = timer_.time(Stage::Shells);
+    shells_->kick(0.5 * dt);
+    shells_->drift(dt);
+  }
 
   evaluate_rates();  // may reorder particles (arrays move together)
 
@@ -257,6 +283,11 @@ void Simulation::step() {
     }
     update_smoothing_lengths();
   }
+  if (shells_) {
+    auto t = timer_.time(Stage::Shells);
+    shells_->kick(0.5 * dt);
+    shells_->end_step(dt);
+  }
   state_.external_work += work;
   state_.time += dt;
   ++state_.steps;
@@ -268,7 +299,8 @@ void Simulation::step() {
 }
 
 double Simulation::next_time_step() const {
-  const double dt_cfl = sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
+  double dt_cfl = sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
+  if (shells_) dt_cfl = std::min(dt_cfl, scene_.run.shell_dt_factor * shells_->stable_time_step());  // Eq. 56
   return std::min(dt_cfl, scene_.run.max_dt_growth * state_.dt);
 }
 
@@ -283,9 +315,21 @@ void Simulation::record_history() {
   state_.max_particle_pressure = p_max;
   state_.sound_speed_clamps = eos_counters_.sound_speed_clamps;
   state_.tension_clips = eos_counters_.tension_clips;
-  const double contact_energy = -state_.external_work;  // absorbed by the walls' springs
-  const double total = kinetic + internal + contact_energy;
+  // Minus the work of all contact forces: on particles (walls and shells)
+  // and on shell nodes; what the penalty springs and dampers hold or took.
+  double contact_energy = -state_.external_work;
+  double total = kinetic + internal;
   History& H = history_;
+  if (shells_) {
+    const shells::ShellEnergies e = shells_->energies();
+    contact_energy -= shells_->contact_work();
+    total += e.kinetic + e.internal + e.hourglass + e.eroded();
+    H.shell_kinetic.push_back(e.kinetic);
+    H.shell_internal.push_back(e.internal);
+    H.hourglass.push_back(e.hourglass);
+    H.eroded.push_back(e.eroded());
+  }
+  total += contact_energy;
   // Forces act at the step midpoint.
   H.time.push_back(state_.time - 0.5 * state_.dt);
   H.dt.push_back(state_.dt);
@@ -298,6 +342,13 @@ void Simulation::record_history() {
     H.wall_disc_pressure[w].push_back(r > 0.0 ? load.disc_force / (std::numbers::pi * r * r) : 0.0);
     state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
   }
+  if (shells_)
+    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
+      const contact::ShellLoad& load = shells_->loads()[k];
+      force += load.normal_force;
+      H.shell_force[k].push_back(load.normal_force);
+      state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
+    }
   H.force.push_back(force);
   if (force > 0.0 && state_.first_contact_time < 0.0) state_.first_contact_time = state_.time - state_.dt;
   H.kinetic.push_back(kinetic);
@@ -336,9 +387,12 @@ void Simulation::remove_escaped_particles() {
   }
 }
 
+std::size_t Simulation::shell_bytes() const { return shells_ ? shells_->bytes() : 0; }
+
 void Simulation::restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
                          const std::vector<Vec3>& neighbour_reference, double neighbour_h_max,
                          std::size_t neighbour_builds) {
+  if (shells_) throw std::invalid_argument("restart of a scene with [[shell]] parts is not supported yet");
   particles_ = particles;
   state_ = state;
   history_ = history;
@@ -461,6 +515,24 @@ nlohmann::json Simulation::summary() const {
   j["neighbour_pairs"] = neighbours_.n_pairs();
   j["rate_kernel"] = rate_counters_.viscous_passes > 0 ? "viscous" : "inviscid";
   j["shell_bytes"] = shell_bytes();
+  if (shells_) {
+    const shells::ShellEnergies e = shells_->energies();
+    j["shells"] = shells_->summary();
+    std::size_t far_side = 0, eroded = 0;
+    double eroded_mass = 0.0;
+    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
+      far_side = std::max(far_side, shells_->records()[k].max_far_side);
+      eroded_mass += shells_->part(k).eroded_mass();
+      for (int el = 0; el < shells_->part(k).n_elements(); ++el) eroded += shells_->part(k).element_active(el) ? 0 : 1;
+    }
+    j["max_far_side_particles"] = far_side;
+    j["eroded_elements"] = eroded;
+    j["eroded_mass_kg"] = eroded_mass;
+    j["shell_contact_work_J"] = shells_->contact_work();
+    j["particle_contact_work_J"] = state_.external_work;
+    j["shell_energy_final_J"] = {{"kinetic", e.kinetic}, {"internal", e.internal},
+                                 {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
+  }
   if (!probes_.empty()) {
     double core = 0.0, bypass = 0.0;
     nlohmann::json probes = nlohmann::json::object();

@@ -19,6 +19,7 @@
 namespace foisph::cases {
 
 class RunOutput;
+class ShellStage;
 
 /// One row per step: forces at the step midpoint (where the integrator
 /// evaluates them), energies at the end of the step.
@@ -28,6 +29,9 @@ struct History {
   std::vector<std::vector<double>> wall_force;    ///< N, per wall
   std::vector<std::vector<double>> wall_disc_pressure;  ///< Pa, per wall (centre disc)
   std::vector<double> kinetic, internal, contact, total;  ///< J
+  // Scenes with [[shell]] parts only:
+  std::vector<std::vector<double>> shell_force;   ///< N, per shell part (normal contact force)
+  std::vector<double> shell_kinetic, shell_internal, hourglass, eroded;  ///< J
 };
 
 /// The scalars of a run that, with the particles and the history, make up
@@ -97,7 +101,9 @@ class Simulation {
                const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max,
                std::size_t neighbour_builds);
   /// Shell data allocated for this scene (0 for a scene without shells).
-  std::size_t shell_bytes() const { return 0; }
+  std::size_t shell_bytes() const;
+  /// The shell parts and their contacts; nullptr for a scene without shells.
+  const ShellStage* shells() const { return shells_.get(); }
 
   /// The figures of summary.json (status and reason set by the caller).
   nlohmann::json summary() const;
@@ -130,6 +136,7 @@ class Simulation {
   History history_;
   double skin_ = 0.0;
   std::vector<contact::WallLoad> wall_loads_;  // current evaluation
+  std::unique_ptr<ShellStage> shells_;         // only with [[shell]] parts
   std::vector<ingestion::IngestionProbe> probes_;
 
   RunState state_;

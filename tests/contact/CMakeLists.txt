@@ -1,1 +1,3 @@
 foisph_test(test_contact_particle_shell LABEL unit SOURCES test_particle_shell.cpp LIBS foisph_contact)
+foisph_test(test_contact_bird_plates LABEL verification SOURCES test_bird_shell_plate.cpp
+  LIBS foisph_cases TIMEOUT 600)

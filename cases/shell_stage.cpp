@@ -1,0 +1,220 @@
+#include "cases/shell_stage.h"
+
+#include <algorithm>
+#include <limits>
+#include <stdexcept>
+
+namespace foisph::cases {
+
+namespace {
+
+Eigen::Vector3d to_eigen(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+
+template <class T>
+std::size_t capacity_bytes(const std::vector<T>& v) {
+  return v.capacity() * sizeof(T);
+}
+
+}  // namespace
+
+shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
+  shells::ShellPartSpec p;
+  p.name = s.name;
+  if (s.generator == "plate") {
+    p.geometry = shells::RectangularPlate{.length = s.length,
+                                          .width = s.width,
+                                          .element_size = s.element_size,
+                                          .origin = to_eigen(s.origin),
+                                          .e_length = to_eigen(s.e_length),
+                                          .e_width = to_eigen(s.e_width)};
+  } else {
+    p.geometry = shells::FanBlade{.r_root = s.r_root,
+                                  .r_tip = s.r_tip,
+                                  .chord_root = s.chord_root,
+                                  .chord_tip = s.chord_tip,
+                                  .twist_root_deg = s.twist_root_deg,
+                                  .twist_tip_deg = s.twist_tip_deg,
+                                  .element_size = s.element_size,
+                                  .hub_centre = to_eigen(s.hub_centre),
+                                  .e_axis = to_eigen(s.axis),
+                                  .e_radial = to_eigen(s.radial)};
+    if (s.omega != 0.0)
+      p.rotation = shells::RigidRotationBoundary{.nodes = shells::NodeSelection{.set = "root", .box = {}, .ids = {}},
+                                                 .axis_point = to_eigen(s.hub_centre),
+                                                 .axis = to_eigen(s.axis),
+                                                 .omega = s.omega};
+  }
+  p.formulation.kind = s.formulation == "full_2x2" ? shells::ElementFormulation::full_2x2
+                                                   : shells::ElementFormulation::reduced_bt;
+  p.formulation.hourglass =
+      s.hourglass == "stiffness" ? shells::HourglassControl::stiffness : shells::HourglassControl::viscous;
+  p.formulation.hourglass_coefficient = s.hourglass_coefficient;
+  if (!s.layup_deg.empty()) {
+    shells::LayupSection lay;
+    for (double a : s.layup_deg)
+      lay.plies.push_back(shells::PlySpec{.angle_deg = a, .thickness_m = s.ply_thickness, .material = s.material});
+    p.section = lay;
+  } else {
+    p.section = shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material,
+                                         .n_points = s.thickness_points};
+  }
+  for (const std::string& set : s.clamp)
+    p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
+  p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers, .strain_limit = s.erosion_strain_limit};
+  p.mass_damping = s.mass_damping;
+  return p;
+}
+
+ShellStage::ShellStage(const Scene& scene) {
+  const shells::MaterialLibrary library = shells::builtin_materials();
+  for (const ShellSpec& s : scene.shells) {
+    try {
+      parts_.push_back(shells::build_shell_model(to_part_spec(s), library));
+    } catch (const std::invalid_argument& e) {
+      throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': " + e.what());
+    }
+    names_.push_back(s.name);
+    initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
+  }
+  for (const ContactSpec& c : scene.contacts) {
+    const int k = find(c.master);
+    if (k < 0) continue;
+    std::size_t body = scene.bodies.size();
+    for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+      if (scene.bodies[b].name == c.slave) body = b;
+    if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
+    contacts_.push_back({static_cast<std::size_t>(k),
+                         contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
+                                                        .penalty_scale = c.penalty_scale,
+                                                        .gap = c.offset_factor * scene.bodies[body].pitch,
+                                                        .friction = c.friction,
+                                                        .damping = c.damping})});
+  }
+  loads_.resize(parts_.size());
+  records_.resize(parts_.size());
+}
+
+int ShellStage::find(const std::string& name) const {
+  for (std::size_t k = 0; k < names_.size(); ++k)
+    if (names_[k] == name) return static_cast<int>(k);
+  return -1;
+}
+
+void ShellStage::kick(double dt_half) {
+  for (auto& p : parts_) p.kick(dt_half);
+}
+
+void ShellStage::drift(double dt) {
+  for (auto& p : parts_) p.drift(dt);
+}
+
+void ShellStage::evaluate(sph::ParticleSet& particles, double dt) {
+  // The first evaluation (before any step) has no strain increment.
+  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? dt : 0.0);
+  forces_initialised_ = true;
+  std::fill(loads_.begin(), loads_.end(), contact::ShellLoad{});
+  for (Contact& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts_[c.part], dt);
+}
+
+void ShellStage::end_step(double dt) {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const contact::ShellLoad& L = loads_[k];
+    ShellPartRecord& R = records_[k];
+    R.impulse += L.force * dt;
+    R.normal_impulse += L.normal_force * dt;
+    R.contact_work += L.power * dt;
+    R.peak_normal_force = std::max(R.peak_normal_force, L.normal_force);
+    R.max_penetration = std::max(R.max_penetration, L.max_penetration);
+    R.max_far_side = std::max(R.max_far_side, L.n_far_side);
+  }
+}
+
+double ShellStage::stable_time_step() const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const auto& p : parts_) dt = std::min(dt, p.stable_time_step());
+  return dt;
+}
+
+shells::ShellEnergies ShellStage::energies() const {
+  shells::ShellEnergies sum;
+  for (const auto& p : parts_) {
+    const shells::ShellEnergies e = p.energies();
+    sum.internal += e.internal;
+    sum.kinetic += e.kinetic;
+    sum.hourglass += e.hourglass;
+    sum.eroded_internal += e.eroded_internal;
+    sum.eroded_kinetic += e.eroded_kinetic;
+  }
+  return sum;
+}
+
+double ShellStage::contact_work() const {
+  double w = 0.0;
+  for (const auto& r : records_) w += r.contact_work;
+  return w;
+}
+
+sph::Vec3 ShellStage::momentum() const {
+  sph::Vec3 s = sph::Vec3::Zero();
+  for (const auto& p : parts_) {
+    const auto m = p.masses();
+    const auto v = p.velocities();
+    for (int a = 0; a < p.n_nodes(); ++a)
+      if (p.node_active(a)) s += m[a] * v[a];
+  }
+  return s;
+}
+
+std::size_t ShellStage::bytes() const {
+  // Node and element arrays of the parts, plus the contact scratch.
+  std::size_t b = 0;
+  for (const auto& p : parts_) {
+    const std::size_t nodes = static_cast<std::size_t>(p.n_nodes()), elems = static_cast<std::size_t>(p.n_elements());
+    b += nodes * (6 * sizeof(Eigen::Vector3d) + 2 * sizeof(double) + 3 + sizeof(int));
+    b += elems * (sizeof(std::array<int, 4>) + 2 + 8 * sizeof(Eigen::Vector3d) + 11 * sizeof(double) +
+                  sizeof(std::array<double, 5>) + sizeof(std::array<double, 6>));
+    b += p.point_states().size() * sizeof(shells::PointState);
+  }
+  for (const auto& c : contacts_) b += c.contact.bytes();
+  b += capacity_bytes(loads_) + capacity_bytes(records_);
+  return b;
+}
+
+nlohmann::json ShellStage::summary() const {
+  nlohmann::json parts = nlohmann::json::array();
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const shells::ShellModel& p = parts_[k];
+    const ShellPartRecord& R = records_[k];
+    const shells::ShellEnergies e = p.energies();
+    std::size_t eroded = 0;
+    for (int el = 0; el < p.n_elements(); ++el) eroded += p.element_active(el) ? 0 : 1;
+    double vm = 0.0, eps_p = 0.0;
+    for (int el = 0; el < p.n_elements(); ++el) {
+      if (!p.element_active(el)) continue;
+      vm = std::max(vm, p.element_von_mises(el));
+      eps_p = std::max(eps_p, p.element_plastic_strain(el));
+    }
+    parts.push_back({{"name", names_[k]},
+                     {"nodes", p.n_nodes()},
+                     {"elements", p.n_elements()},
+                     {"eroded_elements", eroded},
+                     {"eroded_mass_kg", p.eroded_mass()},
+                     {"mass_kg", p.total_mass()},
+                     {"impulse_Ns", R.normal_impulse},
+                     {"impulse_vector_Ns", {R.impulse.x(), R.impulse.y(), R.impulse.z()}},
+                     {"peak_force_N", R.peak_normal_force},
+                     {"contact_work_J", R.contact_work},
+                     {"max_penetration_m", R.max_penetration},
+                     {"max_far_side_particles", R.max_far_side},
+                     {"max_von_mises_Pa", vm},
+                     {"max_plastic_strain", eps_p},
+                     {"energy_J",
+                      {{"kinetic", e.kinetic},
+                       {"internal", e.internal},
+                       {"hourglass", e.hourglass},
+                       {"eroded", e.eroded()}}}});
+  }
+  return parts;
+}
+
+}  // namespace foisph::cases

@@ -1,0 +1,127 @@
+// Bird on shell plates (issue 5, done-when list), run in-process at the
+// scenes' 8 mm pitch (coarsened from the issue's 4 mm so that each test
+// stays under 3 minutes on 2 cores; the 4 mm run is the same scene with
+// --set body.bird.pitch=4e-3), to 1.6 ms (the C1 force is back to zero by
+// ~1.1 ms, cases.md C1).
+#include <gtest/gtest.h>
+
+#include <omp.h>
+
+#include <cmath>
+
+#include "cases/scene_loader.h"
+#include "cases/shell_stage.h"
+#include "cases/simulation.h"
+
+using namespace foisph;
+using sph::Vec3;
+
+namespace {
+
+constexpr double kPitch = 8e-3;
+
+struct PlateRun {
+  nlohmann::json summary;
+  Vec3 particle_momentum_change = Vec3::Zero();
+  Vec3 shell_impulse = Vec3::Zero();  // on the plate
+  double normal_impulse = 0.0;
+  std::size_t far_side_at_end = 0;   // particles behind an intact element at the end
+  double energy_error = 0.0;
+};
+
+// Particles on the far side of an intact element: the point projects inside
+// an active quad (within the plate's thickness band plus a pitch) and lies
+// below its mid-surface (the bird comes from +z).
+std::size_t count_far_side(const sph::ParticleSet& P, const shells::ShellModel& m) {
+  std::size_t n = 0;
+  const auto x = m.positions();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    for (int e = 0; e < m.n_elements(); ++e) {
+      if (!m.element_active(e)) continue;
+      const auto q = m.connectivity()[e];
+      const contact::QuadProjection pr = contact::project_on_quad(P.x[i], x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
+      if (std::abs(pr.s) > 1.0 || std::abs(pr.t) > 1.0) continue;
+      const double d = (P.x[i] - pr.point).dot(pr.normal);
+      if (d < 0.0 && d > -(m.thickness() + kPitch)) {
+        ++n;
+        break;
+      }
+    }
+  }
+  return n;
+}
+
+PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overrides) {
+  omp_set_num_threads(2);
+  overrides.push_back("run.end_time=\"1.6 ms\"");
+  const cases::Scene scene = cases::load_scene(std::string(FOISPH_SOURCE_DIR) + "/" + scene_file, overrides);
+  cases::Simulation sim(scene);
+  sim.run();
+  PlateRun r;
+  r.summary = sim.summary();
+  Vec3 p = sim.state().removed_momentum;
+  for (std::size_t i = 0; i < sim.particles().size(); ++i) p += sim.particles().m[i] * sim.particles().v[i];
+  r.particle_momentum_change = p - sim.state().initial_momentum;
+  if (const cases::ShellStage* s = sim.shells()) {
+    r.shell_impulse = s->records()[0].impulse;
+    r.normal_impulse = s->records()[0].normal_impulse;
+    r.far_side_at_end = count_far_side(sim.particles(), s->part(0));
+  }
+  r.energy_error = r.summary["energy_error"].get<double>();
+  return r;
+}
+
+const PlateRun& al_plate() {
+  static const PlateRun r = run_scene("cases/scenes/bird_plate_al.toml", {});
+  return r;
+}
+
+}  // namespace
+
+// Rigid-clamped shell plate (every node fixed) against the rigid wall of
+// bird_plate.toml at the same pitch: impulse within 2% (issue 5).
+TEST(BirdShellPlate, RigidClampedPlateImpulseMatchesRigidWall) {
+  const PlateRun wall = run_scene("cases/scenes/bird_plate.toml", {});
+  const PlateRun shell = run_scene("cases/scenes/bird_plate_shell_rigid.toml", {});
+  const double I_wall = wall.summary["impulse_Ns"].get<double>();
+  const double I_shell = shell.normal_impulse;
+  EXPECT_NEAR(I_shell / I_wall, 1.0, 0.02) << "wall " << I_wall << " N s, shell " << I_shell << " N s";
+  EXPECT_NEAR(shell.summary["impulse_Ns"].get<double>(), I_shell, 1e-9 * I_shell);
+  EXPECT_EQ(shell.far_side_at_end, 0u);
+  EXPECT_EQ(shell.summary["max_far_side_particles"].get<std::size_t>(), 0u);
+  EXPECT_LT(shell.summary["max_penetration_m"].get<double>(), 0.1 * kPitch);
+}
+
+// No leakage through the deformable Al plate: no particle ends behind an
+// intact element, none is ever past a mid-surface during the run, and the
+// deepest penetration stays below 0.1 pitch (issue 5).
+TEST(BirdShellPlate, AluminiumPlateNoLeakage) {
+  const PlateRun& r = al_plate();
+  EXPECT_EQ(r.far_side_at_end, 0u);
+  EXPECT_EQ(r.summary["max_far_side_particles"].get<std::size_t>(), 0u);
+  EXPECT_LT(r.summary["max_penetration_m"].get<double>(), 0.1 * kPitch)
+      << "max penetration " << r.summary["max_penetration_m"] << " m";
+  EXPECT_GT(r.summary["shells"][0]["max_plastic_strain"].get<double>(), 0.0);  // the plate did deform
+}
+
+// Momentum: the particles' momentum change (incl. removed particles) is
+// minus the recorded contact impulse on the plate, within 1% (issue 5; the
+// plate's own momentum change also carries the clamp reactions, so the
+// free-plate balance of both sides is in test_particle_shell.cpp).
+TEST(BirdShellPlate, AluminiumPlateMomentumBalancesImpulse) {
+  const PlateRun& r = al_plate();
+  const double I = r.shell_impulse.norm();
+  ASSERT_GT(I, 100.0);
+  EXPECT_LT((r.particle_momentum_change + r.shell_impulse).norm(), 0.01 * I)
+      << "dp " << r.particle_momentum_change.transpose() << ", impulse " << r.shell_impulse.transpose();
+}
+
+// Total energy (particles + shells incl. hourglass and eroded + contact)
+// within 3% of the initial kinetic energy (issue 5; physics.md §9), and the
+// hourglass energy below 10% of the plate's internal energy (physics.md §6).
+TEST(BirdShellPlate, AluminiumPlateEnergyBalance) {
+  const PlateRun& r = al_plate();
+  EXPECT_LT(r.energy_error, 0.03) << r.summary.dump();
+  const auto& e = r.summary["shell_energy_final_J"];
+  EXPECT_LT(e["hourglass"].get<double>(), 0.1 * e["internal"].get<double>());
+}
