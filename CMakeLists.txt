@@ -32,6 +32,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(FFTW3 REQUIRED IMPORTED_TARGET fftw3)
 list(APPEND CMAKE_MODULE_PATH /usr/lib/x86_64-linux-gnu/cmake/OpenVDB)
 find_package(OpenVDB REQUIRED)
+set(BUILD_SHARED_LIBS OFF)  # FindOpenVDB switches it on
 
 # One library per folder; each links only what the dependency direction
 # allows (eos <- sph; contact -> sph, shells; cases -> all; tools -> cases),

@@ -1,5 +1,7 @@
 #include "cases/simulation.h"
 
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -74,7 +76,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
     generated.push_back(sph::generate_body(g));
     const sph::GeneratedBody& b = generated.back();
     BodyInfo info{spec.name, b.count(), spec.pitch, b.particle_mass, b.diameter, b.length, b.volume};
-    info.cross_section = g.shape == sph::Shape::Box ? spec.box_size[0] * spec.box_size[1]
+    info.cross_section = g.shape == sph::Shape::Box ? b.volume / b.length
                                                     : std::numbers::pi * b.diameter * b.diameter / 4.0;
     bodies_.push_back(info);
     n_total += b.count();
@@ -477,6 +479,10 @@ nlohmann::json Simulation::summary() const {
   j["particles"] = particles_.size();
   j["steps"] = state_.steps;
   j["wall_s"] = state_.wall_seconds;
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j["cpu_s"] = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   const double particle_steps = static_cast<double>(state_.steps) * static_cast<double>(particles_.size());
   j["ns_per_particle_step"] = particle_steps > 0 ? 1e9 * state_.wall_seconds / particle_steps : 0.0;
   j["sim_time_s"] = state_.time;

@@ -37,7 +37,7 @@ void size_body(const BodyGeometry& g, GeneratedBody& out) {
       break;
     case Shape::Box:
       D = 0.0;
-      L = g.box_size.z();
+      L = g.direction.normalized().cwiseAbs().dot(g.box_size);  // extent along the flight direction
       out.volume = g.box_size.prod();
       break;
   }
@@ -59,9 +59,8 @@ bool inside(const BodyGeometry& g, const GeneratedBody& body, double a, double b
     }
     case Shape::Sphere:
       return r2 + (z - R) * (z - R) <= R * R;
-    case Shape::Box:
-      return z >= 0.0 && z <= g.box_size.z() && std::abs(a) <= 0.5 * g.box_size.x() &&
-             std::abs(b) <= 0.5 * g.box_size.y();
+    case Shape::Box:  // filled on the world-axis lattice in generate_body
+      return false;
   }
   return false;
 }
@@ -87,22 +86,34 @@ GeneratedBody generate_body(const BodyGeometry& g) {
   GeneratedBody body;
   size_body(g, body);
 
-  // Local frame: w along the direction (nose first), u and t across it.
   const Vec3 w = g.direction.normalized();
-  const Vec3 helper = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-  const Vec3 u = w.cross(helper).normalized();
-  const Vec3 t = w.cross(u);
-
-  const double half_width = g.shape == Shape::Box ? 0.5 * g.box_size.head<2>().maxCoeff() : 0.5 * body.diameter;
-  const int n_lateral = static_cast<int>(std::ceil(half_width / g.pitch));
-  const int n_depth = static_cast<int>(std::ceil(body.length / g.pitch));
-  for (int k = 0; k < n_depth; ++k) {
-    const double z = (k + 0.5) * g.pitch;  // depth behind the nose
-    for (int j = -n_lateral; j < n_lateral; ++j) {
-      const double b = (j + 0.5) * g.pitch;
-      for (int i = -n_lateral; i < n_lateral; ++i) {
-        const double a = (i + 0.5) * g.pitch;
-        if (inside(g, body, a, b, z)) body.x.push_back(g.nose - z * w + a * u + b * t);
+  if (g.shape == Shape::Box) {
+    // A box keeps its edges along the world axes (box_size is x, y, z);
+    // its face towards the direction of flight is centred on the nose.
+    const Vec3 half = 0.5 * g.box_size;
+    const Vec3 centre = g.nose - w.cwiseAbs().dot(half) * w;
+    const Eigen::Array3i n = (g.box_size.array() / g.pitch).round().cast<int>().max(1);
+    const Vec3 step = g.box_size.array() / n.cast<double>();
+    for (int k = 0; k < n.z(); ++k)
+      for (int j = 0; j < n.y(); ++j)
+        for (int i = 0; i < n.x(); ++i)
+          body.x.push_back(centre - half + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z()));
+  } else {
+    // Local frame: w along the direction (nose first), u and t across it.
+    const Vec3 helper = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+    const Vec3 u = w.cross(helper).normalized();
+    const Vec3 t = w.cross(u);
+    const double half_width = 0.5 * body.diameter;
+    const int n_lateral = static_cast<int>(std::ceil(half_width / g.pitch));
+    const int n_depth = static_cast<int>(std::ceil(body.length / g.pitch));
+    for (int k = 0; k < n_depth; ++k) {
+      const double z = (k + 0.5) * g.pitch;  // depth behind the nose
+      for (int j = -n_lateral; j < n_lateral; ++j) {
+        const double b = (j + 0.5) * g.pitch;
+        for (int i = -n_lateral; i < n_lateral; ++i) {
+          const double a = (i + 0.5) * g.pitch;
+          if (inside(g, body, a, b, z)) body.x.push_back(g.nose - z * w + a * u + b * t);
+        }
       }
     }
   }

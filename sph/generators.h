@@ -34,7 +34,9 @@ struct GeneratedBody {
 };
 
 /// Fills the shape with lattice points at pitch spacing (cell-centred, a
-/// half pitch in from the nose and symmetric about the axis) and gives
+/// half pitch in from the nose and symmetric about the axis; a box on the
+/// world axes with its edges divided into whole cells of about one pitch,
+/// its leading face centred on the nose) and gives
 /// each the same mass so the total is exact. Throws std::invalid_argument
 /// for non-positive pitch, mass or size, or when no point fits.
 GeneratedBody generate_body(const BodyGeometry& geometry);

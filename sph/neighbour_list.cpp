@@ -40,30 +40,34 @@ void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
   const std::size_t n = particles.size();
   cells_.build(particles.x, radius);  // bins the particles in their current order
   const double radius2 = radius * radius;
+  // One pass over fixed blocks of particles, each filling its own buffer;
+  // the blocks are joined in order, so the list does not depend on the
+  // thread count. The 27 cells are visited in increasing cell index and
+  // the particles are sorted by cell, so each particle's neighbours come
+  // out in increasing index (memory order) without a sort.
+  constexpr std::size_t kBlock = 512;
+  const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
+  std::vector<std::vector<std::uint32_t>> block_indices(n_blocks);
   std::vector<std::uint32_t> counts(n, 0);
-  offsets_.assign(n + 1, 0);
-  // Two passes (count, fill) keep the list contiguous and its order fixed.
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = particles.x[i];
-    std::uint32_t count = 0;
-    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-      if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) ++count;
-    });
-    counts[i] = count;
+#pragma omp parallel for schedule(dynamic, 4)
+  for (std::size_t b = 0; b < n_blocks; ++b) {
+    std::vector<std::uint32_t>& out = block_indices[b];
+    out.reserve(kBlock * 96);
+    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      const Vec3 xi = particles.x[i];
+      const std::size_t before = out.size();
+      cells_.for_each_candidate(xi, [&](std::uint32_t j) {
+        if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) out.push_back(j);
+      });
+      counts[i] = static_cast<std::uint32_t>(out.size() - before);
+    }
   }
+  offsets_.assign(n + 1, 0);
   for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
   indices_.resize(offsets_[n]);
 #pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = particles.x[i];
-    std::size_t k = offsets_[i];
-    cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-      if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) indices_[k++] = j;
-    });
-    // Ascending neighbour order: memory-friendly and independent of cell walk.
-    std::sort(indices_.begin() + offsets_[i], indices_.begin() + offsets_[i + 1]);
-  }
+  for (std::size_t b = 0; b < n_blocks; ++b)
+    std::copy(block_indices[b].begin(), block_indices[b].end(), indices_.begin() + offsets_[b * kBlock]);
 }
 
 bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {

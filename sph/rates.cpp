@@ -22,20 +22,15 @@ struct PairConstants {
   }
 };
 
-/// A neighbour source: indices of i's candidates and the offset of its
-/// first pair in the per-pair workspace.
+/// Neighbour sources: the candidates of particle i.
 struct ListNeighbours {
   const NeighbourList& list;
   std::span<const std::uint32_t> operator()(std::size_t i) const { return list.neighbours(i); }
-  std::size_t offset(std::size_t i) const { return list.offset(i); }
-  std::size_t n_pairs() const { return list.n_pairs(); }
 };
 
 struct AllNeighbours {  // brute force: every particle is a candidate (i == j has r = 0)
   std::vector<std::uint32_t> all;
   std::span<const std::uint32_t> operator()(std::size_t) const { return all; }
-  std::size_t offset(std::size_t i) const { return i * all.size(); }
-  std::size_t n_pairs() const { return all.size() * all.size(); }
 };
 
 /// Kernel-gradient factor F_ij = (dW/dr)/r with the symmetric smoothing
@@ -62,71 +57,59 @@ inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K,
   return (-a * c_mean * mu + b * mu * mu) / rho_mean;
 }
 
-/// Pass 1 of the viscous kernel: velocity gradient
-/// L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij, hence
-/// drho_i = -rho_i tr(L_i) (Eq. 52) and the Newtonian deviatoric stress
-/// S_i = 2 mu dev(sym L_i) (Eq. 38-39). Stores F_ij for pass 2.
-template <class Neighbours>
-void velocity_gradient_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W,
-                            const Neighbours& neighbours) {
-  const std::size_t n = P.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Mat3 L = Mat3::Zero();
-    double* F = W.grad_factor.data() + neighbours.offset(i);
-    const double hi = P.h[i];
-    for (const std::uint32_t j : neighbours(i)) {
-      const Vec3 dx = P.x[i] - P.x[j];
-      const double f = gradient_factor(dx.squaredNorm(), 0.5 * (hi + P.h[j]));
-      *F++ = f;
-      if (f == 0.0) continue;
-      L.noalias() += (f * P.m[j] / P.rho[j]) * (P.v[j] - P.v[i]) * dx.transpose();
-    }
-    P.drho[i] = -P.rho[i] * L.trace();
-    const double mu = K.viscosity[P.material[i]];
-    const Mat3 D = 0.5 * (L + L.transpose());
-    P.S[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
-    W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
-  }
-}
-
-/// Momentum and energy (Eq. 53 and its energy companion) with
-/// T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I, sigma = -p I + S:
-///   dv_i = sum_j m_j T_ij grad_i W_ij,   de_i = -1/2 sum_j m_j (v_i - v_j) . T_ij grad_i W_ij.
-/// Viscous == false drops S (a separate instantiation, no branch per pair),
-/// computes the kernel itself and the continuity density in the same pass.
+/// Momentum, energy and continuity in one pass (Eq. 52, Eq. 53 and its
+/// energy companion) with T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I,
+/// sigma = -p I + S:
+///   dv_i   = sum_j m_j T_ij grad_i W_ij,
+///   de_i   = -1/2 sum_j m_j (v_i - v_j) . T_ij grad_i W_ij,
+///   drho_i = rho_i sum_j (m_j/rho_j) (v_i - v_j) . grad_i W_ij.
+/// Viscous == true also accumulates the velocity gradient
+/// L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij and from it the
+/// Newtonian deviatoric stress S_i = 2 mu dev(sym L_i) (Eq. 38-39) that the
+/// next evaluation uses: the viscous stress lags one step, which keeps
+/// viscous scenes to a single pair pass (the bird's viscous stress,
+/// 2 mu |L| < 1 kPa, is below 1e-4 of its pressure). Viscous == false is a separate instantiation without
+/// any stress term, not a branch per pair.
 template <bool Viscous, class Neighbours>
 void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours) {
   const std::size_t n = P.size();
   const double* pr2 = W.p_over_rho2.data();
+  const double* volume = W.volume.data();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 acc = Vec3::Zero();
-    double de = 0.0, drho = 0.0;
-    const double* F = W.grad_factor.data() + (Viscous ? neighbours.offset(i) : 0);
+    Mat3 L = Mat3::Zero();
+    double de = 0.0, div = 0.0;
     const double hi = P.h[i];
+    const Vec3 xi = P.x[i], vi = P.v[i];
     for (const std::uint32_t j : neighbours(i)) {
-      const Vec3 dx = P.x[i] - P.x[j];
+      const Vec3 dx = xi - P.x[j];
       const double h = 0.5 * (hi + P.h[j]);
-      double f;
-      if constexpr (Viscous) f = *F++;
-      else f = gradient_factor(dx.squaredNorm(), h);
+      const double f = gradient_factor(dx.squaredNorm(), h);
       if (f == 0.0) continue;
       const Vec3 grad = f * dx;
-      const Vec3 dv = P.v[i] - P.v[j];
+      const Vec3 dv = vi - P.v[j];
       const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
       Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
       if constexpr (Viscous) {
         Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
+        L.noalias() -= (volume[j] * dv) * grad.transpose();
       } else {
-        drho += (P.m[j] / P.rho[j]) * dv.dot(grad);
+        div += volume[j] * dv.dot(grad);
       }
       acc += P.m[j] * Tg;
       de -= 0.5 * P.m[j] * dv.dot(Tg);
     }
     P.a[i] = acc;
     P.de[i] = de;
-    if constexpr (!Viscous) P.drho[i] = P.rho[i] * drho;
+    if constexpr (Viscous) {
+      P.drho[i] = -P.rho[i] * L.trace();
+      const double mu = K.viscosity[P.material[i]];
+      const Mat3 D = 0.5 * (L + L.transpose());
+      W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
+    } else {
+      P.drho[i] = P.rho[i] * div;
+    }
   }
 }
 
@@ -136,14 +119,19 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
   const PairConstants K(materials);
   const std::size_t n = P.size();
   W.p_over_rho2.resize(n);
-  for (std::size_t i = 0; i < n; ++i) W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+  W.volume.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
+    W.volume[i] = P.m[i] / P.rho[i];
+  }
   const bool viscous = std::any_of(materials.begin(), materials.end(),
                                    [](const Material& m) { return m.viscous(); });
   if (viscous) {
-    W.grad_factor.resize(neighbours.n_pairs());
     W.S_over_rho2.resize(n);
-    velocity_gradient_pass(P, K, W, neighbours);
+    W.S_next.resize(n);
+    for (std::size_t i = 0; i < n; ++i) W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
     force_pass<true>(P, K, W, neighbours);
+    P.S.swap(W.S_next);
     ++counters.viscous_passes;
   } else {
     force_pass<false>(P, K, W, neighbours);

@@ -11,24 +11,24 @@ namespace foisph::sph {
 /// Which pair kernels ran, counted per particle pass (the pair loop itself
 /// stays free of counters). An inviscid scene never runs the viscous one.
 struct RateCounters {
-  std::size_t inviscid_passes = 0;  ///< single-pass kernel without viscous stress
-  std::size_t viscous_passes = 0;   ///< velocity-gradient pass + viscous force pass
+  std::size_t inviscid_passes = 0;  ///< evaluations with the kernel without viscous stress
+  std::size_t viscous_passes = 0;   ///< evaluations with the viscous-stress kernel
 };
 
-/// Scratch space of the rate kernels, kept between steps so the pair loops
-/// never allocate: per-pair kernel-gradient factors from the first pass,
-/// and per-particle p/rho^2 and S/rho^2.
+/// Scratch space of the rate kernel, kept between steps so the pair loop
+/// never allocates: per-particle p/rho^2, m/rho, S/rho^2 and the next S.
 struct RateWorkspace {
-  std::vector<double> grad_factor;  ///< dW/dr / r for each listed pair (0 outside the support)
-  std::vector<double> p_over_rho2;
-  std::vector<Mat3> S_over_rho2;
+  std::vector<double> p_over_rho2, volume;
+  std::vector<Mat3> S_over_rho2, S_next;
 };
 
-/// Fills drho, a and de of every particle (and S for viscous materials):
-/// continuity density (Eq. 52), momentum (Eq. 53) with Monaghan artificial
-/// viscosity (Eq. 54) and Newtonian viscous stress (Eq. 38-39), and the
-/// energy equation (physics.md §2). Chooses the viscous kernel at compile
-/// time, once for the whole loop, when any material is viscous.
+/// Fills drho, a and de of every particle: continuity density (Eq. 52),
+/// momentum (Eq. 53) with Monaghan artificial viscosity (Eq. 54) and the
+/// Newtonian viscous stress S (Eq. 38-39), and the energy equation
+/// (physics.md §2). With a viscous material S is used from the particle set
+/// and replaced by the one from this evaluation's velocity gradient (one-step
+/// lag, one pair pass). Chooses the viscous kernel at compile time, once for
+/// the whole loop, when any material is viscous.
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours,
                    const std::vector<Material>& materials, RateWorkspace& workspace,
                    RateCounters& counters);
