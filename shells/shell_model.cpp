@@ -330,12 +330,15 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       // Q is the fraction of critical damping of each one-element hourglass
       // mode (membrane, out-of-plane w, rotation), each with its own
       // frequency: r_m = 4 Q rho c t sqrt(A), r_w = 4 Q rho c t^2,
-      // r_theta = Q rho c t^2 A / 2 (c the bar wave speed of the section).
+      // r_theta = Q rho c t^2 A / 2. c is the bar wave speed of the section
+      // for the membrane modes; the out-of-plane and rotation modes are
+      // twist-like, so they use the twisting modulus 2 (1 + nu) G (= E for
+      // a metal, much less than E1 for a ply).
       const double rho = areal_density_ / t;
-      const double c = std::sqrt(E_hg_ / rho);
+      const double c = std::sqrt(E_hg_ / rho), cb = std::sqrt(E_hg_twist_ / rho);
       const double rm = 4.0 * Q * rho * c * t * std::sqrt(A);
-      const double rw = 4.0 * Q * rho * c * t * t;
-      const double rt = 0.5 * Q * rho * c * t * t * A;
+      const double rw = 4.0 * Q * rho * cb * t * t;
+      const double rt = 0.5 * Q * rho * cb * t * t * A;
       const double rr[5] = {rm, rm, rw, rt, rt};
       for (int k = 0; k < 5; ++k) {
         Qh[k] = rr[k] * qd[k];
@@ -345,7 +348,8 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       // k = Q x (stiffness of the matching physical mode): membrane 4 E t,
       // out-of-plane 4 E t^3 / A, rotation E t^3 / 3.
       const double km = 4.0 * Q * E_hg_ * t;
-      const double kk[5] = {km, km, km * t * t / A, Q * E_hg_ * t * t * t / 3.0, Q * E_hg_ * t * t * t / 3.0};
+      const double kb = Q * E_hg_twist_ * t * t * t;
+      const double kk[5] = {km, km, 4.0 * kb / A, kb / 3.0, kb / 3.0};
       auto& H = hg_[e];
       for (int k = 0; k < 5; ++k) {
         const double old = H[k];
@@ -771,13 +775,14 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
     m.E_wave_ = wave_modulus(mat);
     m.nu_wave_ = poisson(mat);
     m.E_hg_ = m.E_wave_;
+    m.E_hg_twist_ = m.E_wave_;
   } else {
     const auto& lay = std::get<LayupSection>(spec.section);
     m.laminate_ = true;
     double t = 0.0;
     for (const auto& p : lay.plies) t += p.thickness_m;
     m.thickness_ = t;
-    double zb = -0.5 * t, c_max = 0.0, e_avg = 0.0;
+    double zb = -0.5 * t, c_max = 0.0, e_avg = 0.0, g_avg = 0.0;
     std::map<std::string, int> index;
     for (const auto& p : lay.plies) {
       auto [it, added] = index.try_emplace(p.material, static_cast<int>(m.plies_.size()));
@@ -793,12 +798,14 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
         m.E_wave_ = ply.E1 / (1.0 - ply.nu12 * ply.nu21());
       }
       e_avg += 0.5 * (ply.E1 + ply.E2) * p.thickness_m / t;
+      g_avg += 2.0 * (1.0 + ply.nu12) * ply.G12 * p.thickness_m / t;
     }
     // E_wave_ / (rho_avg (1 - nu^2)) must give the fastest ply's wave speed
     const double rho_avg = m.areal_density_ / t;
     m.E_wave_ = c_max * rho_avg;
     m.nu_wave_ = 0.0;
     m.E_hg_ = e_avg;
+    m.E_hg_twist_ = g_avg;
   }
   m.n_z_ = static_cast<int>(m.layers_.size());
 

@@ -192,7 +192,8 @@ class ShellModel {
   std::vector<OrthotropicPly> plies_;
   MetalLaw metal_ = ElasticLinearHardening{};
   int n_z_ = 1, n_gp_ = 1;
-  double thickness_ = 0.0, areal_density_ = 0.0, E_wave_ = 0.0, nu_wave_ = 0.0, E_hg_ = 0.0;
+  double thickness_ = 0.0, areal_density_ = 0.0, E_wave_ = 0.0, nu_wave_ = 0.0, E_hg_ = 0.0,
+         E_hg_twist_ = 0.0;
   ErosionSpec erosion_;
   double alpha_ = 0.0;
   int parallel_min_ = 1024;

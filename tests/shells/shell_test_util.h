@@ -1,10 +1,16 @@
 #pragma once
 // Small helpers shared by the shell verification tests.
+#include <omp.h>
+
 #include <functional>
 
 #include "shells/shells.h"
 
 namespace foisph::shells::testing {
+
+/// Tests pin their thread count: one thread, unless a test sets another
+/// (the determinism test runs 1 and 2).
+inline const bool kPinnedToOneThread = (omp_set_num_threads(1), true);
 
 inline MaterialLibrary steel_library() {
   MaterialLibrary lib = builtin_materials();
