@@ -451,7 +451,8 @@ void Simulation::run(RunOutput* output) {
   const double end = scene_.run.end_time;
   try {
     while (state_.time < end * (1.0 - 1e-12)) {
-      state_.dt = std::min(state_.dt, end - state_.time);
+      // No shortened last step: the penalty stiffness k = SF m / dt^2 would
+      // jump with it. The run ends within one step past end_time.
       step();
       state_.wall_seconds = elapsed();
       if (output) {

@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Force-time plot of a foisph run directory: RUNDIR/history.csv -> RUNDIR/force.png.
 
-Plots the total wall force (raw) and, when the summary names a filter
-cut-off, the same history low-pass filtered (zero phase, FFT) for reading peaks.
+Plots the total wall force (raw) and, when the run wrote one, the
+zero-phase low-pass filtered force (force_filtered.csv, the series the
+summary's filtered peak is read from).
 """
 import csv
 import json
@@ -23,16 +24,6 @@ def read_history(path):
     return {name: data[:, i] for i, name in enumerate(header)}
 
 
-def lowpass(t, f, cutoff):
-    dt = np.median(np.diff(t))
-    tu = np.arange(t[0], t[-1], dt)
-    fu = np.interp(tu, t, f)
-    spectrum = np.fft.rfft(np.concatenate([fu, -fu[::-1]]))
-    freq = np.fft.rfftfreq(2 * len(fu), dt)
-    spectrum[freq > cutoff] = 0.0
-    return tu, np.fft.irfft(spectrum, 2 * len(fu))[: len(fu)]
-
-
 def main(run_dir):
     run = Path(run_dir)
     h = read_history(run / "history.csv")
@@ -41,9 +32,10 @@ def main(run_dir):
     fig, ax = plt.subplots(figsize=(7, 4))
     ax.plot(t_ms, h["force_N"] / 1e3, lw=0.6, color="0.6", label="raw")
     cutoff = summary.get("filter_cutoff_Hz", 0.0)
-    if cutoff and len(t_ms) > 16:
-        tu, fu = lowpass(h["time_s"], h["force_N"], cutoff)
-        ax.plot(tu * 1e3, fu / 1e3, lw=1.5, color="C0", label=f"filtered {cutoff / 1e3:g} kHz")
+    if (run / "force_filtered.csv").exists():
+        f = read_history(run / "force_filtered.csv")
+        ax.plot(f["time_s"] * 1e3, f["force_filtered_N"] / 1e3, lw=1.5, color="C0",
+                label=f"filtered {cutoff / 1e3:g} kHz")
     ax.set_xlabel("time (ms)")
     ax.set_ylabel("wall force (kN)")
     title = summary.get("name", run.name)

@@ -197,7 +197,8 @@ int run_command(const std::vector<std::string>& args) {
   output->scene_path = std::filesystem::absolute(options.scene).string();
   output->scene_overrides = overrides;
   const double cutoff = sim->scene().output.filter_cutoff;
-  output->summary_hook = [cutoff](nlohmann::json& summary, const cases::Simulation& s) {
+  const std::filesystem::path run_dir = output->directory();
+  output->summary_hook = [cutoff, run_dir](nlohmann::json& summary, const cases::Simulation& s) {
     summary["threads"] = omp_get_max_threads();
 #ifdef FOISPH_HAVE_VERIFY
     const cases::History& H = s.history();
@@ -207,6 +208,13 @@ int run_command(const std::vector<std::string>& args) {
       for (double f : filtered.values) peak = std::max(peak, f);
       summary["peak_force_filtered_N"] = peak;
       summary["filter_cutoff_Hz"] = cutoff;
+      // The filtered series beside the raw one, for force.png and users.
+      if (std::FILE* out = std::fopen((run_dir / "force_filtered.csv").c_str(), "w")) {
+        std::fprintf(out, "# zero-phase low-pass of force_N at %.6g Hz\ntime_s,force_filtered_N\n", cutoff);
+        for (std::size_t i = 0; i < filtered.size(); ++i)
+          std::fprintf(out, "%.17g,%.17g\n", filtered.time(i), filtered.values[i]);
+        std::fclose(out);
+      }
     }
 #else
     (void)s;
