@@ -86,6 +86,7 @@ void RunOutput::write_history_rows(const Simulation& sim) {
 
 void RunOutput::write_snapshot(const Simulation& sim) {
   snapshots_->write(sim.particles(), sim.time(), sim.steps());
+  if (const ShellStage* shells = sim.shells()) shells->write_snapshot(dir_, sim.time(), sim.steps());
   last_snapshot_time_ = sim.time();
 }
 

@@ -1,6 +1,10 @@
 #include "cases/shell_stage.h"
 
+#include <hdf5.h>
+
 #include <algorithm>
+#include <cstdio>
+#include <fstream>
 #include <limits>
 #include <stdexcept>
 
@@ -15,7 +19,109 @@ std::size_t capacity_bytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
 }
 
+void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t n, hsize_t cols) {
+  const hsize_t dims[2] = {n, cols};
+  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
+  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
+  if (n > 0) H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
+  H5Dclose(set);
+  H5Sclose(space);
+}
+
+template <class T>
+void write_attribute(hid_t object, const char* name, hid_t type, T value) {
+  const hid_t space = H5Screate(H5S_SCALAR);
+  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(attr, type, &value);
+  H5Aclose(attr);
+  H5Sclose(space);
+}
+
+constexpr const char* kCellFields[] = {"von_mises", "plastic_strain", "damage_ft", "damage_fc", "damage_mt",
+                                       "damage_mc"};
+
 }  // namespace
+
+ShellSnapshotWriter::ShellSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path)
+    : h5_path_(std::move(h5_path)), xdmf_path_(std::move(xdmf_path)) {
+  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_.string());
+}
+
+ShellSnapshotWriter::~ShellSnapshotWriter() {
+  if (file_ >= 0) H5Fclose(file_);
+}
+
+void ShellSnapshotWriter::write(const std::vector<std::string>& names, const std::vector<shells::ShellModel>& parts,
+                                double time, std::uint64_t step) {
+  char name[32];
+  std::snprintf(name, sizeof name, "snapshot_%06zu", snapshots_.size());
+  const hid_t group = H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  if (group < 0) throw std::runtime_error("HDF5: cannot create group " + std::string(name));
+  write_attribute(group, "time", H5T_NATIVE_DOUBLE, time);
+  write_attribute(group, "step", H5T_NATIVE_INT64, static_cast<std::int64_t>(step));
+  Entry entry{name, time, {}};
+  for (std::size_t k = 0; k < parts.size(); ++k) {
+    const shells::ShellModel& m = parts[k];
+    const hid_t pg = H5Gcreate2(group, names[k].c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+    const auto x = m.positions();
+    const hsize_t nn = static_cast<hsize_t>(m.n_nodes()), ne = static_cast<hsize_t>(m.n_elements());
+    write_dataset(pg, "position", H5T_NATIVE_DOUBLE, x.data(), nn, 3);  // Eigen::Vector3d: three packed doubles
+    std::vector<std::int32_t> conn;
+    conn.reserve(4 * ne);
+    for (const auto& q : m.connectivity())
+      for (int a : q) conn.push_back(a);
+    write_dataset(pg, "connectivity", H5T_NATIVE_INT32, conn.data(), ne, 4);
+    const shells::ShellFields f = shells::element_fields(m);
+    std::vector<std::int32_t> active(f.active.begin(), f.active.end());
+    write_dataset(pg, "active", H5T_NATIVE_INT32, active.data(), ne, 1);
+    write_dataset(pg, "von_mises", H5T_NATIVE_DOUBLE, f.von_mises.data(), ne, 1);
+    write_dataset(pg, "plastic_strain", H5T_NATIVE_DOUBLE, f.plastic_strain.data(), ne, 1);
+    for (int mode = 0; mode < 4; ++mode)
+      write_dataset(pg, kCellFields[2 + mode], H5T_NATIVE_DOUBLE, f.damage[mode].data(), ne, 1);
+    H5Gclose(pg);
+    entry.sizes.emplace_back(nn, ne);
+  }
+  H5Gclose(group);
+  H5Fflush(file_, H5F_SCOPE_GLOBAL);
+  snapshots_.push_back(std::move(entry));
+  write_xdmf(names);
+}
+
+void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) const {
+  const std::string h5 = h5_path_.filename().string();
+  const std::filesystem::path tmp = xdmf_path_.string() + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
+        << "<Grid Name=\"shells\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+    for (const Entry& s : snapshots_) {
+      out << "<Grid Name=\"" << s.group << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
+          << "  <Time Value=\"" << s.time << "\"/>\n";
+      for (std::size_t k = 0; k < s.sizes.size(); ++k) {
+        const auto [nn, ne] = s.sizes[k];
+        const std::string at = h5 + ":/" + s.group + "/" + names[k] + "/";
+        out << "  <Grid Name=\"" << names[k] << "\" GridType=\"Uniform\">\n"
+            << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << ne
+            << "\"><DataItem Dimensions=\"" << ne << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at
+            << "connectivity</DataItem></Topology>\n"
+            << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << nn
+            << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
+        out << "    <Attribute Name=\"active\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
+            << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << "active</DataItem></Attribute>\n";
+        for (const char* field : kCellFields)
+          out << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\""
+              << ne << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << field
+              << "</DataItem></Attribute>\n";
+        out << "  </Grid>\n";
+      }
+      out << "</Grid>\n";
+    }
+    out << "</Grid>\n</Domain>\n</Xdmf>\n";
+  }
+  std::filesystem::rename(tmp, xdmf_path_);
+}
 
 shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
   shells::ShellPartSpec p;
@@ -178,6 +284,11 @@ std::size_t ShellStage::bytes() const {
   for (const auto& c : contacts_) b += c.contact.bytes();
   b += capacity_bytes(loads_) + capacity_bytes(records_);
   return b;
+}
+
+void ShellStage::write_snapshot(const std::filesystem::path& directory, double time, std::uint64_t step) const {
+  if (!writer_) writer_ = std::make_unique<ShellSnapshotWriter>(directory / "shells.h5", directory / "shells.xdmf");
+  writer_->write(names_, parts_, time, step);
 }
 
 nlohmann::json ShellStage::summary() const {

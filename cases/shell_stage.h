@@ -3,6 +3,9 @@
 // kick-drift-kick with the particles, and the particle-shell contacts whose
 // master is one of them (architecture.md "The step", stages 4 and 5).
 #include <cstddef>
+#include <cstdint>
+#include <filesystem>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -26,6 +29,32 @@ struct ShellPartRecord {
   double peak_normal_force = 0.0; ///< N
   double max_penetration = 0.0;   ///< m
   std::size_t max_far_side = 0;   ///< most particles past a mid-surface at one evaluation
+};
+
+/// Shell snapshots in one HDF5 file (/snapshot_000000/<part>/: position,
+/// connectivity, active, von_mises, plastic_strain, damage_ft, damage_fc,
+/// damage_mt, damage_mc; attributes time and step) with an XDMF index
+/// ParaView opens as a time series of quad meshes (cell data).
+class ShellSnapshotWriter {
+ public:
+  ShellSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path);
+  ~ShellSnapshotWriter();
+  ShellSnapshotWriter(const ShellSnapshotWriter&) = delete;
+  ShellSnapshotWriter& operator=(const ShellSnapshotWriter&) = delete;
+  void write(const std::vector<std::string>& names, const std::vector<shells::ShellModel>& parts, double time,
+             std::uint64_t step);
+  std::size_t count() const { return snapshots_.size(); }
+
+ private:
+  struct Entry {
+    std::string group;
+    double time;
+    std::vector<std::pair<std::size_t, std::size_t>> sizes;  ///< nodes, elements per part
+  };
+  void write_xdmf(const std::vector<std::string>& names) const;
+  std::filesystem::path h5_path_, xdmf_path_;
+  long long file_ = -1;  // hid_t
+  std::vector<Entry> snapshots_;
 };
 
 class ShellStage {
@@ -67,6 +96,9 @@ class ShellStage {
   std::size_t bytes() const;
   /// Per-part figures for summary.json.
   nlohmann::json summary() const;
+  /// Appends a snapshot of every part to <directory>/shells.h5 (+ shells.xdmf),
+  /// creating the files on the first call.
+  void write_snapshot(const std::filesystem::path& directory, double time, std::uint64_t step) const;
 
  private:
   struct Contact {
@@ -80,6 +112,7 @@ class ShellStage {
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;
   bool forces_initialised_ = false;
+  mutable std::unique_ptr<ShellSnapshotWriter> writer_;  // output only, created on the first snapshot
 };
 
 }  // namespace foisph::cases

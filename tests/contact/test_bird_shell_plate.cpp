@@ -8,6 +8,7 @@
 #include <omp.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "cases/scene_loader.h"
 #include "cases/shell_stage.h"
@@ -68,6 +69,19 @@ PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overr
     r.far_side_at_end = count_far_side(sim.particles(), s->part(0));
   }
   r.energy_error = r.summary["energy_error"].get<double>();
+  std::printf("%s: %zu particles, %llu steps, %.1f s; impulse %.2f N s (shell normal %.2f), max penetration %.3g m, "
+              "far side %zu (max in run %s), energy error %.4f, dp %.2f %.2f %.2f, shell impulse %.2f %.2f %.2f\n",
+              scene_file.c_str(), sim.particles().size(), static_cast<unsigned long long>(sim.steps()),
+              sim.state().wall_seconds, r.summary["impulse_Ns"].get<double>(), r.normal_impulse,
+              r.summary["max_penetration_m"].get<double>(), r.far_side_at_end,
+              r.summary.value("max_far_side_particles", nlohmann::json(0)).dump().c_str(), r.energy_error,
+              r.particle_momentum_change.x(), r.particle_momentum_change.y(), r.particle_momentum_change.z(),
+              r.shell_impulse.x(), r.shell_impulse.y(), r.shell_impulse.z());
+  if (r.summary.contains("shells")) std::printf("  shells: %s\n", r.summary["shells"].dump().c_str());
+  if (r.summary.contains("shell_energy_final_J"))
+    std::printf("  energy: particles %s, shells %s\n", r.summary["energy_final_J"].dump().c_str(),
+                r.summary["shell_energy_final_J"].dump().c_str());
+  std::fflush(stdout);
   return r;
 }
 

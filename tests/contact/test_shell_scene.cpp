@@ -1,0 +1,181 @@
+// [[shell]] tables in scene files and the shell stage of the time loop:
+// declared keys, shell masters of contacts, the coupled integrator, the
+// time step (physics.md §2, Eq. 55-56) and the stage's allocation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <string>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "cases/run_output.h"
+#include "cases/scene_error.h"
+#include "cases/scene_loader.h"
+#include "cases/shell_stage.h"
+#include "cases/simulation.h"
+
+using namespace foisph;
+
+namespace {
+
+const std::string kBase = R"([run]
+end_time = "20 us"
+cfl = 0.3
+
+[[material]]
+name = "bird"
+density = "900 kg/m^3"
+  [material.eos]
+  type = "gruneisen"
+  C = "1480 m/s"
+  S1 = 1.92
+
+[[body]]
+name = "bird"
+material = "bird"
+shape = "box"
+pitch = "10 mm"
+mass = "0.9 kg"
+box_size = [0.1, 0.1, 0.1]
+position = [0.0, 0.0, 0.02]
+direction = [0.0, 0.0, -1.0]
+speed = "100 m/s"
+)";
+
+const std::string kShell = R"(
+[[shell]]
+name = "plate"
+origin = [-0.1, -0.1, 0.0]
+length = "200 mm"
+width = "200 mm"
+element_size = "20 mm"
+material = "Al-6061-T6"
+thickness = "2 mm"
+clamp = ["x_min", "x_max", "y_min", "y_max"]
+
+[[contact]]
+slave = "bird"
+master = "plate"
+)";
+
+std::string message(const std::string& text) {
+  try {
+    cases::load_scene_from_string(text, "test.toml");
+  } catch (const cases::SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(ShellScene, LoadsAShellMasterAndDefaultsToVelocityVerlet) {
+  const cases::Scene s = cases::load_scene_from_string(kBase + kShell, "test.toml");
+  ASSERT_EQ(s.shells.size(), 1u);
+  EXPECT_EQ(s.shells[0].generator, "plate");
+  EXPECT_DOUBLE_EQ(s.shells[0].thickness, 2e-3);
+  EXPECT_EQ(s.contacts.at(0).master, "plate");
+  EXPECT_EQ(s.run.integrator, "velocity_verlet");
+}
+
+TEST(ShellScene, UnknownKeyNamesFileLineAndKey) {
+  std::string text = kBase + kShell;
+  text.replace(text.find("thickness = \"2 mm\""), 18, "thicknes = \"2 mm\"");
+  const std::string m = message(text);
+  EXPECT_NE(m.find("test.toml:"), std::string::npos) << m;
+  EXPECT_NE(m.find("thicknes"), std::string::npos) << m;
+  EXPECT_NE(m.find("[[shell]]"), std::string::npos) << m;
+}
+
+TEST(ShellScene, OutOfRangeAndMisplacedValuesAreRefused) {
+  std::string text = kBase + kShell;
+  text.replace(text.find("element_size = \"20 mm\""), 22, "element_size = \"-1 mm\"");
+  EXPECT_NE(message(text).find("shell.plate.element_size"), std::string::npos) << message(text);
+  // a metal with a lay-up, a plate with a blade key, a clamp set of the other generator
+  std::string layup = kBase + kShell;
+  layup.replace(layup.find("thickness = \"2 mm\""), 18, "layup = [0, 90]");
+  EXPECT_NE(message(layup).find("is a metal"), std::string::npos) << message(layup);
+  std::string blade_key = kBase + kShell;
+  blade_key.replace(blade_key.find("thickness = \"2 mm\""), 18, "thickness = \"2 mm\"\nr_tip = 1.0");
+  EXPECT_NE(message(blade_key).find("does not apply to generator"), std::string::npos) << message(blade_key);
+  std::string root = kBase + kShell;
+  root.replace(root.find("clamp = [\"x_min\""), 16, "clamp = [\"root\"");
+  EXPECT_NE(message(root).find("does not exist on a plate"), std::string::npos) << message(root);
+}
+
+TEST(ShellScene, ExplicitLeapfrogWithShellsIsRefused) {
+  std::string text = kBase + kShell;
+  text.replace(text.find("cfl = 0.3"), 9, "cfl = 0.3\nintegrator = \"leapfrog\"");
+  const std::string m = message(text);
+  EXPECT_NE(m.find("velocity_verlet"), std::string::npos) << m;
+  EXPECT_NE(m.find("test.toml:4"), std::string::npos) << m;
+}
+
+TEST(ShellScene, UnknownMasterListsWallsAndShells) {
+  std::string text = kBase + kShell;
+  text.replace(text.find("master = \"plate\""), 16, "master = \"plat\"");
+  const std::string m = message(text);
+  EXPECT_NE(m.find("no [[wall]] or [[shell]]"), std::string::npos) << m;
+  EXPECT_NE(m.find("plate"), std::string::npos) << m;
+}
+
+TEST(ShellScene, OverrideReachesShellKeys) {
+  const cases::Scene s =
+      cases::load_scene_from_string(kBase + kShell, "test.toml", {"shell.plate.thickness=\"3 mm\""});
+  EXPECT_DOUBLE_EQ(s.shells.at(0).thickness, 3e-3);
+}
+
+// The coupled step: dt <= TSSFAC x the shells' stable step (Eq. 56); the
+// shell stage allocates memory only when the scene has shells; the stage
+// timer carries the shell stage.
+TEST(ShellScene, TimeStepBytesAndStageTimer) {
+  const cases::Scene with = cases::load_scene_from_string(kBase + kShell, "test.toml");
+  cases::Simulation sim(with);
+  ASSERT_NE(sim.shells(), nullptr);
+  const double shell_dt = sim.shells()->stable_time_step();
+  EXPECT_LE(sim.dt(), with.run.shell_dt_factor * shell_dt * (1 + 1e-12));
+  for (int i = 0; i < 5; ++i) {
+    sim.step();
+    EXPECT_LE(sim.dt(), with.run.shell_dt_factor * sim.shells()->stable_time_step() * (1 + 1e-12));
+  }
+  EXPECT_GT(sim.shell_bytes(), 0u);
+  EXPECT_GT(sim.timer().seconds(cases::Stage::Shells), 0.0);
+  EXPECT_EQ(sim.history().shell_force.size(), 1u);
+  EXPECT_EQ(sim.summary()["shells"][0]["name"], "plate");
+
+  std::string text = kBase;
+  text += "\n[[wall]]\nname = \"floor\"\n[[contact]]\nslave = \"bird\"\nmaster = \"floor\"\n";
+  cases::Simulation none(cases::load_scene_from_string(text, "test.toml"));
+  EXPECT_EQ(none.shells(), nullptr);
+  EXPECT_EQ(none.shell_bytes(), 0u);
+}
+
+// A run with shells writes shells.h5 + shells.xdmf at the snapshot interval
+// (quads with von Mises, plastic strain, damage per mode) and per-part force
+// and shell energy columns in history.csv.
+TEST(ShellScene, OutputFiles) {
+  const std::filesystem::path dir = std::filesystem::path(FOISPH_BINARY_DIR) / "test_shell_scene_output";
+  std::filesystem::remove_all(dir);
+  std::string text = kBase + kShell;
+  text.replace(text.find("cfl = 0.3"), 9, "cfl = 0.3\n\n[output]\nsnapshot_interval = \"10 us\"\nplots = false\n");
+  cases::Simulation sim(cases::load_scene_from_string(text, "test.toml"));
+  {
+    cases::RunOutput out(dir);
+    sim.run(&out);
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir / "shells.h5"));
+  std::ifstream x(dir / "shells.xdmf");
+  std::stringstream xs;
+  xs << x.rdbuf();
+  EXPECT_NE(xs.str().find("Quadrilateral"), std::string::npos);
+  EXPECT_NE(xs.str().find("damage_mc"), std::string::npos);
+  EXPECT_NE(xs.str().find("snapshot_000002"), std::string::npos);  // t = 0, 10, 20 us
+  std::ifstream h(dir / "history.csv");
+  std::string line;
+  std::getline(h, line);
+  std::getline(h, line);
+  EXPECT_NE(line.find("force_plate_N"), std::string::npos) << line;
+  EXPECT_NE(line.find("hourglass_J"), std::string::npos) << line;
+}
