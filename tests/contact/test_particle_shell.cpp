@@ -2,6 +2,8 @@
 // quad, and a particle cluster against a free plate for the momentum balance.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <cmath>
 
 #include "contact/particle_shell.h"
@@ -215,4 +217,39 @@ TEST(ParticleShellContact, MomentumOfParticlesAndShellBalancesTheImpulse) {
   EXPECT_NEAR(ds.z(), impulse.z(), 0.01 * std::abs(impulse.z()));
   EXPECT_LT((dp + impulse).norm(), 0.01 * impulse.norm());
   EXPECT_LT((dp + ds).norm(), 1e-9 * impulse.norm());
+}
+
+// Thread-count independence: the same contact sequence on 1 and 2 threads
+// gives bit-identical particle and node states (per-particle search into
+// slots, serial sums in particle order).
+TEST(ParticleShellContact, ThreadCountIndependent) {
+  auto simulate = [](int threads) {
+    omp_set_num_threads(threads);
+    shells::ShellModel m = make_plate(0.1, 0.01, true);
+    std::vector<Vec3> x;
+    for (int i = 0; i < 12; ++i)
+      for (int j = 0; j < 12; ++j) x.push_back(Vec3(0.02 + 0.005 * i + 0.0011, 0.02 + 0.005 * j + 0.0023, 0.0035));
+    sph::ParticleSet P = particles(x, Vec3(3.0, 0, -60), 1e-3);
+    ParticleShellContact c(ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.3, .damping = 0.25});
+    const double dt = 0.5 * m.stable_time_step();
+    for (int step = 0; step < 300; ++step) {
+      for (std::size_t i = 0; i < P.size(); ++i) {
+        P.v[i] += 0.5 * dt * P.f_ext[i] / P.m[i];
+        P.x[i] += dt * P.v[i];
+        P.f_ext[i].setZero();
+      }
+      m.kick(0.5 * dt);
+      m.drift(dt);
+      m.compute_forces(dt);
+      c.apply(P, m, dt);
+      m.kick(0.5 * dt);
+      for (std::size_t i = 0; i < P.size(); ++i) P.v[i] += 0.5 * dt * P.f_ext[i] / P.m[i];
+    }
+    std::vector<Vec3> state(P.x.begin(), P.x.end());
+    for (const auto& y : m.positions()) state.push_back(y);
+    return state;
+  };
+  const std::vector<Vec3> one = simulate(1), two = simulate(2);
+  ASSERT_EQ(one.size(), two.size());
+  for (std::size_t k = 0; k < one.size(); ++k) ASSERT_EQ(one[k], two[k]) << k;
 }
