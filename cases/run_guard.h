@@ -10,6 +10,17 @@ namespace foisph::cases {
 class RunAborted : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
+  /// Whether the state at the stop is sound (an interrupt) and may be
+  /// written as the final snapshot; a tripped guard's state is not.
+  virtual bool state_is_good() const { return false; }
+};
+
+/// A run stopped on request (Ctrl-C): the state is sound, the outputs are
+/// closed with status "interrupted", and the run can be restarted.
+class RunInterrupted : public RunAborted {
+ public:
+  using RunAborted::RunAborted;
+  bool state_is_good() const override { return true; }
 };
 
 }  // namespace foisph::cases

@@ -462,7 +462,7 @@ void Simulation::run(RunOutput* output) {
     }
   } catch (const RunAborted& e) {
     state_.wall_seconds = elapsed();
-    if (output) output->finish(*this, "aborted", e.what());
+    if (output) output->finish(*this, e.state_is_good() ? "interrupted" : "aborted", e.what());
     throw;
   }
   state_.wall_seconds = elapsed();

@@ -224,7 +224,7 @@ int run_command(const std::vector<std::string>& args) {
   ProgressBar progress(sim->scene().run.end_time);
   output->on_step = [&progress](const cases::Simulation& s) {
     progress.update(s);
-    if (g_interrupted) throw cases::RunAborted("interrupted by SIGINT");
+    if (g_interrupted) throw cases::RunInterrupted("interrupted by SIGINT");
   };
   std::signal(SIGINT, on_sigint);
   int code = 0;

@@ -15,3 +15,12 @@ if(TARGET foisph)
   target_compile_definitions(test_cli PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
   add_dependencies(test_cli foisph)
 endif()
+
+if(TARGET foisph)
+  foisph_test(test_restart LABEL unit
+    SOURCES test_restart.cpp
+    LIBS nlohmann_json::nlohmann_json
+    TIMEOUT 300)
+  target_compile_definitions(test_restart PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
+  add_dependencies(test_restart foisph)
+endif()

@@ -1,0 +1,112 @@
+// Restart and Ctrl-C (issue "Hard cases stay stable"): a run interrupted
+// by SIGINT exits 3 with status "interrupted" and readable outputs; a run
+// continued with `foisph run --restart DIR` reproduces the uninterrupted
+// run's summary figures to 1e-12 relative (same thread count), and so does
+// a run restarted from a shorter run's last snapshot with a later end time.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace {
+
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::string kScene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
+const std::vector<std::string> kShort = {"--set", "body.bird.pitch=0.012", "--set", "run.end_time=0.0006",
+                                         "--set", "output.snapshot_interval=0.0001", "--set", "output.plots=false",
+                                         "--threads", "2", "--quiet"};
+
+/// Starts `foisph run ARGS` and returns its pid (stdout/stderr to /dev/null).
+pid_t spawn(std::vector<std::string> args) {
+  args.insert(args.begin(), {FOISPH_EXE, "run"});
+  const pid_t pid = fork();
+  if (pid == 0) {
+    std::freopen("/dev/null", "w", stdout);
+    std::freopen("/dev/null", "w", stderr);
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    setenv("OMP_WAIT_POLICY", "PASSIVE", 1);
+    execv(FOISPH_EXE, argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+int wait_exit(pid_t pid) {
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+}
+
+int run(std::vector<std::string> args) { return wait_exit(spawn(std::move(args))); }
+
+json summary(const fs::path& dir) {
+  std::ifstream in(dir / "summary.json");
+  return json::parse(in);
+}
+
+void expect_same_figures(const json& a, const json& b) {
+  for (const char* key : {"impulse_Ns", "peak_force_N", "energy_error", "max_particle_pressure_Pa",
+                          "max_wall_pressure_Pa", "sim_time_s", "energy_error_max"}) {
+    const double x = a[key], y = b[key];
+    EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), 1e-300)) << key;
+  }
+  EXPECT_EQ(a["steps"], b["steps"]);
+  EXPECT_EQ(a["particles"], b["particles"]);
+  EXPECT_EQ(a["snapshots"], b["snapshots"]);
+}
+
+struct TempDir {
+  fs::path path = fs::temp_directory_path() / ("foisph_restart_" + std::to_string(getpid()));
+  TempDir() { fs::create_directories(path); }
+  ~TempDir() { fs::remove_all(path); }
+};
+
+std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+}  // namespace
+
+TEST(Restart, ContinuedRunMatchesUninterruptedRun) {
+  TempDir tmp;
+  const fs::path full = tmp.path / "full", part = tmp.path / "part";
+  ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
+  ASSERT_EQ(run(with({kScene}, with(kShort, {"--set", "run.end_time=0.00035", "--out", part.string()}))), 0);
+  ASSERT_TRUE(fs::exists(part / "restart.h5"));
+  ASSERT_EQ(run({"--restart", part.string(), "--set", "run.end_time=0.0006", "--threads", "2", "--quiet"}), 0);
+  expect_same_figures(summary(full), summary(part));
+}
+
+TEST(Restart, SigintLeavesARestartableRun) {
+  TempDir tmp;
+  const fs::path full = tmp.path / "full", cut = tmp.path / "cut";
+  ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
+  const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
+  // Interrupt once the first restart point (0.1 ms) exists.
+  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  kill(pid, SIGINT);
+  const int code = wait_exit(pid);
+  if (code == 0) GTEST_SKIP() << "the run finished before the interrupt arrived";
+  ASSERT_EQ(code, 3);
+  const json s = summary(cut);
+  EXPECT_EQ(s["status"], "interrupted");
+  EXPECT_TRUE(fs::exists(cut / "history.csv"));
+  ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);
+  expect_same_figures(summary(full), summary(cut));
+}
