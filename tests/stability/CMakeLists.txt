@@ -5,7 +5,9 @@ find_package(nlohmann_json REQUIRED)
 foisph_test(test_stability LABEL stability
   SOURCES test_stability.cpp
   LIBS foisph_cases foisph_scene OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
-  TIMEOUT 120)
+  # Each case takes under 1 minute of 2 cores (under 2 minutes of wall
+  # time on 2 free cores); the timeout leaves room for a shared machine.
+  TIMEOUT 300)
 
 foisph_test(test_scene_corpus LABEL unit
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/test_scene_corpus.cpp

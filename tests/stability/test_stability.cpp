@@ -297,12 +297,13 @@ TEST(Stability, SmallestSceneBodyOnRigidWall) {
   smallest_body_on_wall(load_scene(stability_scene("single_particle.toml")), 8);
 }
 
-TEST(Stability, SmallestGeneratedBodyOnRigidWall) {
-  // The pitch set to the box size in process (the loader refuses it): one
-  // layer of 2 x 2 particles, the generator's smallest body.
+TEST(Stability, SingleParticleOnRigidWall) {
+  // The pitch set to the box size in process (the loader refuses a pitch
+  // over half the smallest edge): the box generator then places one
+  // particle, at the box centre.
   Scene scene = load_scene(stability_scene("single_particle.toml"));
   scene.bodies.at(0).pitch = scene.bodies.at(0).box_size[0];
-  smallest_body_on_wall(scene, 4);
+  smallest_body_on_wall(scene, 1);
 }
 
 // ------------------------------------------------------------ density ratio
@@ -311,8 +312,8 @@ TEST(Stability, SmallestGeneratedBodyOnRigidWall) {
 /// touching, no wall (density_ratio.toml). Stable: completes; no NaN;
 /// total momentum conserved to 1e-10 of sum m |v| after every step;
 /// energy error below 5% throughout.
-TEST(Stability, DensityRatio1000To1InContact) {
-  Simulation sim(load_scene(stability_scene("density_ratio.toml")));
+void density_ratio(const std::vector<std::string>& overrides) {
+  Simulation sim(load_scene(stability_scene("density_ratio.toml"), overrides));
   ASSERT_NEAR(sim.materials().at(0).rho0 / sim.materials().at(1).rho0, 1000.0, 1e-9);
   const Momentum before = momentum(sim.particles());
   double drift = 0.0;
@@ -325,40 +326,66 @@ TEST(Stability, DensityRatio1000To1InContact) {
   EXPECT_LT(sim.summary()["energy_error_max"].get<double>(), 0.05);
 }
 
+TEST(Stability, DensityRatio1000To1InContact) { density_ratio({}); }
+
+TEST(Stability, DensityRatio1000To1InContactGasAtZeroPressure) {
+  // The same with the gas at zero energy (p = 0 at the start): no pressure
+  // acts across the interface until the water compresses the gas.
+  density_ratio({"material.gas.initial_energy=0"});
+}
+
 // ------------------------------------------------------------ low sound speed
 
-/// Near-zero sound speed. Stable: the sound-speed floor engages
-/// (sound_speed_clamps > 0) and holds (every c >= the material's floor
-/// after every step); every dt finite and positive; no NaN; completes.
-void low_sound_speed(const std::vector<std::string>& overrides) {
-  Simulation sim(load_scene(stability_scene("low_sound_speed.toml"), overrides));
+/// Near-zero sound speed: the run must not lean on c. Stable: the
+/// sound-speed floor engages (sound_speed_clamps > 0) and holds (every
+/// c >= the material's floor after every step); every dt finite and
+/// positive; no NaN; completes; energy error below 5% throughout.
+struct LowSoundSpeedResult {
+  nlohmann::json summary;
+  Momentum momentum;  ///< at the end
+};
+
+LowSoundSpeedResult low_sound_speed(const std::string& scene, const std::vector<std::string>& overrides) {
+  Simulation sim(load_scene(scene, overrides));
   const double floor = sim.materials().at(0).c_floor;
-  ASSERT_GT(floor, 0.0);
+  EXPECT_GT(floor, 0.0);
   double c_min = std::numeric_limits<double>::infinity();
   bool dt_ok = true;
-  ASSERT_TRUE(step_to_end(sim, [&] {
+  EXPECT_TRUE(step_to_end(sim, [&] {
     for (double c : sim.particles().c) c_min = std::min(c_min, c);
     dt_ok = dt_ok && std::isfinite(sim.dt()) && sim.dt() > 0.0;
   }));
-  report("low_sound_speed.toml", sim);
+  report(scene.substr(scene.rfind('/') + 1), sim);
   EXPECT_TRUE(state_is_finite(sim.particles()));
-  EXPECT_GT(sim.summary()["sound_speed_clamps"].get<std::uint64_t>(), 0u);
+  const nlohmann::json s = sim.summary();
+  EXPECT_GT(s["sound_speed_clamps"].get<std::uint64_t>(), 0u);
   EXPECT_GE(c_min, floor * (1.0 - 1e-12));
   EXPECT_TRUE(dt_ok);
   for (double dt : sim.history().dt) {
-    ASSERT_TRUE(std::isfinite(dt));
-    ASSERT_GT(dt, 0.0);
+    EXPECT_TRUE(std::isfinite(dt) && dt > 0.0) << dt;
+    if (!(std::isfinite(dt) && dt > 0.0)) break;
   }
+  EXPECT_LT(s["energy_error_max"].get<double>(), 0.05);
+  return {s, momentum(sim.particles())};
 }
 
-TEST(Stability, IdealGasAtNearZeroEnergy) {
-  // e = 1e-6 J/kg: c = 7.5e-4 m/s, under the 1e-3 m/s floor.
-  low_sound_speed({});
+TEST(Stability, IdealGasAtNearZeroEnergyOnRigidWall) {
+  // low_sound_speed.toml: e = 1e-6 J/kg, c = 7.5e-4 m/s under the 1e-3 m/s
+  // floor, at 10 m/s onto a wall. Also: the wall's impulse is at most
+  // 2 m v (no bounce leaves faster than it came).
+  const nlohmann::json s = low_sound_speed(stability_scene("low_sound_speed.toml"), {}).summary;
+  EXPECT_LE(s["impulse_Ns"].get<double>(), 2.0 * s["momentum_Ns"].get<double>());
 }
 
-TEST(Stability, PolynomialWithTinyStiffness) {
-  // p = C1 mu with C1 = 1e-7 Pa on 1 kg/m^3: c = sqrt(C1 / rho0) = 3.2e-4 m/s.
-  low_sound_speed({"material.gas.eos={type=\"polynomial\", C1=1e-7}"});
+TEST(Stability, PolynomialWithTinyStiffnessPulledApart) {
+  // tension.toml with p = C1 mu, C1 = 1e-4 Pa on 1000 kg/m^3:
+  // c = sqrt(C1 / rho0) = 3.2e-4 m/s, under the 1e-3 m/s floor; the halves
+  // fly apart at +-20 m/s for 10 ms, so dt is set by the flow speed. Also:
+  // total momentum zero to 1e-10 of sum m |v| (no external force).
+  const LowSoundSpeedResult r = low_sound_speed(
+      stability_scene("tension.toml"),
+      {"material.water.eos={type=\"polynomial\", C1=1e-4}", "run.end_time=\"10 ms\""});
+  EXPECT_LT(r.momentum.total.norm(), 1e-10 * r.momentum.scale);
 }
 
 }  // namespace
