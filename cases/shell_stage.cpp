@@ -182,6 +182,17 @@ ShellStage::ShellStage(const Scene& scene) {
     names_.push_back(s.name);
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
   }
+  // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
+  // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so
+  // the mask is rebuilt here from the same node sets.
+  std::vector<std::vector<std::uint8_t>> fixed(parts_.size());
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    fixed[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
+    for (const std::string& set : scene.shells[k].clamp)
+      for (int n : parts_[k].node_set(set)) fixed[k][static_cast<std::size_t>(n)] = 1;
+    if (scene.shells[k].omega != 0.0)  // the hub drives the root nodes
+      for (int n : parts_[k].node_set("root")) fixed[k][static_cast<std::size_t>(n)] = 1;
+  }
   for (const ContactSpec& c : scene.contacts) {
     const int k = find(c.master);
     if (k < 0) continue;
@@ -195,6 +206,7 @@ ShellStage::ShellStage(const Scene& scene) {
                                                         .gap = c.offset_factor * scene.bodies[body].pitch,
                                                         .friction = c.friction,
                                                         .damping = c.damping})});
+    contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
   }
   loads_.resize(parts_.size());
   records_.resize(parts_.size());

@@ -102,6 +102,8 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
   const double kpm = params_.penalty_scale / (dt * dt);                     // k / m
   const double cpm = 2.0 * params_.damping * std::sqrt(kpm);                 // c / m
   const std::uint16_t body = params_.body;
+  const auto ms = shell.masses();
+  const bool any_fixed = !fixed_.empty();
 
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
@@ -146,7 +148,12 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     const Vec3 v_seg = N[0] * vs[q[0]] + N[1] * vs[q[1]] + N[2] * vs[q[2]] + N[3] * vs[q[3]];
     const Vec3 v_rel = P.v[i] - v_seg;
     const double vn = v_rel.dot(n_out);
-    const double fn = std::max(0.0, P.m[i] * (kpm * penetration - cpm * vn));
+    // Reduced mass of the particle and the segment point (compliance sum N_a^2 / m_a).
+    double compliance = 0.0;
+    for (int a = 0; a < 4; ++a)
+      if (!(any_fixed && fixed_[q[a]]) && ms[q[a]] > 0.0) compliance += N[a] * N[a] / ms[q[a]];
+    const double mu = P.m[i] / (1.0 + P.m[i] * compliance);
+    const double fn = std::max(0.0, mu * (kpm * penetration - cpm * vn));
     if (fn == 0.0) {
       if (hit.far_side) hit.element = -2;
       continue;
@@ -155,7 +162,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     if (params_.friction > 0.0) {
       const Vec3 vt = v_rel - vn * n_out;
       const double speed = vt.norm();
-      if (speed > 0.0) f -= std::min(params_.friction * fn, P.m[i] * speed / dt) * (vt / speed);
+      if (speed > 0.0) f -= std::min(params_.friction * fn, mu * speed / dt) * (vt / speed);
     }
     hit.element = e;
     hit.s = best_q.s;

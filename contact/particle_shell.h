@@ -41,10 +41,16 @@ struct ShellLoad {
 /// Penalty contact of one particle body against one shell part.
 ///
 /// Contact surface: both faces of the mid-surface, offset by half the
-/// thickness plus the particle gap. The spring k = SF m_i / dt^2 acts only
-/// in compression along the segment normal, with optional viscous damping
-/// c = 2 zeta sqrt(k m_i) on the normal relative velocity (the force never
-/// pulls) and optional Coulomb friction on the tangential relative velocity,
+/// thickness plus the particle gap. The spring k = SF m / dt^2 (physics.md
+/// §7) acts only in compression along the segment normal. m is the reduced
+/// mass of the particle and the segment point, m = m_i m_s / (m_i + m_s),
+/// with m_s = 1 / sum_a N_a^2 / m_a the mass a point force at the projection
+/// moves (fixed nodes count as infinitely heavy): m = m_i for a soft
+/// projectile on a heavy or fixed structure, as physics.md §7 asks, and the
+/// pair's oscillation stays at omega dt = sqrt(SF) when a node is light (a
+/// node left with part of its mass after erosion). Optional viscous damping
+/// c = 2 zeta sqrt(k m) acts on the normal relative velocity (the force never
+/// pulls), optional Coulomb friction on the tangential relative velocity,
 /// limited to what stops it in one step. Each particle meets at most one
 /// segment, the nearest one whose bilinear projection lies inside it.
 ///
@@ -71,6 +77,9 @@ class ParticleShellContact {
   ShellLoad apply(sph::ParticleSet& particles, shells::ShellModel& shell, double dt);
 
   const ShellContactParams& params() const { return params_; }
+  /// Nodes held by a boundary condition (1 = fixed in translation): they
+  /// count as infinitely heavy in the reduced mass. Empty: none.
+  void set_fixed_nodes(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
   /// Contact-surface offset from the mid-surface for this shell: t/2 + gap.
   double offset(const shells::ShellModel& shell) const { return 0.5 * shell.thickness() + params_.gap; }
   /// Distance from the mid-surface within which a particle's side is held.
@@ -95,6 +104,7 @@ class ParticleShellContact {
   sph::CellList cells_;
   std::vector<std::int8_t> side_;  ///< by particle id
   std::vector<Hit> hits_;          ///< by particle slot
+  std::vector<std::uint8_t> fixed_;  ///< by node
 };
 
 /// Projection of point p onto the bilinear quad x[0..3] (Gauss-Newton on the

@@ -125,7 +125,7 @@ TEST(BirdShellPlate, AluminiumPlateNoLeakage) {
 TEST(BirdShellPlate, AluminiumPlateMomentumBalancesImpulse) {
   const PlateRun& r = al_plate();
   const double I = r.shell_impulse.norm();
-  ASSERT_GT(I, 100.0);
+  ASSERT_GT(I, 10.0);  // the 2 mm plate is perforated at 228 m/s: ~80 N s reach it at 8 mm pitch
   EXPECT_LT((r.particle_momentum_change + r.shell_impulse).norm(), 0.01 * I)
       << "dp " << r.particle_momentum_change.transpose() << ", impulse " << r.shell_impulse.transpose();
 }

@@ -60,9 +60,10 @@ void zero_forces(shells::ShellModel& m) {
 }  // namespace
 
 // One particle 0.1 mm inside the upper contact surface (offset t/2 + gap) of
-// a single flat quad, at rest: f = SF m pen / dt^2 along +z (k = SF m / dt^2,
-// physics.md §7); node forces are -N_a f (sum = -f), and the moments of the
-// pair about the origin cancel (force applied at the projection point).
+// a single flat quad, at rest: f = SF mu pen / dt^2 along +z (k = SF m / dt^2,
+// physics.md §7, m the reduced mass of particle and segment point,
+// 1/mu = 1/m_i + sum N_a^2/m_a); node forces are -N_a f (sum = -f), and the
+// moments of the pair about the origin cancel (force at the projection point).
 TEST(ParticleShellContact, SingleQuadNormalForceEqualOppositeMomentBalance) {
   shells::ShellModel m = make_plate(0.02, 0.02, false);
   ASSERT_EQ(m.n_elements(), 1);
@@ -71,7 +72,11 @@ TEST(ParticleShellContact, SingleQuadNormalForceEqualOppositeMomentBalance) {
   zero_forces(m);
   ParticleShellContact c(params());
   const ShellLoad load = c.apply(P, m, dt);
-  const double fn = 0.1 * mass * pen / (dt * dt);
+  const auto Nw = contact::quad_shape_functions(0.3, -0.4);
+  double compliance = 0.0;
+  for (int a = 0; a < 4; ++a) compliance += Nw[a] * Nw[a] / m.masses()[m.connectivity()[0][a]];
+  const double mu = mass / (1.0 + mass * compliance);
+  const double fn = 0.1 * mu * pen / (dt * dt);
   ASSERT_EQ(load.n_contacts, 1u);
   EXPECT_NEAR(P.f_ext[0].z(), fn, 1e-9 * fn);
   EXPECT_NEAR(P.f_ext[0].head<2>().norm(), 0.0, 1e-9 * fn);
@@ -102,8 +107,13 @@ TEST(ParticleShellContact, BothFacesAreContactSurfaces) {
   ParticleShellContact c(params());
   const ShellLoad load = c.apply(P, m, dt);
   EXPECT_EQ(load.n_contacts, 1u);
-  EXPECT_NEAR(P.f_ext[0].z(), -0.1 * mass * pen / (dt * dt), 1e-6);
+  EXPECT_LT(P.f_ext[0].z(), 0.0);
   EXPECT_EQ(c.side_of(0), -1);
+  // Fixed nodes are infinitely heavy: the spring is SF m_i pen / dt^2.
+  c.set_fixed_nodes(std::vector<std::uint8_t>(static_cast<std::size_t>(m.n_nodes()), 1));
+  P.f_ext[0].setZero();
+  c.apply(P, m, dt);
+  EXPECT_NEAR(P.f_ext[0].z(), -0.1 * mass * pen / (dt * dt), 1e-6);
 }
 
 // No force outside the contact surface, and (with damping) none on a particle
