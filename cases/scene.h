@@ -119,6 +119,7 @@ struct ShellSpec {
   double twist_root_deg = 0.0, twist_tip_deg = 0.0;
   std::array<double, 3> hub_centre{0, 0, 0}, axis{0, 0, 1}, radial{1, 0, 0};
   double omega = 0.0;                 ///< rad/s, hub rotation of the blade root (0 = clamped root)
+  bool preload = true;                ///< rotating blade: centrifugal preload by dynamic relaxation (physics.md §6)
   // section: a metal of the shells' material library with a thickness, or plies
   std::string material;               ///< shells material name (e.g. "Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3")
   double thickness = 0.0;             ///< m, metal section

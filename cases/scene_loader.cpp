@@ -258,6 +258,9 @@ const ParameterSchema& shell_schema() {
         .vector3("axis", D::dimensionless, d.axis, "blade: rotation axis")
         .vector3("radial", D::dimensionless, d.radial, "blade: stacking line direction")
         .real("omega", D::dimensionless, d.omega, Range::any(), "blade: hub speed, rad/s (root nodes on the rotating hub)")
+        .boolean("preload", d.preload,
+                 "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, physics.md §6); "
+                 "false: start in rigid rotation, unstressed")
         .required_string("material", kShellMaterials, "material of the section or of every ply")
         .real("thickness", D::length, d.thickness, Range::non_negative(), "metal section thickness")
         .integer("thickness_points", d.thickness_points, Range::closed(2, 9), "metal: Gauss-Lobatto points")
@@ -721,7 +724,7 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
   const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
-                              "hub_centre", "axis", "radial", "omega"};
+                              "hub_centre", "axis", "radial", "omega", "preload"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
     if (r.has(k))
       r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
@@ -754,6 +757,7 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
     s.axis = unit_vector(r, "axis");
     s.radial = unit_vector(r, "radial");
     s.omega = r.real("omega");
+    s.preload = r.boolean("preload");
   }
   s.material = r.string("material");
   s.thickness = r.real("thickness");

@@ -181,6 +181,25 @@ ShellStage::ShellStage(const Scene& scene) {
     }
     names_.push_back(s.name);
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
+    shells::ShellModel& m = parts_.back();
+    if (s.generator == "blade" && s.omega != 0.0) {
+      // Rotating parts start from the steady centrifugal state (physics.md §6,
+      // source §4.6); without it the stress oscillates and never damps.
+      if (s.preload) {
+        const shells::PreloadState pre = shells::centrifugal_preload(m);
+        if (!pre.relaxation.converged)
+          throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': centrifugal preload did not converge in " +
+                                      std::to_string(pre.relaxation.steps) + " steps (kinetic energy ratio " +
+                                      std::to_string(pre.relaxation.ke_ratio) + ")");
+        shells::apply_preload(m, pre);
+        preload_steps_.push_back(pre.relaxation.steps);
+      } else {
+        m.set_rigid_rotation_velocity(to_eigen(s.hub_centre), to_eigen(s.axis), s.omega);
+        preload_steps_.push_back(0);
+      }
+    } else {
+      preload_steps_.push_back(0);
+    }
   }
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
   // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so
@@ -321,6 +340,7 @@ nlohmann::json ShellStage::summary() const {
                      {"nodes", p.n_nodes()},
                      {"elements", p.n_elements()},
                      {"eroded_elements", eroded},
+                     {"preload_relaxation_steps", preload_steps_[k]},
                      {"eroded_mass_kg", p.eroded_mass()},
                      {"mass_kg", p.total_mass()},
                      {"impulse_Ns", R.normal_impulse},

@@ -108,6 +108,7 @@ class ShellStage {
   std::vector<std::string> names_;
   std::vector<shells::ShellModel> parts_;
   std::vector<std::size_t> initial_elements_;
+  std::vector<int> preload_steps_;  ///< dynamic-relaxation steps of each part's preload (0: none)
   std::vector<Contact> contacts_;
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;

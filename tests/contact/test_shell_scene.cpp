@@ -179,3 +179,34 @@ TEST(ShellScene, OutputFiles) {
   EXPECT_NE(line.find("force_plate_N"), std::string::npos) << line;
   EXPECT_NE(line.find("hourglass_J"), std::string::npos) << line;
 }
+
+// A rotating blade part: the hub turns the root, and the part starts from
+// the centrifugal preload (physics.md §6): tangential velocity Omega r at the
+// tip, relaxation steps reported.
+TEST(ShellScene, RotatingBladeStartsPreloaded) {
+  const std::string blade = R"(
+[[shell]]
+name = "blade1"
+generator = "blade"
+r_root = 0.42
+r_tip = 0.62
+chord_root = 0.1
+chord_tip = 0.1
+element_size = "50 mm"
+axis = [0.0, 0.0, 1.0]
+radial = [1.0, 0.0, 0.0]
+omega = 226.8
+material = "Ti-6Al-4V"
+thickness = "5 mm"
+)";
+  std::string text = kBase + blade;
+  text.replace(text.find("position = [0.0, 0.0, 0.02]"), 27, "position = [0.0, 0.0, 0.5]");
+  const cases::Scene s = cases::load_scene_from_string(text, "test.toml");
+  ASSERT_TRUE(s.shells.at(0).preload);
+  cases::Simulation sim(s);
+  const shells::ShellModel& m = sim.shells()->part(0);
+  const int tip = m.nearest_node(Eigen::Vector3d(0.62, 0.0, 0.0));
+  EXPECT_NEAR(m.velocities()[tip].norm(), 226.8 * m.positions()[tip].head<2>().norm(), 0.02 * 226.8 * 0.62);
+  EXPECT_GT(sim.summary()["shells"][0]["preload_relaxation_steps"].get<int>(), 0);
+  EXPECT_GT(m.energies().internal, 0.0);
+}
