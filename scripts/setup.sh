@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian 12 package foisph needs to build, test and plot.
+#   scripts/setup.sh          build, tests, plots
+#   scripts/setup.sh --fuzz   also clang and its fuzzer runtime (tests/fuzz)
 set -euo pipefail
 packages=(
   cmake g++ make pkg-config git
@@ -7,6 +9,9 @@ packages=(
   libtbb-dev libgsl-dev libtomlplusplus-dev libgtest-dev libgmock-dev
   libbenchmark-dev nlohmann-json3-dev python3-matplotlib python3-h5py python3-numpy
 )
+if [ "${1:-}" = "--fuzz" ]; then
+  packages+=(clang libclang-rt-14-dev)
+fi
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
