@@ -175,6 +175,16 @@ void water_on_wall(const std::string& file, double speed, const std::vector<std:
 
 TEST(Stability, WaterProjectileAt1000MetresPerSecondOnRigidWall) { water_on_wall("water_wall_1000.toml", 1000.0); }
 
+// At the default Courant factor 0.3 this case fails (measured: max particle
+// pressure 2.08e12 Pa = 96 P_H, impulse 1.32 m v, energy error up to 5.0%):
+// one time step at 3000 m/s moves a particle v dt = 0.47 mm, and the
+// penalty spring k = SF m / dt^2 stops it only after v dt / sqrt(SF) =
+// 1.5 mm, more than the 1 mm contact gap, so the first layers pass the
+// wall plane (max penetration 1.23 mm) and are compressed past the
+// Grueneisen fit's singular compression (denominator at its floor); the
+// time step then drops 7x within two steps (1.6e-7 s to 2.1e-8 s between
+// 1 and 3 us), the springs' force rises 50x at the same penetration and
+// throws the projectile back.
 TEST(Stability, WaterProjectileAt3000MetresPerSecondOnRigidWall) { water_on_wall("water_wall_3000.toml", 3000.0); }
 
 TEST(Stability, WaterProjectileAt3000MetresPerSecondOnRigidWallAtCfl0_1) {
@@ -326,6 +336,14 @@ void density_ratio(const std::vector<std::string>& overrides) {
   EXPECT_LT(sim.summary()["energy_error_max"].get<double>(), 0.05);
 }
 
+// Fails at present: the run aborts at step 26 (t = 0.78 us) on a gas
+// particle's density crossing zero. In step 1 the gas particles next to the
+// water reach 7.9 km/s: the pressure term m_j (p_i/rho_i^2 + p_j/rho_j^2)
+// grad W_ij of a gas particle sums its own p_i/rho_i^2 = 1e5 m^2/s^2 (1 atm
+// on 1 kg/m^3) over water neighbours 1000 times heavier, and that sum does
+// not vanish across the mass jump even at uniform pressure (the same run
+// with both sides at 1 atm and at rest aborts too). The expanding gas's
+// density then falls by more than itself in one explicit continuity step.
 TEST(Stability, DensityRatio1000To1InContact) { density_ratio({}); }
 
 TEST(Stability, DensityRatio1000To1InContactGasAtZeroPressure) {
@@ -369,6 +387,14 @@ LowSoundSpeedResult low_sound_speed(const std::string& scene, const std::vector<
   return {s, momentum(sim.particles())};
 }
 
+// Fails at present (measured: energy error 6.3, impulse 2.07 m v): with
+// c ~ 0 the step is set by the flow, dt = 0.3 h / v = 7.2e-5 s, and the
+// penalty spring stops a particle only after v dt / sqrt(SF) = 2.3 mm, more
+// than the 1 mm gap: the gas passes 1.2 mm behind the wall plane and piles
+// up there; when the compression heats it, the
+// sound speed rises and dt drops 7x (7.2e-5 s to 1.0e-5 s, 0.76-1.0 ms),
+// and in that interval the internal energy grows 35x. At CFL 0.1 the same
+// scene keeps its energy to 0.4%.
 TEST(Stability, IdealGasAtNearZeroEnergyOnRigidWall) {
   // low_sound_speed.toml: e = 1e-6 J/kg, c = 7.5e-4 m/s under the 1e-3 m/s
   // floor, at 10 m/s onto a wall. Also: the wall's impulse is at most
