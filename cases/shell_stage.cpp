@@ -229,6 +229,7 @@ ShellStage::ShellStage(const Scene& scene) {
   }
   loads_.resize(parts_.size());
   records_.resize(parts_.size());
+  power_first_half_.resize(parts_.size(), 0.0);
 }
 
 int ShellStage::find(const std::string& name) const {
@@ -242,6 +243,16 @@ void ShellStage::kick(double dt_half) {
 }
 
 void ShellStage::drift(double dt) {
+  // Velocities are at the half step now: first half of the contact work,
+  // trapezoid rule, f_n . v_{n+1/2} (the second half in end_step).
+  std::fill(power_first_half_.begin(), power_first_half_.end(), 0.0);
+  for (const Contact& c : contacts_) {
+    const auto v = parts_[c.part].velocities();
+    const auto& f = c.contact.node_forces();
+    double p = 0.0;
+    for (std::size_t a = 0; a < f.size(); ++a) p += f[a].dot(v[a]);
+    power_first_half_[c.part] += p;
+  }
   for (auto& p : parts_) p.drift(dt);
 }
 
@@ -259,7 +270,7 @@ void ShellStage::end_step(double dt) {
     ShellPartRecord& R = records_[k];
     R.impulse += L.force * dt;
     R.normal_impulse += L.normal_force * dt;
-    R.contact_work += L.power * dt;
+    R.contact_work += 0.5 * dt * (power_first_half_[k] + L.power);
     R.peak_normal_force = std::max(R.peak_normal_force, L.normal_force);
     R.max_penetration = std::max(R.max_penetration, L.max_penetration);
     R.max_far_side = std::max(R.max_far_side, L.n_far_side);

@@ -112,6 +112,7 @@ class ShellStage {
   std::vector<Contact> contacts_;
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;
+  std::vector<double> power_first_half_;  ///< W, last contact forces . half-step node velocities
   bool forces_initialised_ = false;
   mutable std::unique_ptr<ShellSnapshotWriter> writer_;  // output only, created on the first snapshot
 };

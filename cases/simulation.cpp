@@ -217,6 +217,7 @@ void Simulation::step() {
   const std::size_t n = P.size();
   const double dt = state_.dt;
   const bool leapfrog = scene_.run.integrator == "leapfrog";
+  double work_first_half = 0.0;
   {
     auto t = timer_.time(Stage::Integration);
     if (leapfrog) {
@@ -247,6 +248,10 @@ void Simulation::step() {
         P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
         P.v_old[i] = P.v[i];
       }
+      // First half of the contact work, trapezoid rule: f_n . v_{n+1/2} dt/2
+      // (with the second half below, exact for the kinetic energy velocity
+      // Verlet gives). Serial sum: thread-count independent.
+      for (std::size_t i = 0; i < n; ++i) work_first_half += P.f_ext[i].dot(P.v_old[i]) * (0.5 * dt);
     }
     update_smoothing_lengths();
   }
@@ -258,7 +263,7 @@ void Simulation::step() {
 
   evaluate_rates();  // may reorder particles (arrays move together)
 
-  double work = 0.0;
+  double work = work_first_half;
   {
     auto t = timer_.time(Stage::Integration);
     if (leapfrog) {
@@ -280,7 +285,7 @@ void Simulation::step() {
         P.v[i] = v_half + 0.5 * dt * a_total;
         P.rho[i] = P.rho_old[i] + 0.5 * dt * P.drho[i];
         P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
-        work += P.f_ext[i].dot(v_half) * dt;
+        work += P.f_ext[i].dot(v_half) * (0.5 * dt);  // second half: f_{n+1} . v_{n+1/2} dt/2
       }
     }
     update_smoothing_lengths();

@@ -61,13 +61,14 @@ double ParticleShellContact::reach(const shells::ShellModel& shell) const {
 }
 
 std::size_t ParticleShellContact::bytes() const {
-  return centroid_.capacity() * sizeof(Vec3) + segment_element_.capacity() * sizeof(int) +
+  return centroid_.capacity() * sizeof(Vec3) + node_force_.capacity() * sizeof(Vec3) + segment_element_.capacity() * sizeof(int) +
          side_.capacity() * sizeof(std::int8_t) + hits_.capacity() * sizeof(Hit) +
          cells_.n_cells() * sizeof(std::uint32_t) + centroid_.capacity() * sizeof(std::uint32_t);
 }
 
 ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& shell, double dt) {
   ShellLoad load;
+  node_force_.assign(static_cast<std::size_t>(shell.n_nodes()), Vec3::Zero());
   const auto xs = shell.positions();
   const auto vs = shell.velocities();
   const auto conn = shell.connectivity();
@@ -185,6 +186,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     for (int a = 0; a < 4; ++a) {
       const Vec3 fa = -N[a] * hit.force;
       forces[q[a]] += fa;
+      node_force_[q[a]] += fa;
       load.power += fa.dot(vs[q[a]]);
     }
     load.force -= hit.force;

@@ -87,6 +87,8 @@ class ParticleShellContact {
   /// Side (+1 along the segment normal, -1 against, 0 not within reach) of
   /// the particle with original id `id` at the last evaluation.
   int side_of(std::uint32_t id) const { return id < side_.size() ? side_[id] : 0; }
+  /// Contact force on each node of the shell at the last evaluation, N.
+  const std::vector<Vec3>& node_forces() const { return node_force_; }
   std::size_t bytes() const;
 
  private:
@@ -105,6 +107,7 @@ class ParticleShellContact {
   std::vector<std::int8_t> side_;  ///< by particle id
   std::vector<Hit> hits_;          ///< by particle slot
   std::vector<std::uint8_t> fixed_;  ///< by node
+  std::vector<Vec3> node_force_;     ///< by node, last evaluation
 };
 
 /// Projection of point p onto the bilinear quad x[0..3] (Gauss-Newton on the

@@ -85,11 +85,6 @@ PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overr
   return r;
 }
 
-const PlateRun& al_plate() {
-  static const PlateRun r = run_scene("cases/scenes/bird_plate_al.toml", {});
-  return r;
-}
-
 }  // namespace
 
 // Rigid-clamped shell plate (every node fixed) against the rigid wall of
@@ -106,35 +101,33 @@ TEST(BirdShellPlate, RigidClampedPlateImpulseMatchesRigidWall) {
   EXPECT_LT(shell.summary["max_penetration_m"].get<double>(), 0.1 * kPitch);
 }
 
-// No leakage through the deformable Al plate: no particle ends behind an
-// intact element, none is ever past a mid-surface during the run, and the
-// deepest penetration stays below 0.1 pitch (issue 5).
-TEST(BirdShellPlate, AluminiumPlateNoLeakage) {
-  const PlateRun& r = al_plate();
+// Bird on the deformable 2 mm Al-6061-T6 plate (one run; ctest runs each
+// TEST in its own process, so the checks share one test):
+// - no leakage (issue 5): no particle ends behind an intact element, none is
+//   past a mid-surface at any evaluation, the deepest penetration stays
+//   below 0.1 pitch;
+// - momentum (issue 5): the particles' momentum change (incl. removed
+//   particles) is minus the recorded contact impulse on the plate within 1%
+//   (the plate's own momentum change also carries the clamp reactions; the
+//   free-plate balance of both sides is in test_particle_shell.cpp);
+// - energy (issue 5, physics.md §9): total (particles + shells incl.
+//   hourglass and eroded + contact) within 3% of the initial energy, and the
+//   hourglass energy below 10% of the plate's internal energy (physics.md §6).
+// At 228 m/s the 2 mm plate is perforated (Johnson-Cook damage erodes the
+// centre), so only part of the bird's momentum reaches it.
+TEST(BirdShellPlate, AluminiumPlate) {
+  const PlateRun r = run_scene("cases/scenes/bird_plate_al.toml", {});
   EXPECT_EQ(r.far_side_at_end, 0u);
   EXPECT_EQ(r.summary["max_far_side_particles"].get<std::size_t>(), 0u);
   EXPECT_LT(r.summary["max_penetration_m"].get<double>(), 0.1 * kPitch)
       << "max penetration " << r.summary["max_penetration_m"] << " m";
   EXPECT_GT(r.summary["shells"][0]["max_plastic_strain"].get<double>(), 0.0);  // the plate did deform
-}
 
-// Momentum: the particles' momentum change (incl. removed particles) is
-// minus the recorded contact impulse on the plate, within 1% (issue 5; the
-// plate's own momentum change also carries the clamp reactions, so the
-// free-plate balance of both sides is in test_particle_shell.cpp).
-TEST(BirdShellPlate, AluminiumPlateMomentumBalancesImpulse) {
-  const PlateRun& r = al_plate();
   const double I = r.shell_impulse.norm();
-  ASSERT_GT(I, 10.0);  // the 2 mm plate is perforated at 228 m/s: ~80 N s reach it at 8 mm pitch
+  ASSERT_GT(I, 10.0);
   EXPECT_LT((r.particle_momentum_change + r.shell_impulse).norm(), 0.01 * I)
       << "dp " << r.particle_momentum_change.transpose() << ", impulse " << r.shell_impulse.transpose();
-}
 
-// Total energy (particles + shells incl. hourglass and eroded + contact)
-// within 3% of the initial kinetic energy (issue 5; physics.md §9), and the
-// hourglass energy below 10% of the plate's internal energy (physics.md §6).
-TEST(BirdShellPlate, AluminiumPlateEnergyBalance) {
-  const PlateRun& r = al_plate();
   EXPECT_LT(r.energy_error, 0.03) << r.summary.dump();
   const auto& e = r.summary["shell_energy_final_J"];
   EXPECT_LT(e["hourglass"].get<double>(), 0.1 * e["internal"].get<double>());

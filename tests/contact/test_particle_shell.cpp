@@ -202,16 +202,25 @@ TEST(ParticleShellContact, MomentumOfParticlesAndShellBalancesTheImpulse) {
   Vec3 impulse = Vec3::Zero();
   std::size_t contacts = 0;
   int quiet = 0;
+  // Contact work, trapezoid rule on the half-step velocities (as the time loop does).
+  double work_p = 0.0, work_s = 0.0;
+  double ke0 = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) ke0 += 0.5 * P.m[i] * P.v[i].squaredNorm();
   for (int step = 0; step < 20000 && quiet < 50; ++step) {
     for (std::size_t i = 0; i < P.size(); ++i) {
       P.v[i] += 0.5 * dt * P.f_ext[i] / P.m[i];
+      work_p += 0.5 * dt * P.f_ext[i].dot(P.v[i]);
       P.x[i] += dt * P.v[i];
       P.f_ext[i].setZero();
     }
     m.kick(0.5 * dt);
+    for (std::size_t a = 0; a < c.node_forces().size(); ++a)
+      work_s += 0.5 * dt * c.node_forces()[a].dot(m.velocities()[a]);
     m.drift(dt);
     m.compute_forces(dt);
     const ShellLoad load = c.apply(P, m, dt);
+    for (std::size_t i = 0; i < P.size(); ++i) work_p += 0.5 * dt * P.f_ext[i].dot(P.v[i]);
+    work_s += 0.5 * dt * load.power;
     impulse += load.force * dt;
     contacts += load.n_contacts;
     quiet = contacts > 0 && load.n_contacts == 0 ? quiet + 1 : 0;
@@ -227,6 +236,14 @@ TEST(ParticleShellContact, MomentumOfParticlesAndShellBalancesTheImpulse) {
   EXPECT_NEAR(ds.z(), impulse.z(), 0.01 * std::abs(impulse.z()));
   EXPECT_LT((dp + impulse).norm(), 0.01 * impulse.norm());
   EXPECT_LT((dp + ds).norm(), 1e-9 * impulse.norm());
+  // Energy: the trapezoid contact work is the particles' kinetic energy
+  // change exactly (velocity Verlet; forces zero at both ends), and the
+  // contact energy -(W_p + W_s) is what the dampers took: >= 0.
+  double ke1 = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) ke1 += 0.5 * P.m[i] * P.v[i].squaredNorm();
+  EXPECT_NEAR(ke1 - ke0, work_p, 1e-9 * ke0);
+  EXPECT_GE(-(work_p + work_s), -1e-9 * ke0);
+  EXPECT_LT(-(work_p + work_s), ke0);
 }
 
 // Thread-count independence: the same contact sequence on 1 and 2 threads
