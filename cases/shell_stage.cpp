@@ -264,7 +264,7 @@ void ShellStage::evaluate(sph::ParticleSet& particles, double dt) {
   for (Contact& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts_[c.part], dt);
 }
 
-void ShellStage::end_step(double dt) {
+void ShellStage::end_step(double dt, double time) {
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const contact::ShellLoad& L = loads_[k];
     ShellPartRecord& R = records_[k];
@@ -272,7 +272,11 @@ void ShellStage::end_step(double dt) {
     R.normal_impulse += L.normal_force * dt;
     R.contact_work += 0.5 * dt * (power_first_half_[k] + L.power);
     R.peak_normal_force = std::max(R.peak_normal_force, L.normal_force);
-    R.max_penetration = std::max(R.max_penetration, L.max_penetration);
+    if (L.max_penetration > R.max_penetration) {
+      R.max_penetration = L.max_penetration;
+      R.max_penetration_time = time;
+      R.max_penetration_point = L.deepest_point;
+    }
     R.max_far_side = std::max(R.max_far_side, L.n_far_side);
   }
 }
@@ -359,6 +363,9 @@ nlohmann::json ShellStage::summary() const {
                      {"peak_force_N", R.peak_normal_force},
                      {"contact_work_J", R.contact_work},
                      {"max_penetration_m", R.max_penetration},
+                     {"max_penetration_time_s", R.max_penetration_time},
+                     {"max_penetration_point_m",
+                      {R.max_penetration_point.x(), R.max_penetration_point.y(), R.max_penetration_point.z()}},
                      {"max_far_side_particles", R.max_far_side},
                      {"max_von_mises_Pa", vm},
                      {"max_plastic_strain", eps_p},

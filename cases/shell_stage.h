@@ -28,6 +28,8 @@ struct ShellPartRecord {
   double contact_work = 0.0;      ///< J, work of the contact forces on the part's nodes
   double peak_normal_force = 0.0; ///< N
   double max_penetration = 0.0;   ///< m
+  double max_penetration_time = 0.0;  ///< s, end of the step where it occurred
+  sph::Vec3 max_penetration_point = sph::Vec3::Zero();  ///< m, where
   std::size_t max_far_side = 0;   ///< most particles past a mid-surface at one evaluation
 };
 
@@ -82,7 +84,7 @@ class ShellStage {
   void evaluate(sph::ParticleSet& particles, double dt);
   /// After the step's second kick: integrate the loads of the step's
   /// evaluation over dt into the records.
-  void end_step(double dt);
+  void end_step(double dt, double time);
 
   /// Smallest stable step over the parts (Eq. 55, no safety factor).
   double stable_time_step() const;

@@ -32,6 +32,11 @@ sph::Shape parse_shape(const std::string& name) {
   throw std::invalid_argument("unknown body shape '" + name + "'");
 }
 
+/// rho(t + dt) from drho/dt = -rho div v with the rate held over the step:
+/// rho exp(dt drho / rho). Second order like rho + dt drho, but a strongly
+/// expanding particle (a light gas next to a heavy liquid) stays positive.
+inline double advance_density(double rho, double drho, double dt) { return rho * std::exp(dt * drho / rho); }
+
 template <class T>
 std::size_t index_of(const std::vector<T>& items, const std::string& name, const char* what) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -231,7 +236,7 @@ void Simulation::step() {
         const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
         P.x[i] += 0.5 * dt * P.v[i];
         P.v[i] += 0.5 * dt * a_total;
-        P.rho[i] += 0.5 * dt * P.drho[i];
+        P.rho[i] = advance_density(P.rho[i], P.drho[i], 0.5 * dt);
         P.e[i] += 0.5 * dt * P.de[i];
       }
     } else {
@@ -242,9 +247,9 @@ void Simulation::step() {
         const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
         P.v[i] += 0.5 * dt * a_total;
         P.x[i] += dt * P.v[i];
-        P.rho_old[i] = P.rho[i] + 0.5 * dt * P.drho[i];
+        P.rho_old[i] = advance_density(P.rho[i], P.drho[i], 0.5 * dt);
         P.e_old[i] = P.e[i] + 0.5 * dt * P.de[i];
-        P.rho[i] = P.rho_old[i] + 0.5 * dt * P.drho[i];
+        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], 0.5 * dt);
         P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
         P.v_old[i] = P.v[i];
       }
@@ -271,7 +276,7 @@ void Simulation::step() {
       for (std::size_t i = 0; i < n; ++i) {
         const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
         P.v[i] = P.v_old[i] + dt * a_total;
-        P.rho[i] = P.rho_old[i] + dt * P.drho[i];
+        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], dt);
         P.e[i] = P.e_old[i] + dt * P.de[i];
         P.x[i] += 0.5 * dt * P.v[i];
       }
@@ -283,7 +288,7 @@ void Simulation::step() {
         const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
         const Vec3 v_half = P.v_old[i];
         P.v[i] = v_half + 0.5 * dt * a_total;
-        P.rho[i] = P.rho_old[i] + 0.5 * dt * P.drho[i];
+        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], 0.5 * dt);
         P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
         work += P.f_ext[i].dot(v_half) * (0.5 * dt);  // second half: f_{n+1} . v_{n+1/2} dt/2
       }
@@ -293,7 +298,7 @@ void Simulation::step() {
   if (shells_) {
     auto t = timer_.time(Stage::Shells);
     shells_->kick(0.5 * dt);
-    shells_->end_step(dt);
+    shells_->end_step(dt, state_.time + dt);
   }
   state_.external_work += work;
   state_.time += dt;
@@ -307,6 +312,17 @@ void Simulation::step() {
 
 double Simulation::next_time_step() const {
   double dt_cfl = sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
+  // Penalty contact stops a particle within |v| dt / sqrt(SF) (the spring
+  // k = SF m / dt^2 has period 2 pi dt / sqrt(SF)); keep that under half
+  // the contact gap so fast impacts cannot pass through a wall.
+  for (const ContactPair& c : contacts_) {
+    const double limit = 0.5 * std::sqrt(c.params.penalty_scale) * c.params.gap;
+    for (std::size_t i = 0; i < particles_.size(); ++i)
+      if (particles_.body[i] == c.params.body) {
+        const double speed = particles_.v[i].dot(walls_[c.wall].normal);
+        if (speed < 0.0) dt_cfl = std::min(dt_cfl, limit / -speed);
+      }
+  }
   if (shells_) dt_cfl = std::min(dt_cfl, scene_.run.shell_dt_factor * shells_->stable_time_step());  // Eq. 56
   return std::min(dt_cfl, scene_.run.max_dt_growth * state_.dt);
 }

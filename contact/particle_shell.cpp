@@ -15,7 +15,10 @@ constexpr double kEdgeTolerance = 1e-6;
 ShellLoad& ShellLoad::operator+=(const ShellLoad& o) {
   force += o.force;
   normal_force += o.normal_force;
-  max_penetration = std::max(max_penetration, o.max_penetration);
+  if (o.max_penetration > max_penetration) {
+    max_penetration = o.max_penetration;
+    deepest_point = o.deepest_point;
+  }
   power += o.power;
   n_contacts += o.n_contacts;
   n_far_side += o.n_far_side;
@@ -191,7 +194,10 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     }
     load.force -= hit.force;
     load.normal_force += hit.normal_force;
-    load.max_penetration = std::max(load.max_penetration, hit.penetration);
+    if (hit.penetration > load.max_penetration) {
+      load.max_penetration = hit.penetration;
+      load.deepest_point = P.x[i];
+    }
     ++load.n_contacts;
   }
   return load;

@@ -29,6 +29,7 @@ struct ShellLoad {
   Vec3 force = Vec3::Zero();     ///< total force on the part's nodes, N
   double normal_force = 0.0;     ///< N, sum of the compressive normal forces (>= 0)
   double max_penetration = 0.0;  ///< m, deepest penetration past the contact surface (offset)
+  Vec3 deepest_point = Vec3::Zero();  ///< position of the particle with the deepest penetration
   double power = 0.0;            ///< W, sum over nodes of contact force . node velocity
   std::size_t n_contacts = 0;
   /// Particles past the mid-surface of an intact segment, on the side
