@@ -168,7 +168,7 @@ const ParameterSchema& body_schema() {
     p.required_string("name", {}, "body name")
         .required_string("material", {}, "name of a [[material]]")
         .required_string("shape", kShapes, "generator shape")
-        .required_real("pitch", D::length, Range::open_closed(0, 1), "lattice spacing")
+        .required_real("pitch", D::length, Range::closed(1e-6, 1), "lattice spacing (from 1 um: a finer lattice would not fit in memory)")
         .required_real("mass", D::mass, Range::positive(), "total mass (exact after generation)")
         .real("diameter", D::length, d.diameter, Range::non_negative(),
               "cylinders, sphere; 0 = from mass, density and aspect_ratio")
@@ -427,8 +427,11 @@ double norm(const Vec3& v) { return std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] *
 
 Vec3 unit_vector(const ParameterReader& r, const std::string& key) {
   Vec3 v = r.vector3(key);
+  // Scale by the largest component first so huge entries cannot overflow the norm.
+  const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (!(scale > 0.0) || !std::isfinite(scale)) r.fail_value(key, "must be a finite, non-zero vector (it is normalised)");
+  for (auto& x : v) x /= scale;
   const double n = norm(v);
-  if (!(n > 0.0)) r.fail_value(key, "must be a non-zero vector (it is normalised)");
   for (auto& x : v) x /= n;
   return v;
 }

@@ -225,6 +225,8 @@ Quantity parse_unit(std::string_view unit) {
                                        ptext.data() + ptext.size(), power);
       if (ec != std::errc() || ptr != ptext.data() + ptext.size())
         throw UnitError("malformed power in unit '" + std::string(whole) + "'");
+      if (power < -12 || power > 12)
+        throw UnitError("power " + std::string(ptext) + " in unit '" + std::string(whole) + "' is out of range [-12, 12]");
     }
     if (name.empty()) throw UnitError("malformed unit '" + std::string(whole) + "'");
     Quantity t{1.0, kNone};

@@ -1,9 +1,20 @@
 #include "sph/particles.h"
 
+#include <type_traits>
+
 namespace foisph::sph {
 
+namespace {
+template <class T>
+T zero() {
+  if constexpr (std::is_arithmetic_v<T>) return T{0};
+  else return T::Zero();
+}
+}  // namespace
+
 void ParticleSet::resize(std::size_t n, bool with_stress, bool with_eos_history) {
-  for_each_array([n](auto& array) { array.resize(n); });
+  // Zero-filled: Eigen types would otherwise start uninitialised.
+  for_each_array([n](auto& array) { array.assign(n, zero<typename std::decay_t<decltype(array)>::value_type>()); });
   if (!with_stress) S.clear();
   if (!with_eos_history) eps_min.clear();
   if (with_stress) S.assign(n, Mat3::Zero());

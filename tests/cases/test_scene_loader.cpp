@@ -276,7 +276,7 @@ TEST(SceneLoader, OverrideErrorsNameTheCommandLine) {
       {"run.end_time=1 ms", "is not a TOML value"},
       {"material.bird.eos.C=-1", "material.bird.eos.C = -1 m/s: must be > 0 m/s"},
       {"output.fields=[\"stress\"]", "'stress' is not allowed"},
-      {"body.bird.direction=[0, 0, 0]", "must be a non-zero vector"},
+      {"body.bird.direction=[0, 0, 0]", "must be a finite, non-zero vector"},
   };
   for (const auto& [set, fragment] : cases) {
     SCOPED_TRACE(set);

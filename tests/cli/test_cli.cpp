@@ -171,8 +171,8 @@ TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
       {"unknown_key", "shape = \"cylinder\"", {"shape = \"cylinder\"", "colour = \"red\""}, 1,
        {"unknown key 'colour'", "[[body]]"}},
       {"negative_density", "density = \"900 kg/m^3\"", {"density = \"-900 kg/m^3\""}, 0, {"density", "-900"}},
-      {"pitch_zero", "pitch = \"8 mm\"", {"pitch = \"0 mm\""}, 0, {"body.bird.pitch", "(0, 1] m"}},
-      {"pitch_negative", "pitch = \"8 mm\"", {"pitch = \"-8 mm\""}, 0, {"body.bird.pitch", "(0, 1] m"}},
+      {"pitch_zero", "pitch = \"8 mm\"", {"pitch = \"0 mm\""}, 0, {"body.bird.pitch", "[1e-06, 1] m"}},
+      {"pitch_negative", "pitch = \"8 mm\"", {"pitch = \"-8 mm\""}, 0, {"body.bird.pitch", "[1e-06, 1] m"}},
       {"cfl_one", "cfl = 0.3", {"cfl = 1.0"}, 0, {"run.cfl", "(0, 1)"}},
       {"cfl_above_one", "cfl = 0.3", {"cfl = 1.5"}, 0, {"run.cfl", "(0, 1)"}},
       // Missing material, three ways: the body names one that does not

@@ -29,6 +29,22 @@ TEST(TimeStep, CflMinimumOverParticles) {
   EXPECT_NEAR(dt, expected, 1e-15 * expected);
 }
 
+// Force criterion (Monaghan 1992): dt <= 0.25 sqrt(h / |a|) with the
+// contact force included; exact to 1e-15 relative.
+TEST(TimeStep, ForceCriterion) {
+  ParticleSet P;
+  P.resize(1, false, false);
+  P.h = {1e-3};
+  P.c = {1480.0};
+  P.m = {1e-3};
+  P.a = {Vec3(0, 0, 1e9)};
+  P.f_ext = {Vec3(0, 0, 1e6)};  // adds 1e9 m/s^2
+  Material m;
+  const double expected = 0.25 * std::sqrt(1e-3 / 2e9);
+  ASSERT_LT(expected, 0.3 * 1e-3 / 1480.0);
+  EXPECT_NEAR(cfl_time_step(P, {m}, 0.3), expected, 1e-15 * expected);
+}
+
 TEST(TimeStep, ViscousDiffusionLimit) {
   // A very viscous material: 0.125 rho h^2 / mu = 0.125 * 900 * 1e-6 / 10 = 1.125e-5 s
   // is below the CFL estimate 0.3 * 1e-3 / 1 = 3e-4 s.
