@@ -10,7 +10,7 @@ packages=(
   libbenchmark-dev nlohmann-json3-dev python3-matplotlib python3-h5py python3-numpy
 )
 if [ "${1:-}" = "--fuzz" ]; then
-  packages+=(clang libclang-rt-14-dev)
+  packages+=(clang libclang-rt-14-dev libomp-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do
