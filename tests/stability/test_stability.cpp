@@ -336,14 +336,15 @@ void density_ratio(const std::vector<std::string>& overrides) {
   EXPECT_LT(sim.summary()["energy_error_max"].get<double>(), 0.05);
 }
 
-// Fails at present: the run aborts at step 26 (t = 0.78 us) on a gas
-// particle's density crossing zero. In step 1 the gas particles next to the
-// water reach 7.9 km/s: the pressure term m_j (p_i/rho_i^2 + p_j/rho_j^2)
-// grad W_ij of a gas particle sums its own p_i/rho_i^2 = 1e5 m^2/s^2 (1 atm
-// on 1 kg/m^3) over water neighbours 1000 times heavier, and that sum does
-// not vanish across the mass jump even at uniform pressure (the same run
-// with both sides at 1 atm and at rest aborts too). The expanding gas's
-// density then falls by more than itself in one explicit continuity step.
+// Fails at present on the energy bound (the run completes, momentum holds):
+// the pressure term m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij of a gas
+// particle sums its own p_i/rho_i^2 = 1e5 m^2/s^2 (1 atm on 1 kg/m^3) over
+// water neighbours 1000 times heavier, and that sum does not vanish across
+// the mass jump even at uniform pressure: gas particles next to the water
+// reach km/s in the first steps and the energy error grows to ~250%. (The
+// density no longer crosses zero: the continuity update is multiplicative.)
+// A multiphase form of the pressure term (e.g. (p_i + p_j)/(rho_i rho_j))
+// would be needed; the spec's Eq. 53 form is kept for now.
 TEST(Stability, DensityRatio1000To1InContact) { density_ratio({}); }
 
 TEST(Stability, DensityRatio1000To1InContactGasAtZeroPressure) {
