@@ -284,7 +284,9 @@ TEST_F(Cli, ShortRunWritesSummaryHistoryAndSnapshots) {
   EXPECT_EQ(s["status"], "ok");
   EXPECT_GT(s["particles"].get<std::size_t>(), 100u);
   EXPECT_GT(s["steps"].get<std::size_t>(), 5u);
-  EXPECT_NEAR(s["sim_time_s"].get<double>(), 1e-4, 1e-12);
+  // The run ends within one step past end_time (no shortened last step).
+  EXPECT_GE(s["sim_time_s"].get<double>(), 1e-4 * (1 - 1e-12));
+  EXPECT_LT(s["sim_time_s"].get<double>(), 1e-4 + 1e-5);
   EXPECT_NEAR(s["mass_kg"].get<double>(), 2.5, 2.5e-12);
   EXPECT_NEAR(s["momentum_Ns"].get<double>(), 2.5 * 228.0, 570.0 * 1e-12);
   EXPECT_GT(s["wall_s"].get<double>(), 0.0);
@@ -330,7 +332,7 @@ void expect_same_figures(const json& a, const json& b) {
     ASSERT_TRUE(a.contains(key)) << key;
     EXPECT_TRUE(same(a[key], b[key], 1e-10)) << key << ": " << a[key] << " vs " << b[key];
   }
-  const std::set<std::string> timing{"wall_s", "ns_per_particle_step", "stage_seconds", "threads"};
+  const std::set<std::string> timing{"wall_s", "cpu_s", "ns_per_particle_step", "stage_seconds", "threads"};
   std::size_t n_compared = 0;
   for (const auto& [key, value] : a.items()) {
     if (timing.count(key)) continue;
