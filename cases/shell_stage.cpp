@@ -1,6 +1,6 @@
 #include "cases/shell_stage.h"
 
-#include <hdf5.h>
+#include "cases/hdf5_io.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -19,24 +19,8 @@ std::size_t capacity_bytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
 }
 
-void write_dataset(hid_t group, const char* name, hid_t type, const void* data, hsize_t n, hsize_t cols) {
-  const hsize_t dims[2] = {n, cols};
-  const hid_t space = H5Screate_simple(cols == 1 ? 1 : 2, dims, nullptr);
-  const hid_t set = H5Dcreate2(group, name, type, space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error(std::string("HDF5: cannot create dataset ") + name);
-  if (n > 0) H5Dwrite(set, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, data);
-  H5Dclose(set);
-  H5Sclose(space);
-}
-
-template <class T>
-void write_attribute(hid_t object, const char* name, hid_t type, T value) {
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(object, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, &value);
-  H5Aclose(attr);
-  H5Sclose(space);
-}
+using h5::write_attribute;
+using h5::write_dataset;
 
 constexpr const char* kCellFields[] = {"von_mises", "plastic_strain", "damage_ft", "damage_fc", "damage_mt",
                                        "damage_mc"};
