@@ -241,17 +241,20 @@ void Simulation::step() {
       }
     } else {
       // Velocity Verlet (kick-drift-kick); density and energy kicked like
-      // velocity, predicted to the end of the step for the evaluation.
+      // velocity. v_old keeps v_{n+1/2}; the rates are evaluated with every
+      // kicked quantity predicted to the end of the step (velocity too: a
+      // rate taken with v_{n+1/2} lags half a step and the artificial
+      // viscosity then heats more than the kinetic energy it removes).
 #pragma omp parallel for schedule(static)
       for (std::size_t i = 0; i < n; ++i) {
         const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
-        P.v[i] += 0.5 * dt * a_total;
-        P.x[i] += dt * P.v[i];
+        P.v_old[i] = P.v[i] + 0.5 * dt * a_total;
+        P.x[i] += dt * P.v_old[i];
+        P.v[i] = P.v_old[i] + 0.5 * dt * a_total;
         P.rho_old[i] = advance_density(P.rho[i], P.drho[i], 0.5 * dt);
         P.e_old[i] = P.e[i] + 0.5 * dt * P.de[i];
         P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], 0.5 * dt);
         P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
-        P.v_old[i] = P.v[i];
       }
       // First half of the contact work, trapezoid rule: f_n . v_{n+1/2} dt/2
       // (with the second half below, exact for the kinetic energy velocity
