@@ -17,8 +17,6 @@ void ParticleSet::resize(std::size_t n, bool with_stress, bool with_eos_history)
   for_each_array([n](auto& array) { array.assign(n, zero<typename std::decay_t<decltype(array)>::value_type>()); });
   if (!with_stress) S.clear();
   if (!with_eos_history) eps_min.clear();
-  if (with_stress) S.assign(n, Mat3::Zero());
-  if (with_eos_history) eps_min.assign(n, 0.0);
 }
 
 void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
