@@ -120,8 +120,12 @@ struct ShellSpec {
   std::array<double, 3> hub_centre{0, 0, 0}, axis{0, 0, 1}, radial{1, 0, 0};
   double omega = 0.0;                 ///< rad/s, hub rotation of the blade root (0 = clamped root)
   bool preload = true;                ///< rotating blade: centrifugal preload by dynamic relaxation (physics.md §6)
+  /// A [[shell]] blade with count = N > 1 becomes N parts at equal angles
+  /// about the axis, named <group>_1 .. <group>_N (radial turned by
+  /// 2 pi (k - 1) / N); a [[contact]] whose master is the group applies to each.
+  std::string group;                  ///< the table's name for such a part, else empty
   // section: a metal of the shells' material library with a thickness, or plies
-  std::string material;               ///< shells material name (e.g. "Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3")
+  std::string material;               ///< shells material name (e.g. "Al-6061-T6", "Ti-6Al-4V", "IM7/8551-7")
   double thickness = 0.0;             ///< m, metal section
   int thickness_points = 5;           ///< Gauss-Lobatto points through a metal section
   std::vector<double> layup_deg;      ///< ply angles from the bottom surface; non-empty = laminate

@@ -234,7 +234,8 @@ const ParameterSchema& probe_schema() {
   return s;
 }
 
-const std::vector<std::string> kShellMaterials{"Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3"};
+const std::vector<std::string> kShellMaterials{"Al-6061-T6", "Ti-6Al-4V", "graphite-epoxy-C3", "IM7/8551-7"};
+const std::vector<std::string> kPlyMaterials{"graphite-epoxy-C3", "IM7/8551-7"};
 
 const ParameterSchema& shell_schema() {
   static const ParameterSchema s = [] {
@@ -261,6 +262,8 @@ const ParameterSchema& shell_schema() {
         .boolean("preload", d.preload,
                  "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, physics.md §6); "
                  "false: start in rigid rotation, unstressed")
+        .integer("count", 1, Range::closed(1, 360),
+                 "blade: number of blades at equal angles about the axis, parts <name>_1 .. <name>_N")
         .required_string("material", kShellMaterials, "material of the section or of every ply")
         .real("thickness", D::length, d.thickness, Range::non_negative(), "metal section thickness")
         .integer("thickness_points", d.thickness_points, Range::closed(2, 9), "metal: Gauss-Lobatto points")
@@ -715,7 +718,26 @@ ProbeSpec read_probe(const toml::table& t, const SceneSource& src, const std::st
   return p;
 }
 
-ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::string& name) {
+/// The blade of a [[shell]] with count = N turned about its axis to each of
+/// N equal angles: parts <name>_1 (the table's own radial) .. <name>_N.
+std::vector<ShellSpec> blade_row(const ShellSpec& s, int count) {
+  if (count == 1) return {s};
+  const auto& a = s.axis;  // unit, perpendicular to the unit radial
+  const auto& r = s.radial;
+  const std::array<double, 3> t{a[1] * r[2] - a[2] * r[1], a[2] * r[0] - a[0] * r[2], a[0] * r[1] - a[1] * r[0]};
+  std::vector<ShellSpec> row;
+  for (int k = 0; k < count; ++k) {
+    ShellSpec b = s;
+    b.group = s.name;
+    b.name = s.name + "_" + std::to_string(k + 1);
+    const double angle = 2.0 * std::numbers::pi * k / count;
+    for (int i = 0; i < 3; ++i) b.radial[i] = std::cos(angle) * r[i] + std::sin(angle) * t[i];
+    row.push_back(std::move(b));
+  }
+  return row;
+}
+
+std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, const std::string& name) {
   ParameterReader r(t, shell_schema(), src, "shell." + name, "[[shell]] '" + name + "'");
   r.check_keys();
   ShellSpec s;
@@ -727,7 +749,7 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
   const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
-                              "hub_centre", "axis", "radial", "omega", "preload"};
+                              "hub_centre", "axis", "radial", "omega", "preload", "count"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
     if (r.has(k))
       r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
@@ -761,7 +783,11 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
     s.radial = unit_vector(r, "radial");
     s.omega = r.real("omega");
     s.preload = r.boolean("preload");
+    double along = 0.0;
+    for (int k = 0; k < 3; ++k) along += s.axis[k] * s.radial[k];
+    if (std::abs(along) > 1e-9) r.fail_value("radial", "must be perpendicular to axis");
   }
+  const int count = static_cast<int>(r.integer("count"));
   s.material = r.string("material");
   s.thickness = r.real("thickness");
   s.thickness_points = static_cast<int>(r.integer("thickness_points"));
@@ -777,7 +803,7 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
       s.layup_deg.push_back(*a);
     }
   }
-  const bool ply_material = s.material == "graphite-epoxy-C3";
+  const bool ply_material = std::find(kPlyMaterials.begin(), kPlyMaterials.end(), s.material) != kPlyMaterials.end();
   if (ply_material) {
     if (s.layup_deg.empty()) r.fail_table("missing key 'layup' in [[shell]] '" + s.name + "' (material '" + s.material + "' is a ply material)");
     if (r.has("thickness")) r.fail_at("thickness", "give ply_thickness and layup for a laminate, not thickness");
@@ -800,7 +826,7 @@ ShellSpec read_shell(const toml::table& t, const SceneSource& src, const std::st
   s.erosion_failed_layers = static_cast<int>(r.integer("erosion_failed_layers"));
   s.erosion_strain_limit = r.real("erosion_strain_limit");
   s.mass_damping = r.real("mass_damping");
-  return s;
+  return blade_row(s, count);
 }
 
 ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std::string& name,
@@ -828,8 +854,9 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
   }
   const ShellSpec* shell = nullptr;
   for (const auto& s : shells) {
-    names.push_back(s.name);
-    if (s.name == c.master) shell = &s;
+    if (!s.group.empty() && !names.empty() && names.back() == s.group) continue;
+    names.push_back(s.group.empty() ? s.name : s.group);
+    if (s.name == c.master || s.group == c.master) shell = &s;
   }
   if (!wall && !shell)
     r.fail_at("master", "contact '" + name + "' names master '" + c.master +
@@ -902,9 +929,15 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
   for (const auto& [t, name] : bodies) scene.bodies.push_back(read_body(*t, src, name, scene.materials));
   for (const auto& [t, name] : elements(root, "wall", src)) scene.walls.push_back(read_wall(*t, src, name));
   for (const auto& [t, name] : elements(root, "shell", src)) {
-    scene.shells.push_back(read_shell(*t, src, name));
+    for (ShellSpec& part : read_shell(*t, src, name)) {
+      for (const auto& other : scene.shells)
+        if (other.name == part.name || other.group == part.name || (!part.group.empty() && other.name == part.group))
+          throw SceneError(part.where + ": [[shell]] part '" + part.name + "' has the name of another part; " +
+                           "part names must be unique");
+      scene.shells.push_back(std::move(part));
+    }
     for (const auto& w : scene.walls)
-      if (w.name == scene.shells.back().name)
+      if (w.name == scene.shells.back().name || w.name == scene.shells.back().group)
         throw SceneError(scene.shells.back().where + ": [[shell]] '" + w.name +
                          "' has the name of a [[wall]]; contact masters must be unique");
   }
@@ -916,8 +949,18 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
                        "(shells step kick-drift-kick, and contact forces must act at the same time level on both sides)");
     scene.run.integrator = "velocity_verlet";
   }
-  for (const auto& [t, name] : elements(root, "contact", src))
-    scene.contacts.push_back(read_contact(*t, src, name, scene.bodies, scene.walls, scene.shells));
+  for (const auto& [t, name] : elements(root, "contact", src)) {
+    const ContactSpec c = read_contact(*t, src, name, scene.bodies, scene.walls, scene.shells);
+    bool group = false;
+    for (const auto& part : scene.shells)
+      if (part.group == c.master) {  // one contact per blade of the row
+        ContactSpec per_part = c;
+        per_part.master = part.name;
+        scene.contacts.push_back(per_part);
+        group = true;
+      }
+    if (!group) scene.contacts.push_back(c);
+  }
   for (const auto& [t, name] : elements(root, "probe", src)) scene.probes.push_back(read_probe(*t, src, name));
   return scene;
 }

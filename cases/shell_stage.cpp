@@ -2,10 +2,14 @@
 
 #include "cases/hdf5_io.h"
 
+#include <Eigen/Geometry>
+
 #include <algorithm>
 #include <cstdio>
 #include <fstream>
+#include <cmath>
 #include <limits>
+#include <map>
 #include <stdexcept>
 
 namespace foisph::cases {
@@ -157,6 +161,11 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
 
 ShellStage::ShellStage(const Scene& scene) {
   const shells::MaterialLibrary library = shells::builtin_materials();
+  struct GroupPreload {
+    shells::PreloadState state;
+    Eigen::Vector3d radial;  ///< of the part it was relaxed for
+  };
+  std::map<std::string, GroupPreload> group_preload;
   for (const ShellSpec& s : scene.shells) {
     try {
       parts_.push_back(shells::build_shell_model(to_part_spec(s), library));
@@ -170,11 +179,25 @@ ShellStage::ShellStage(const Scene& scene) {
       // Rotating parts start from the steady centrifugal state (physics.md §6,
       // source §4.6); without it the stress oscillates and never damps.
       if (s.preload) {
-        const shells::PreloadState pre = shells::centrifugal_preload(m);
-        if (!pre.relaxation.converged)
-          throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': centrifugal preload did not converge in " +
-                                      std::to_string(pre.relaxation.steps) + " steps (kinetic energy ratio " +
-                                      std::to_string(pre.relaxation.ke_ratio) + ")");
+        // The blades of a row are one blade turned about the axis: relax the
+        // first and turn its steady state to the others (the point states
+        // are in co-rotational element frames, unchanged by a rigid turn).
+        auto first = group_preload.find(s.group);
+        if (s.group.empty() || first == group_preload.end()) {
+          GroupPreload g{shells::centrifugal_preload(m), to_eigen(s.radial)};
+          if (!g.state.relaxation.converged)
+            throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
+                                        "': centrifugal preload did not converge in " +
+                                        std::to_string(g.state.relaxation.steps) + " steps (kinetic energy ratio " +
+                                        std::to_string(g.state.relaxation.ke_ratio) + ")");
+          first = group_preload.insert_or_assign(s.group, std::move(g)).first;
+        }
+        shells::PreloadState pre = first->second.state;
+        const Eigen::Vector3d axis = to_eigen(s.axis), radial = to_eigen(s.radial), r1 = first->second.radial;
+        const double angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+        const Eigen::Vector3d c = to_eigen(s.hub_centre);
+        for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         shells::apply_preload(m, pre);
         preload_steps_.push_back(pre.relaxation.steps);
       } else {

@@ -69,11 +69,31 @@ OrthotropicPly c3_graphite_epoxy() {
   return p;
 }
 
+// Constants and sources: shells/materials/im7_8551_7.toml.
+OrthotropicPly im7_8551_7_ply() {
+  OrthotropicPly p;
+  p.E1 = 165.0e9;
+  p.E2 = 8.6e9;
+  p.G12 = 5.0e9;
+  p.nu12 = 0.34;
+  p.G23 = 3.0e9;
+  p.G13 = 5.0e9;
+  p.rho = 1570.0;
+  p.Xt = 2550.0e6;
+  p.Xc = 1600.0e6;
+  p.Yt = 60.0e6;
+  p.Yc = 200.0e6;
+  p.Sc = 100.0e6;
+  p.beta = 0.0;
+  return p;
+}
+
 MaterialLibrary builtin_materials() {
   MaterialLibrary lib;
   lib["Ti-6Al-4V"] = ti6al4v_johnson_cook();
   lib["Al-6061-T6"] = al6061_t6_johnson_cook();
   lib["graphite-epoxy-C3"] = c3_graphite_epoxy();
+  lib["IM7/8551-7"] = im7_8551_7_ply();
   return lib;
 }
 

@@ -75,6 +75,8 @@ JohnsonCook ti6al4v_johnson_cook();
 JohnsonCook al6061_t6_johnson_cook();
 /// Graphite/epoxy ply of case C3 (cases.md C3; rho and beta chosen, see .cpp).
 OrthotropicPly c3_graphite_epoxy();
+/// IM7/8551-7 fan-blade ply (physics.md §5), constants in shells/materials/im7_8551_7.toml.
+OrthotropicPly im7_8551_7_ply();
 
 /// The built-in materials under their names: "Ti-6Al-4V", "Al-6061-T6",
 /// "graphite-epoxy-C3".

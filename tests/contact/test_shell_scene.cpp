@@ -210,3 +210,104 @@ thickness = "5 mm"
   EXPECT_GT(sim.summary()["shells"][0]["preload_relaxation_steps"].get<int>(), 0);
   EXPECT_GT(m.energies().internal, 0.0);
 }
+
+namespace {
+const std::string kBladeRow = R"(
+[[shell]]
+name = "fan"
+generator = "blade"
+count = 3
+r_root = 0.42
+r_tip = 0.62
+chord_root = 0.1
+chord_tip = 0.1
+twist_root = 30.0
+twist_tip = 20.0
+element_size = "50 mm"
+axis = [0.0, 0.0, 1.0]
+radial = [1.0, 0.0, 0.0]
+omega = 226.8
+material = "Ti-6Al-4V"
+thickness = "5 mm"
+
+[[contact]]
+slave = "bird"
+master = "fan"
+penalty_scale = 0.2
+)";
+
+std::string bird_far_from_blades(std::string text) {
+  text.replace(text.find("position = [0.0, 0.0, 0.02]"), 27, "position = [0.0, 0.0, 0.5]");
+  return text;
+}
+}  // namespace
+
+TEST(ShellScene, BladeCountMakesOnePartAndOneContactPerBlade) {
+  const cases::Scene s = cases::load_scene_from_string(bird_far_from_blades(kBase + kBladeRow), "test.toml");
+  ASSERT_EQ(s.shells.size(), 3u);
+  ASSERT_EQ(s.contacts.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const auto& b = s.shells[static_cast<std::size_t>(k)];
+    EXPECT_EQ(b.name, "fan_" + std::to_string(k + 1));
+    EXPECT_EQ(b.group, "fan");
+    const double a = 2.0 * M_PI * k / 3.0;  // radial turned about +z
+    EXPECT_NEAR(b.radial[0], std::cos(a), 1e-15);
+    EXPECT_NEAR(b.radial[1], std::sin(a), 1e-15);
+    EXPECT_NEAR(b.radial[2], 0.0, 1e-15);
+    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].master, b.name);
+    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].penalty_scale, 0.2);
+  }
+}
+
+TEST(ShellScene, BladeCountIsRefusedOnPlatesAndRadialMustBeNormalToAxis) {
+  std::string plate = kBase + kShell;
+  plate.replace(plate.find("material = \"Al-6061-T6\""), 0, "count = 2\n");
+  EXPECT_NE(message(plate).find("'count' does not apply to generator \"plate\""), std::string::npos) << message(plate);
+  std::string tilted = bird_far_from_blades(kBase + kBladeRow);
+  tilted.replace(tilted.find("radial = [1.0, 0.0, 0.0]"), 24, "radial = [1.0, 0.0, 0.1]");
+  EXPECT_NE(message(tilted).find("must be perpendicular to axis"), std::string::npos) << message(tilted);
+  std::string clash = bird_far_from_blades(kBase + kBladeRow) + R"(
+[[shell]]
+name = "fan_2"
+generator = "blade"
+r_root = 0.42
+r_tip = 0.62
+chord_root = 0.1
+chord_tip = 0.1
+element_size = "50 mm"
+material = "Ti-6Al-4V"
+thickness = "5 mm"
+)";
+  EXPECT_NE(message(clash).find("part names must be unique"), std::string::npos) << message(clash);
+}
+
+TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
+  // physics.md §6: every blade starts from the steady centrifugal state. The
+  // row relaxes blade 1 only and turns that state about the axis; the state
+  // of blade 2 must match an independent relaxation of a blade placed at
+  // its angle. Tolerance: 1e-9 m, 5e-5 of the ~2e-5 m centrifugal stretch
+  // of this 0.2 m Ti blade (sigma ~ rho Omega^2 (r_tip^2 - r_root^2) / 2 = 24 MPa,
+  // Eq. 5): the two relaxations differ only by round-off.
+  const cases::Scene row = cases::load_scene_from_string(bird_far_from_blades(kBase + kBladeRow), "test.toml");
+  cases::ShellStage stage(row);
+  std::string single = bird_far_from_blades(kBase + kBladeRow);
+  single.replace(single.find("count = 3"), 9, "count = 1");
+  single.replace(single.find("radial = [1.0, 0.0, 0.0]"), 24,
+                 "radial = [" + std::to_string(std::cos(2.0 * M_PI / 3.0)) + ", " +
+                     std::to_string(std::sin(2.0 * M_PI / 3.0)) + ", 0.0]");
+  cases::Scene alone = cases::load_scene_from_string(single, "test.toml");
+  alone.shells[0].radial = row.shells[1].radial;  // exactly the same angle
+  cases::ShellStage reference(alone);
+  const shells::ShellModel& a = stage.part(1);
+  const shells::ShellModel& b = reference.part(0);
+  ASSERT_EQ(a.n_nodes(), b.n_nodes());
+  double diff = 0.0;
+  for (int i = 0; i < a.n_nodes(); ++i) diff = std::max(diff, (a.positions()[i] - b.positions()[i]).norm());
+  const int tip = b.nearest_node(0.62 * row.shells[1].radial[0] * Eigen::Vector3d::UnitX() +
+                                 0.62 * row.shells[1].radial[1] * Eigen::Vector3d::UnitY());
+  EXPECT_LT(diff, 1e-9) << "largest node position difference, m";
+  EXPECT_NEAR(a.velocities()[tip].norm(), b.velocities()[tip].norm(), 1e-9 * b.velocities()[tip].norm());
+  EXPECT_NEAR(a.energies().internal, b.energies().internal, 1e-6 * b.energies().internal);
+  EXPECT_GT(a.energies().internal, 0.0);
+  EXPECT_EQ(stage.summary()[1]["preload_relaxation_steps"], reference.summary()[0]["preload_relaxation_steps"]);
+}

@@ -27,7 +27,25 @@ void compare(const std::string& file, const JohnsonCook& jc, const char* name) {
     EXPECT_EQ(*v, value) << file << ": " << key;
   }
 }
+
+void compare(const std::string& file, const OrthotropicPly& ply, const char* name) {
+  const toml::table tbl = toml::parse_file(std::string(FOISPH_SOURCE_DIR) + "/shells/materials/" + file);
+  const auto mat = tbl["material"][0];
+  ASSERT_TRUE(mat.is_table()) << file;
+  EXPECT_EQ(mat["name"].value_or(std::string()), name);
+  EXPECT_EQ(mat["model"].value_or(std::string()), "orthotropic_ply");
+  const std::pair<const char*, double> fields[] = {
+      {"rho", ply.rho}, {"E1", ply.E1}, {"E2", ply.E2}, {"G12", ply.G12}, {"nu12", ply.nu12},
+      {"G23", ply.G23}, {"G13", ply.G13}, {"Xt", ply.Xt}, {"Xc", ply.Xc}, {"Yt", ply.Yt},
+      {"Yc", ply.Yc},   {"Sc", ply.Sc},   {"beta", ply.beta}};
+  for (const auto& [key, value] : fields) {
+    const auto v = mat[key].value<double>();
+    ASSERT_TRUE(v.has_value()) << file << ": missing " << key;
+    EXPECT_EQ(*v, value) << file << ": " << key;
+  }
+}
 }  // namespace
 
 TEST(MaterialFiles, Ti6Al4VMatchesFactory) { compare("ti6al4v.toml", ti6al4v_johnson_cook(), "Ti-6Al-4V"); }
 TEST(MaterialFiles, Al6061MatchesFactory) { compare("al6061.toml", al6061_t6_johnson_cook(), "Al-6061-T6"); }
+TEST(MaterialFiles, Im7Ply8551MatchesFactory) { compare("im7_8551_7.toml", im7_8551_7_ply(), "IM7/8551-7"); }
