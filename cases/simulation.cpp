@@ -14,6 +14,7 @@
 #include "cases/run_output.h"
 #include "cases/shell_stage.h"
 #include "sph/generators.h"
+#include "sph/kernel.h"
 #include "sph/time_step.h"
 
 namespace foisph::cases {
@@ -207,11 +208,21 @@ void Simulation::evaluate_rates() {
 void Simulation::update_smoothing_lengths() {
   // dh/dt = (1/3) h div v with div v = -(1/rho) drho/dt integrates exactly
   // to h = h0 (rho0/rho)^(1/3); bounded to [h_min, h_max] x h0 (physics.md §2).
+  // First the density floor m W(0, h_max h0): the kernel sum sum_j m_j W_ij
+  // of a particle is never below its own term, and with h at its upper
+  // bound that is this (rho0/43 at h0 = 1.2 pitch and h_max = 2). Where a
+  // gas expands into vacuum the continuity density (Eq. 52) falls far below
+  // it: the ratio f of kernel-sum to continuity density obeys
+  // d ln f/dt = (f - 1) div v, so f grows while the gas expands, the volumes
+  // m/rho overstate the divergence the next rates see by f, and the density
+  // collapses (a 1 atm gas box in vacuum: 1e-20 kg/m^3 at its edges after
+  // 44 us, then a guard trips). Liquids and solids never come near the floor.
   sph::ParticleSet& P = particles_;
   const double lo = scene_.run.h_min_ratio, hi = scene_.run.h_max_ratio;
   const std::size_t n = P.size();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
+    P.rho[i] = std::max(P.rho[i], P.m[i] * sph::Kernel3D::value(0.0, hi * P.h0[i]));
     const double ratio = std::cbrt(materials_[P.material[i]].rho0 / P.rho[i]);
     P.h[i] = P.h0[i] * std::clamp(ratio, lo, hi);
   }

@@ -59,10 +59,47 @@ inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K,
 
 /// Momentum, energy and continuity in one pass (Eq. 52, Eq. 53 and its
 /// energy companion) with T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I,
-/// sigma = -p I + S:
+/// sigma = -p I + S, for pairs of one material:
 ///   dv_i   = sum_j m_j T_ij grad_i W_ij,
 ///   de_i   = -1/2 sum_j m_j (v_i - v_j) . T_ij grad_i W_ij,
 ///   drho_i = rho_i sum_j (m_j/rho_j) (v_i - v_j) . grad_i W_ij.
+/// Interface pairs (i and j of different materials: a gas beside a liquid)
+/// take a multiphase, volume-based form instead (Colagrossi & Landrini 2003,
+/// Hu & Adams 2006), with the acoustic interface pressure p* and volume
+/// shares s, Z = rho c:
+///   p*_ij = (Z_j p_i + Z_i p_j)/(Z_i + Z_j),  s_ij = Z_j/(Z_i + Z_j),
+///   dv_i   = -sum_j m_j (2 p*_ij/(rho_i rho_j) + Pi_ij) grad_i W_ij,
+///   de_i   = sum_j m_j (2 s_ij p_i/(rho_i rho_j) + Pi_ij/2) v_ij . grad_i W_ij,
+///   drho_i = rho_i sum_j 2 s_ij (m_j/rho_j) v_ij . grad_i W_ij,
+/// v_ij = v_i - v_j; a viscous stress adds (S_i + S_j)/(rho_i rho_j) to dv_i
+/// and -v_ij . S_i/(rho_i rho_j) grad_i W_ij to de_i. At equal impedances
+/// s = 1/2 and 2 p* = p_i + p_j: the plain volume form
+/// m_j (p_i + p_j)/(rho_i rho_j) with the continuity of Eq. 52.
+/// Why the volume form: at uniform p, Eq. 53 leaves p sum_j m_j (1/rho_i^2 +
+/// 1/rho_j^2) grad_i W_ij on a particle beside the interface, which does not
+/// vanish when m_j jumps 1000:1 across it (gas beside water is pushed at
+/// km/s); the volume form leaves (2p/rho_i) sum_j (m_j/rho_j) grad_i W_ij,
+/// zero on a uniform lattice whatever the densities.
+/// Why the shares: with Eq. 52 each particle of a pair takes half of the
+/// pair's volume change, so water compresses against an approaching gas
+/// particle as against a wall, and its pressure on the gas particle's small
+/// mass is a spring of frequency sqrt(K_water/rho_gas)/h (47 km/s over h for
+/// water and air) that a step set by the water's sound speed does not
+/// resolve (gas flung at km/s, energy error 30%). With the shares the pair's
+/// volume change (s_ij + s_ji = 1: the same total as Eq. 52) goes to the
+/// compliant particle, and the pair pushes with p*, about the gas pressure,
+/// as in the acoustic Riemann problem.
+/// Conservation. The pair coefficient C_ij = 2 p*_ij/(rho_i rho_j) + Pi_ij is
+/// symmetric in i and j and grad_j W_ji = -grad_i W_ij =: -g, so the pair
+/// adds -m_i m_j C_ij g to m_i dv_i and +m_i m_j C_ij g to m_j dv_j
+/// (momentum), and -m_i m_j C_ij v_ij . g to sum_i m_i v_i . dv_i; to
+/// sum_i m_i de_i it adds m_i m_j (2 s_ij p_i + 2 s_ji p_j)/(rho_i rho_j)
+/// v_ij . g + m_i m_j Pi_ij v_ij . g (v_ji . grad_j W_ji = v_ij . g), which is
+/// +m_i m_j C_ij v_ij . g because s_ij p_i + s_ji p_j = p*_ij. So
+/// sum_i m_i (de_i + v_i . dv_i) = 0 pair by pair, exactly in the
+/// semi-discrete sense (the stress terms likewise), and the pressure part of
+/// de_i is (p_i/rho_i^2) drho_i pair by pair (first law). Same-material
+/// pairs are untouched: one-material scenes give the same results as before.
 /// Viscous == true also accumulates the velocity gradient
 /// L_i = sum_j (m_j/rho_j) (v_j - v_i) (x) grad_i W_ij and from it the
 /// Newtonian deviatoric stress S_i = 2 mu dev(sym L_i) (Eq. 38-39) that the
@@ -79,8 +116,9 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 acc = Vec3::Zero();
     Mat3 L = Mat3::Zero();
-    double de = 0.0, div = 0.0;
-    const double hi = P.h[i];
+    double de = 0.0, div = 0.0, div_interface = 0.0;
+    const double hi = P.h[i], rho_i = P.rho[i], z_i = rho_i * P.c[i];
+    const std::uint16_t mat_i = P.material[i];
     const Vec3 xi = P.x[i], vi = P.v[i];
     for (const std::uint32_t j : neighbours(i)) {
       const Vec3 dx = xi - P.x[j];
@@ -90,25 +128,45 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
       const Vec3 grad = f * dx;
       const Vec3 dv = vi - P.v[j];
       const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
-      Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
       if constexpr (Viscous) {
-        Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
         L.noalias() -= (volume[j] * dv) * grad.transpose();
       } else {
         div += volume[j] * dv.dot(grad);
       }
-      acc += P.m[j] * Tg;
-      de -= 0.5 * P.m[j] * dv.dot(Tg);
+      if (P.material[j] == mat_i) [[likely]] {
+        Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
+        if constexpr (Viscous) Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
+        acc += P.m[j] * Tg;
+        de -= 0.5 * P.m[j] * dv.dot(Tg);
+      } else {
+        const double rho_j = P.rho[j], z_j = rho_j * P.c[j];
+        const double z_sum = z_i + z_j;
+        // Interface pair (see above); equal shares if neither side has an
+        // impedance (no sound-speed floor and c = 0 on both).
+        const double share = z_sum > 0.0 ? z_j / z_sum : 0.5;  // s_ij
+        const double p_star = z_sum > 0.0 ? (z_j * P.p[i] + z_i * P.p[j]) / z_sum : 0.5 * (P.p[i] + P.p[j]);
+        const double rr = 1.0 / (rho_i * rho_j);
+        Vec3 Tg = -(2.0 * p_star * rr + Pi) * grad;
+        Vec3 Sg_i = Vec3::Zero();  // S_i/(rho_i rho_j) g
+        if constexpr (Viscous) {
+          Sg_i.noalias() = rr * (P.S[i] * grad);
+          Tg.noalias() += Sg_i + rr * (P.S[j] * grad);
+        }
+        const double vg = dv.dot(grad);
+        acc += P.m[j] * Tg;
+        de += P.m[j] * ((2.0 * share * P.p[i] * rr + 0.5 * Pi) * vg - dv.dot(Sg_i));
+        div_interface += (2.0 * share - 1.0) * volume[j] * vg;
+      }
     }
     P.a[i] = acc;
     P.de[i] = de;
     if constexpr (Viscous) {
-      P.drho[i] = -P.rho[i] * L.trace();
+      P.drho[i] = P.rho[i] * (div_interface - L.trace());
       const double mu = K.viscosity[P.material[i]];
       const Mat3 D = 0.5 * (L + L.transpose());
       W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
     } else {
-      P.drho[i] = P.rho[i] * div;
+      P.drho[i] = P.rho[i] * (div + div_interface);
     }
   }
 }

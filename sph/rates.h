@@ -25,9 +25,11 @@ struct RateWorkspace {
 /// Fills drho, a and de of every particle: continuity density (Eq. 52),
 /// momentum (Eq. 53) with Monaghan artificial viscosity (Eq. 54) and the
 /// Newtonian viscous stress S (Eq. 38-39), and the energy equation
-/// (physics.md §2). With a viscous material S is used from the particle set
-/// and replaced by the one from this evaluation's velocity gradient (one-step
-/// lag, one pair pass). Chooses the viscous kernel at compile time, once for
+/// (physics.md §2); pairs of two different materials take the multiphase
+/// interface form instead (rates.cpp), which balances uniform pressure
+/// across a density jump and conserves energy pair by pair. With a viscous
+/// material S is used from the particle set and replaced by the one from
+/// this evaluation's velocity gradient (one-step lag, one pair pass). Chooses the viscous kernel at compile time, once for
 /// the whole loop, when any material is viscous.
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours,
                    const std::vector<Material>& materials, RateWorkspace& workspace,

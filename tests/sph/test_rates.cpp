@@ -6,7 +6,8 @@
 // active on most pairs), non-uniform h and density, p and c from
 // update_pressure; once with a viscous material (Newtonian mu > 0: the
 // two-pass viscous kernel), once inviscid (the single-pass kernel), once
-// with two materials of different artificial-viscosity coefficients.
+// with two materials of different artificial-viscosity coefficients (their
+// pairs take the interface form).
 //
 // Reference: compute_rates_brute_force on an untouched copy in the original
 // order; the neighbour list reorders its particles, so fields are compared
@@ -16,6 +17,14 @@
 // Conservation (reference: exact pairwise antisymmetry of the SPH sums):
 // sum_i m_i a_i = 0 and sum_i m_i (v_i . a_i + de_i) = 0 to 1e-10 of
 // sum_i m_i |a_i| and sum_i m_i (|v_i . a_i| + |de_i|).
+//
+// Interface pairs (two materials, rates.cpp): a water lattice (1000 kg/m^3)
+// under a gas lattice (1 kg/m^3) at the same pitch and uniform pressure;
+// the interior particles feel no net force to round-off with the interface
+// form, against the Eq. 53 form on the same lattice; the pair sums conserve
+// momentum and, with the artificial viscosity off, energy to 1e-12; and a
+// single water-gas pair shares its volume change in the inverse ratio of
+// the impedances rho c.
 #include <gtest/gtest.h>
 #include <omp.h>
 
@@ -101,6 +110,26 @@ double max_norm(const std::vector<Vec3>& v) {
   return m;
 }
 
+/// The conservation sums of the rates: sum_i m_i a_i and
+/// sum_i m_i (de_i + v_i . a_i), each with its scale (the sum of the
+/// terms' magnitudes).
+struct ConservationSums {
+  Vec3 momentum_rate = Vec3::Zero();
+  double momentum_scale = 0.0, energy_rate = 0.0, energy_scale = 0.0;
+};
+
+ConservationSums conservation_sums(const ParticleSet& P) {
+  ConservationSums s;
+  for (std::size_t k = 0; k < P.size(); ++k) {
+    s.momentum_rate += P.m[k] * P.a[k];
+    s.momentum_scale += P.m[k] * P.a[k].norm();
+    const double power = P.v[k].dot(P.a[k]);
+    s.energy_rate += P.m[k] * (power + P.de[k]);
+    s.energy_scale += P.m[k] * (std::abs(power) + std::abs(P.de[k]));
+  }
+  return s;
+}
+
 /// Runs both loops and compares every rate by id; returns the counters.
 RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed) {
   ParticleSet reference = make_particles(materials, seed);
@@ -151,17 +180,9 @@ RateCounters compare_with_brute_force(const std::vector<Material>& materials, st
   std::printf("neighbour list vs brute force: worst deviation %.3g of the tolerance (%zu particles)\n", worst, n);
 
   // Conservation of momentum and energy by the pair sums.
-  Vec3 momentum_rate = Vec3::Zero();
-  double momentum_scale = 0.0, energy_rate = 0.0, energy_scale = 0.0;
-  for (std::size_t k = 0; k < n; ++k) {
-    momentum_rate += P.m[k] * P.a[k];
-    momentum_scale += P.m[k] * P.a[k].norm();
-    const double power = P.v[k].dot(P.a[k]);
-    energy_rate += P.m[k] * (power + P.de[k]);
-    energy_scale += P.m[k] * (std::abs(power) + std::abs(P.de[k]));
-  }
-  EXPECT_LE(momentum_rate.norm(), 1e-10 * momentum_scale);
-  EXPECT_LE(std::abs(energy_rate), 1e-10 * energy_scale);
+  const ConservationSums sums = conservation_sums(P);
+  EXPECT_LE(sums.momentum_rate.norm(), 1e-10 * sums.momentum_scale);
+  EXPECT_LE(std::abs(sums.energy_rate), 1e-10 * sums.energy_scale);
 
   // The artificial viscosity has work to do: the flow compresses (drho > 0
   // almost everywhere) and heats (de > 0 on average).
@@ -234,6 +255,141 @@ TEST(Rates, ViscousStressIsTheNewtonianDeviator) {
   EXPECT_NEAR(S(0, 1), mu * gamma_dot, 0.05 * mu * gamma_dot);
   EXPECT_NEAR(S(0, 1), S(1, 0), 1e-12 * mu * gamma_dot);
   EXPECT_NEAR(S.trace(), 0.0, 1e-12 * mu * gamma_dot);
+}
+
+// ------------------------------------------------------------ interface pairs
+
+/// Water (material 0) for z < 0, gas (material 1) for z >= 0: a cube of
+/// n^3 particles at pitch 1 mm, masses rho pitch^3 (the same volume on
+/// both sides), h = 1.2 pitch, pressure p0 and sound speeds 1480 and
+/// 374 m/s set by hand (compute_rates reads p and c; no EOS needed).
+constexpr double kPitch = 1e-3, kRhoWater = 1000.0, kRhoGas = 1.0, kP0 = 101325.0;
+constexpr int kSide = 12;
+
+ParticleSet two_phase_lattice(bool two_materials) {
+  ParticleSet P;
+  P.resize(std::size_t(kSide * kSide * kSide), false, false);
+  std::size_t k = 0;
+  for (int a = 0; a < kSide; ++a)
+    for (int b = 0; b < kSide; ++b)
+      for (int c = 0; c < kSide; ++c, ++k) {
+        P.x[k] = kPitch * Vec3(a, b, c - kSide / 2);
+        const bool water = c < kSide / 2;
+        P.rho[k] = water ? kRhoWater : kRhoGas;
+        P.m[k] = P.rho[k] * kPitch * kPitch * kPitch;
+        P.c[k] = water ? 1480.0 : 374.0;
+        P.p[k] = kP0;
+        P.h[k] = P.h0[k] = 1.2 * kPitch;
+        P.material[k] = static_cast<std::uint16_t>(two_materials && !water ? 1 : 0);
+        P.id[k] = static_cast<std::uint32_t>(k);
+      }
+  return P;
+}
+
+/// Inviscid materials without artificial viscosity: the pressure part alone.
+std::vector<Material> pressure_only_materials() {
+  Material water = water_like(0.0, 0.0, 0.0), gas = water_like(0.0, 0.0, 0.0);
+  water.name = "water";
+  gas.name = "gas";
+  return {water, gas};
+}
+
+/// More than the kernel support (2.4 pitch) from every outer face: the
+/// particle's neighbourhood is a full lattice (the interface runs through it).
+bool interior(const Vec3& x) {
+  const double lo = 3.0 * kPitch, hi = (kSide - 1 - 3) * kPitch;
+  return x.x() >= lo && x.x() <= hi && x.y() >= lo && x.y() <= hi && x.z() >= lo - kSide / 2 * kPitch &&
+         x.z() <= hi - kSide / 2 * kPitch;
+}
+
+TEST(Rates, InterfaceFormBalancesUniformPressureAcrossA1000To1DensityJump) {
+  const std::vector<Material> materials = pressure_only_materials();
+  ParticleSet P = two_phase_lattice(true);
+  ParticleSet eq53 = two_phase_lattice(false);  // one material: every pair takes Eq. 53
+  compute_rates_brute_force(P, materials);
+  compute_rates_brute_force(eq53, materials);
+
+  double worst = 0.0, worst_eq53 = 0.0;  // largest interior |a| in units of p0/(rho pitch)
+  std::size_t checked = 0, beside_interface = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    if (!interior(P.x[i])) continue;
+    ++checked;
+    const double scale = kP0 / (P.rho[i] * kPitch);
+    worst = std::max(worst, P.a[i].norm() / scale);
+    worst_eq53 = std::max(worst_eq53, eq53.a[i].norm() / scale);
+    beside_interface += std::abs(P.x[i].z()) < 2.4 * kPitch;
+  }
+  std::printf("uniform pressure, 1000:1: interior |a| up to %.3g p0/(rho pitch) (Eq. 53: %.3g), %zu particles\n",
+              worst, worst_eq53, checked);
+  EXPECT_GT(beside_interface, 100u);
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GT(worst_eq53, 1.0);  // Eq. 53 pushes the gas beside the water
+  // The free faces do push (the lattice is not in equilibrium there), and
+  // the pair sums still cancel.
+  const ConservationSums sums = conservation_sums(P);
+  EXPECT_GT(sums.momentum_scale, 0.0);
+  EXPECT_LE(sums.momentum_rate.norm(), 1e-14 * sums.momentum_scale);
+}
+
+TEST(Rates, InterfaceFormConservesMomentumAndEnergy) {
+  // The lattice jittered, in motion, with non-uniform pressure, density and
+  // h; artificial viscosity off: the pressure work alone must balance,
+  // sum_i m_i (de_i + v_i . a_i) = 0, pair by pair.
+  const std::vector<Material> materials = pressure_only_materials();
+  ParticleSet P = two_phase_lattice(true);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    P.x[i] += 0.2 * kPitch * Vec3(u(rng), u(rng), u(rng));
+    P.v[i] = Vec3(0.0, 0.0, P.material[i] == 0 ? 100.0 : 0.0) + 20.0 * Vec3(u(rng), u(rng), u(rng));
+    P.rho[i] *= 1.0 + 0.05 * u(rng);
+    P.p[i] = kP0 * (1.0 + 0.5 * u(rng));
+    P.h[i] *= 1.0 + 0.2 * u(rng);
+  }
+  compute_rates_brute_force(P, materials);
+  const ConservationSums sums = conservation_sums(P);
+  std::printf("interface form: momentum %.3g, energy %.3g of their scales\n",
+              sums.momentum_rate.norm() / sums.momentum_scale, std::abs(sums.energy_rate) / sums.energy_scale);
+  EXPECT_GT(sums.energy_scale, 0.0);
+  EXPECT_LE(sums.momentum_rate.norm(), 1e-12 * sums.momentum_scale);
+  EXPECT_LE(std::abs(sums.energy_rate), 1e-12 * sums.energy_scale);
+}
+
+TEST(Rates, InterfacePairSharesItsVolumeChangeByImpedance) {
+  // One water and one gas particle approaching: the pair's volume change is
+  // that of Eq. 52 (2 V_w V_g v_ij . grad W), split s : 1 - s with
+  // s_w = Z_g/(Z_w + Z_g); the pressure part of de is (p/rho^2) drho on
+  // each side (first law).
+  const std::vector<Material> materials = pressure_only_materials();
+  ParticleSet P;
+  P.resize(2, false, false);
+  const double rho[2] = {kRhoWater, kRhoGas}, c[2] = {1480.0, 374.0}, p[2] = {2e5, 1e5};
+  for (std::size_t k = 0; k < 2; ++k) {
+    P.x[k] = Vec3(0.0, 0.0, k == 0 ? 0.0 : 1.3 * kPitch);
+    P.v[k] = Vec3(0.0, 0.0, k == 0 ? 100.0 : 0.0);
+    P.rho[k] = rho[k];
+    P.m[k] = rho[k] * kPitch * kPitch * kPitch;
+    P.c[k] = c[k];
+    P.p[k] = p[k];
+    P.h[k] = P.h0[k] = 1.2 * kPitch;
+    P.material[k] = static_cast<std::uint16_t>(k);
+  }
+  compute_rates_brute_force(P, materials);
+  const double r = 1.3 * kPitch, V = kPitch * kPitch * kPitch;
+  const double vg = P.v[0].z() * (-r) * Kernel3D::derivative(r, 1.2 * kPitch) / r;  // v_wg . grad_w W
+  ASSERT_GT(vg, 0.0);  // approaching: both compress
+  const double z_w = rho[0] * c[0], z_g = rho[1] * c[1], s_w = z_g / (z_w + z_g);
+  const double dvol_w = P.drho[0] / P.rho[0], dvol_g = P.drho[1] / P.rho[1];  // -div v of each
+  EXPECT_NEAR(dvol_w, 2.0 * s_w * V * vg, 1e-12 * dvol_g);
+  EXPECT_NEAR(dvol_g, 2.0 * (1.0 - s_w) * V * vg, 1e-12 * dvol_g);
+  EXPECT_NEAR(V * dvol_w + V * dvol_g, 2.0 * V * V * vg, 1e-12 * V * dvol_g);
+  for (std::size_t k = 0; k < 2; ++k)
+    EXPECT_NEAR(P.de[k], P.p[k] / (P.rho[k] * P.rho[k]) * P.drho[k], 1e-12 * std::abs(P.de[k])) << k;
+  // Interface pressure p* = (Z_g p_w + Z_w p_g)/(Z_w + Z_g), about the gas's.
+  const double p_star = (z_g * p[0] + z_w * p[1]) / (z_w + z_g);
+  const double force = 2.0 * p_star / (rho[0] * rho[1]) * P.m[0] * P.m[1] * std::abs(Kernel3D::derivative(r, 1.2 * kPitch));
+  EXPECT_NEAR(P.m[1] * P.a[1].z(), force, 1e-12 * force);
+  EXPECT_NEAR(P.m[0] * P.a[0].z(), -force, 1e-12 * force);
 }
 
 }  // namespace

@@ -336,15 +336,18 @@ void density_ratio(const std::vector<std::string>& overrides) {
   EXPECT_LT(sim.summary()["energy_error_max"].get<double>(), 0.05);
 }
 
-// Fails at present on the energy bound (the run completes, momentum holds):
-// the pressure term m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W_ij of a gas
-// particle sums its own p_i/rho_i^2 = 1e5 m^2/s^2 (1 atm on 1 kg/m^3) over
-// water neighbours 1000 times heavier, and that sum does not vanish across
-// the mass jump even at uniform pressure: gas particles next to the water
-// reach km/s in the first steps and the energy error grows to ~250%. (The
-// density no longer crosses zero: the continuity update is multiplicative.)
-// A multiphase form of the pressure term (e.g. (p_i + p_j)/(rho_i rho_j))
-// would be needed; the spec's Eq. 53 form is kept for now.
+// Water-gas pairs take the multiphase interface form (sph/rates.cpp): the
+// pair pushes with the acoustic interface pressure (Z_g p_w + Z_w p_g)/
+// (Z_w + Z_g), Z = rho c, on the volumes m/rho of both particles,
+// m_j 2 p*/(rho_i rho_j) grad W, which vanishes at uniform pressure across
+// the 1000:1 mass jump (Eq. 53's m_j (p_i/rho_i^2 + p_j/rho_j^2) grad W does
+// not: gas beside the water reached km/s, energy error 248%), and the pair's
+// volume change goes to the compliant gas, not to the water (with Eq. 52's
+// even split the water compresses against the gas as against a wall: energy
+// error 31%). The gas box at 1 atm also expands into vacuum at its free
+// faces; the density floor m W(0, h_max h0) keeps its edge particles from
+// collapsing (cases/simulation.cpp). Measured: energy error 1.0e-5, max
+// particle pressure 0.18 MPa, 221 steps.
 TEST(Stability, DensityRatio1000To1InContact) { density_ratio({}); }
 
 TEST(Stability, DensityRatio1000To1InContactGasAtZeroPressure) {
@@ -388,14 +391,13 @@ LowSoundSpeedResult low_sound_speed(const std::string& scene, const std::vector<
   return {s, momentum(sim.particles())};
 }
 
-// Fails at present (measured: energy error 6.3, impulse 2.07 m v): with
-// c ~ 0 the step is set by the flow, dt = 0.3 h / v = 7.2e-5 s, and the
-// penalty spring stops a particle only after v dt / sqrt(SF) = 2.3 mm, more
-// than the 1 mm gap: the gas passes 1.2 mm behind the wall plane and piles
-// up there; when the compression heats it, the
-// sound speed rises and dt drops 7x (7.2e-5 s to 1.0e-5 s, 0.76-1.0 ms),
-// and in that interval the internal energy grows 35x. At CFL 0.1 the same
-// scene keeps its energy to 0.4%.
+// With c ~ 0 the step is set by the flow speed (the CFL term h/|v| and the
+// contact's stopping distance |v| dt/sqrt(SF) under half the gap), not by
+// the sound speed; the wall then compresses and heats the gas, its sound
+// speed rises and the step falls with it. Checks, besides the common
+// low-sound-speed ones, that no bounce leaves faster than the gas came.
+// Measured: energy error at most 0.28%, impulse 1.25 m v, max particle
+// pressure 186 Pa, 186 steps.
 TEST(Stability, IdealGasAtNearZeroEnergyOnRigidWall) {
   // low_sound_speed.toml: e = 1e-6 J/kg, c = 7.5e-4 m/s under the 1e-3 m/s
   // floor, at 10 m/s onto a wall. Also: the wall's impulse is at most
