@@ -70,7 +70,7 @@ void for_each_scalar(State& s, F&& f) {
   f("initial_energy", s.initial_energy); f("max_energy_error", s.max_energy_error);
   f("max_particle_pressure", s.max_particle_pressure); f("max_penetration", s.max_penetration);
   f("first_contact_time", s.first_contact_time); f("wall_seconds", s.wall_seconds);
-  f("removed_mass", s.removed_mass); f("initial_mass", s.initial_mass);
+  f("removed_mass", s.removed_mass); f("removed_energy", s.removed_energy); f("initial_mass", s.initial_mass);
 }
 
 template <class State, class F>

@@ -355,7 +355,7 @@ void Simulation::record_history() {
   // Minus the work of all contact forces: on particles (walls and shells)
   // and on shell nodes; what the penalty springs and dampers hold or took.
   double contact_energy = -state_.external_work;
-  double total = kinetic + internal;
+  double total = kinetic + internal + state_.removed_energy;
   History& H = history_;
   if (shells_) {
     const shells::ShellEnergies e = shells_->energies();
@@ -404,8 +404,8 @@ void Simulation::update_probes() {
 }
 
 void Simulation::remove_escaped_particles() {
-  // Particles that leave the scene's domain are removed; their mass and
-  // momentum are counted so the balances still close.
+  // Particles that leave the scene's domain are removed; their mass,
+  // momentum and energy are counted so the balances still close.
   sph::ParticleSet& P = particles_;
   const Vec3 lo = to_vec(scene_.run.domain_min), hi = to_vec(scene_.run.domain_max);
   std::vector<char> keep;
@@ -416,6 +416,7 @@ void Simulation::remove_escaped_particles() {
     keep[i] = 0;
     state_.removed_mass += P.m[i];
     state_.removed_momentum += P.m[i] * P.v[i];
+    state_.removed_energy += P.m[i] * (0.5 * P.v[i].squaredNorm() + P.e[i]);
     ++state_.removed_particles;
   }
   if (!keep.empty()) {
@@ -550,6 +551,7 @@ nlohmann::json Simulation::summary() const {
   }
   j["removed_particles"] = state_.removed_particles;
   j["removed_mass_kg"] = state_.removed_mass;
+  j["removed_energy_J"] = state_.removed_energy;
   j["removed_momentum_Ns"] = state_.removed_momentum.norm();
   j["sound_speed_clamps"] = eos_counters_.sound_speed_clamps;
   j["tension_clips"] = eos_counters_.tension_clips;

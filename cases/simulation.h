@@ -47,6 +47,7 @@ struct RunState {
   double first_contact_time = -1.0;
   double wall_seconds = 0.0;
   double removed_mass = 0.0;
+  double removed_energy = 0.0;  ///< J, kinetic + internal energy carried out with removed particles
   std::uint64_t removed_particles = 0;
   double initial_mass = 0.0;
   sph::Vec3 initial_momentum = sph::Vec3::Zero();

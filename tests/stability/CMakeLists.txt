@@ -9,6 +9,11 @@ foisph_test(test_stability LABEL stability
   # time on 2 free cores); the timeout leaves room for a shared machine.
   TIMEOUT 300)
 
+foisph_test(test_eroding_blade LABEL stability
+  SOURCES test_eroding_blade.cpp
+  LIBS foisph_cases foisph_scene OpenMP::OpenMP_CXX nlohmann_json::nlohmann_json
+  TIMEOUT 300)
+
 foisph_test(test_scene_corpus LABEL unit
   SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/../fuzz/test_scene_corpus.cpp
   LIBS foisph_scene
