@@ -120,6 +120,8 @@ struct ShellSpec {
   std::array<double, 3> hub_centre{0, 0, 0}, axis{0, 0, 1}, radial{1, 0, 0};
   double omega = 0.0;                 ///< rad/s, hub rotation of the blade root (0 = clamped root)
   bool preload = true;                ///< rotating blade: centrifugal preload by dynamic relaxation (physics.md §6)
+  double preload_damping = 0.0;       ///< 1/s, mass damping of the relaxation (0: kinetic damping)
+  double preload_tolerance = 1e-6;    ///< relaxation stops when kinetic energy / its peak < tolerance
   /// A [[shell]] blade with count = N > 1 becomes N parts at equal angles
   /// about the axis, named <group>_1 .. <group>_N (radial turned by
   /// 2 pi (k - 1) / N); a [[contact]] whose master is the group applies to each.
@@ -136,6 +138,7 @@ struct ShellSpec {
   std::vector<std::string> clamp;     ///< node sets fixed in all six dofs ("all", "x_min", "root", ...)
   int erosion_failed_layers = 0;      ///< erode when this many layers failed (0 = all)
   double erosion_strain_limit = 0.0;  ///< erode at this surface strain (0 = off)
+  double erosion_time_step_ratio = 0.0;  ///< erode when an element's stable step < ratio x its initial one (0 = off)
   double mass_damping = 0.0;          ///< 1/s
 };
 

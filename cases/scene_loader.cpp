@@ -262,6 +262,11 @@ const ParameterSchema& shell_schema() {
         .boolean("preload", d.preload,
                  "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, physics.md §6); "
                  "false: start in rigid rotation, unstressed")
+        .real("preload_damping", D::dimensionless, d.preload_damping, Range::non_negative(),
+              "blade: mass damping alpha (1/s) of the preload relaxation; 0 = kinetic damping. About twice the "
+              "blade's first bending frequency (rad/s) relaxes it in a few of its periods")
+        .real("preload_tolerance", D::dimensionless, d.preload_tolerance, Range::open(0, 1),
+              "blade: the relaxation stops when the kinetic energy falls below this fraction of its peak")
         .integer("count", 1, Range::closed(1, 360),
                  "blade: number of blades at equal angles about the axis, parts <name>_1 .. <name>_N")
         .required_string("material", kShellMaterials, "material of the section or of every ply")
@@ -279,6 +284,8 @@ const ParameterSchema& shell_schema() {
                  "erode an element when this many layers failed (0 = all)")
         .real("erosion_strain_limit", D::dimensionless, d.erosion_strain_limit, Range::non_negative(),
               "erode at this effective surface strain (0 = off)")
+        .real("erosion_time_step_ratio", D::dimensionless, d.erosion_time_step_ratio, Range::closed_open(0, 1),
+              "erode an element whose stable step (Eq. 55) falls below this fraction of its initial one (0 = off)")
         .real("mass_damping", D::dimensionless, d.mass_damping, Range::non_negative(), "mass damping alpha, 1/s");
     return p;
   }();
@@ -749,7 +756,7 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
   const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
-                              "hub_centre", "axis", "radial", "omega", "preload", "count"};
+                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "count"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
     if (r.has(k))
       r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
@@ -783,6 +790,8 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
     s.radial = unit_vector(r, "radial");
     s.omega = r.real("omega");
     s.preload = r.boolean("preload");
+    s.preload_damping = r.real("preload_damping");
+    s.preload_tolerance = r.real("preload_tolerance");
     double along = 0.0;
     for (int k = 0; k < 3; ++k) along += s.axis[k] * s.radial[k];
     if (std::abs(along) > 1e-9) r.fail_value("radial", "must be perpendicular to axis");
@@ -825,6 +834,7 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
   }
   s.erosion_failed_layers = static_cast<int>(r.integer("erosion_failed_layers"));
   s.erosion_strain_limit = r.real("erosion_strain_limit");
+  s.erosion_time_step_ratio = r.real("erosion_time_step_ratio");
   s.mass_damping = r.real("mass_damping");
   return blade_row(s, count);
 }

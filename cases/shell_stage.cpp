@@ -154,7 +154,9 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
   }
   for (const std::string& set : s.clamp)
     p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
-  p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers, .strain_limit = s.erosion_strain_limit};
+  p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers,
+                                  .strain_limit = s.erosion_strain_limit,
+                                  .time_step_ratio = s.erosion_time_step_ratio};
   p.mass_damping = s.mass_damping;
   return p;
 }
@@ -184,7 +186,10 @@ ShellStage::ShellStage(const Scene& scene) {
         // are in co-rotational element frames, unchanged by a rigid turn).
         auto first = group_preload.find(s.group);
         if (s.group.empty() || first == group_preload.end()) {
-          GroupPreload g{shells::centrifugal_preload(m), to_eigen(s.radial)};
+          shells::RelaxationSettings relax;
+          relax.mass_damping = s.preload_damping;
+          relax.tolerance = s.preload_tolerance;
+          GroupPreload g{shells::centrifugal_preload(m, relax), to_eigen(s.radial)};
           if (!g.state.relaxation.converged)
             throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
                                         "': centrifugal preload did not converge in " +

@@ -115,15 +115,31 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     hit.element = -1;
     if (P.body[i] != body) continue;
     const Vec3 p = P.x[i];
-    // Narrow phase: the nearest segment whose projection lies inside it.
-    double best = std::numeric_limits<double>::infinity();
-    int best_seg = -1;
-    QuadProjection best_q;
+    // Narrow phase: the nearest segment whose projection lies inside it;
+    // failing that, the nearest point of a segment's boundary within the
+    // offset (a free edge: the part's outline or an eroded hole's rim).
+    double best = std::numeric_limits<double>::infinity(), best_edge = off;
+    int best_seg = -1, edge_seg = -1;
+    QuadProjection best_q, edge_q;
     cells_.for_each_candidate(p, [&](std::uint32_t k) {
       if ((centroid_[k] - p).squaredNorm() > search2) return;
       const auto& q = conn[segment_element_[k]];
       const QuadProjection pr = project_on_quad(p, xs[q[0]], xs[q[1]], xs[q[2]], xs[q[3]]);
-      if (std::abs(pr.s) > 1.0 + kEdgeTolerance || std::abs(pr.t) > 1.0 + kEdgeTolerance) return;
+      if (std::abs(pr.s) > 1.0 + kEdgeTolerance || std::abs(pr.t) > 1.0 + kEdgeTolerance) {
+        if (best_seg >= 0) return;
+        QuadProjection on_edge = pr;
+        on_edge.s = std::clamp(pr.s, -1.0, 1.0);
+        on_edge.t = std::clamp(pr.t, -1.0, 1.0);
+        const auto N = quad_shape_functions(on_edge.s, on_edge.t);
+        on_edge.point = N[0] * xs[q[0]] + N[1] * xs[q[1]] + N[2] * xs[q[2]] + N[3] * xs[q[3]];
+        const double dist = (p - on_edge.point).norm();
+        if (dist < best_edge || (dist == best_edge && edge_seg >= 0 && static_cast<int>(k) < edge_seg)) {
+          best_edge = dist;
+          edge_seg = static_cast<int>(k);
+          edge_q = on_edge;
+        }
+        return;
+      }
       const double dist = std::abs((p - pr.point).dot(pr.normal));
       if (dist >= reach_d) return;
       if (dist < best || (dist == best && static_cast<int>(k) < best_seg)) {
@@ -133,22 +149,42 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       }
     });
     std::int8_t& side = side_[P.id[i]];
-    if (best_seg < 0) {
+    Vec3 n_out;
+    double penetration;
+    int seg;
+    QuadProjection at;
+    if (best_seg >= 0) {
+      const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
+      if (side == 0) side = d >= 0.0 ? 1 : -1;
+      n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
+      penetration = off - static_cast<double>(side) * d;
+      hit.far_side = static_cast<double>(side) * d < 0.0;
+      if (penetration <= 0.0) {
+        if (hit.far_side) hit.element = -2;  // counted, no force
+        continue;
+      }
+      seg = best_seg;
+      at = best_q;
+    } else if (edge_seg >= 0 && best_edge > 0.0) {
+      // Round edge of radius `off` (the offset surface closes around a free
+      // edge): the push is along the line from the edge point, so a
+      // particle met by a leading edge or an eroded rim is loaded from the
+      // offset on, not first seen at depth when it reaches the face.
+      n_out = (p - edge_q.point) / best_edge;
+      penetration = off - best_edge;
+      hit.far_side = false;
+      // No side is held at an edge: the push is away from the edge line, and
+      // a particle that goes round it takes the face it arrives at.
+      side = (p - edge_q.point).dot(edge_q.normal) >= 0.0 ? 1 : -1;
+      seg = edge_seg;
+      at = edge_q;
+    } else {
       side = 0;  // out of reach: the side is free again
       continue;
     }
-    const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
-    if (side == 0) side = d >= 0.0 ? 1 : -1;
-    const Vec3 n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
-    const double penetration = off - static_cast<double>(side) * d;
-    hit.far_side = static_cast<double>(side) * d < 0.0;
-    if (penetration <= 0.0) {
-      if (hit.far_side) hit.element = -2;  // counted, no force
-      continue;
-    }
-    const int e = segment_element_[best_seg];
+    const int e = segment_element_[seg];
     const auto& q = conn[e];
-    const auto N = quad_shape_functions(best_q.s, best_q.t);
+    const auto N = quad_shape_functions(at.s, at.t);
     const Vec3 v_seg = N[0] * vs[q[0]] + N[1] * vs[q[1]] + N[2] * vs[q[2]] + N[3] * vs[q[3]];
     const Vec3 v_rel = P.v[i] - v_seg;
     const double vn = v_rel.dot(n_out);
@@ -169,8 +205,8 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       if (speed > 0.0) f -= std::min(params_.friction * fn, mu * speed / dt) * (vt / speed);
     }
     hit.element = e;
-    hit.s = best_q.s;
-    hit.t = best_q.t;
+    hit.s = at.s;
+    hit.t = at.t;
     hit.force = f;
     hit.normal_force = fn;
     hit.penetration = penetration;

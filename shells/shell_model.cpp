@@ -236,7 +236,7 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     mid = end;
   const Frame& fr = end.fr;
   // velocities in the mid frame (strain) and the end frame (hourglass)
-  double vm[4][3], wm[4][2], vl[4][3], wl[4][2];
+  double vm[4][3], wm[4][2], wl[4][2];
   for (int I = 0; I < 4; ++I) {
     const Vector3d& v = v_[cn[I]];
     const Vector3d& w = w_[cn[I]];
@@ -245,9 +245,6 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     vm[I][2] = v.dot(mid.fr.e3);
     wm[I][0] = w.dot(mid.fr.e1);
     wm[I][1] = w.dot(mid.fr.e2);
-    vl[I][0] = v.dot(fr.e1);
-    vl[I][1] = v.dot(fr.e2);
-    vl[I][2] = v.dot(fr.e3);
     wl[I][0] = w.dot(fr.e1);
     wl[I][1] = w.dot(fr.e2);
   }
@@ -316,11 +313,29 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     }
     double gam[4];
     for (int I = 0; I < 4; ++I) gam[I] = 0.25 * (kHg[I] - hx * end.gp[0].Bx[I] - hy * end.gp[0].By[I]);
+    // The projection removes rigid motion of a flat element only: a warped
+    // (twisted) element turning about an in-plane axis shows its warp as an
+    // hourglass rate, which on a spinning fan blade would load the
+    // hourglass springs steadily. So the element's rigid turn about its
+    // in-plane axes, from the slope of the normal velocity at the centre
+    // (w1 = dv3/dy, w2 = -dv3/dx), is taken out of the velocities first;
+    // for a flat element that changes nothing (gamma is orthogonal to
+    // linear fields). The nodal rotations are not used: their drilling part
+    // has no stiffness.
+    double w1 = 0.0, w2 = 0.0;
+    for (int I = 0; I < 4; ++I) {
+      const double v3 = v_[cn[I]].dot(fr.e3);
+      w1 += end.gp[0].By[I] * v3;
+      w2 -= end.gp[0].Bx[I] * v3;
+    }
+    const Vector3d spin = w1 * fr.e1 + w2 * fr.e2;
+    const Vector3d centre = 0.25 * (X[0] + X[1] + X[2] + X[3]);
     double qd[5] = {};
     for (int I = 0; I < 4; ++I) {
-      qd[0] += gam[I] * vl[I][0];
-      qd[1] += gam[I] * vl[I][1];
-      qd[2] += gam[I] * vl[I][2];
+      const Vector3d v = v_[cn[I]] - spin.cross(X[I] - centre);
+      qd[0] += gam[I] * v.dot(fr.e1);
+      qd[1] += gam[I] * v.dot(fr.e2);
+      qd[2] += gam[I] * v.dot(fr.e3);
       qd[3] += gam[I] * wl[I][0];
       qd[4] += gam[I] * wl[I][1];
     }
@@ -384,7 +399,11 @@ void ShellModel::compute_forces(double dt) {
   auto run = [&](const auto& law) {
     using L = std::decay_t<decltype(law)>;
     const bool full = formulation_ == ElementFormulation::full_2x2;
-#pragma omp parallel for schedule(static) if (ne >= parallel_min_)
+    // The element loop's work is elements x layers x in-plane points: a
+    // 480-element blade of 36 plies is worth the threads, a 480-element
+    // single-layer plate is not.
+    const bool parallel = static_cast<long long>(ne) * n_z_ * n_gp_ >= 4LL * parallel_min_;
+#pragma omp parallel for schedule(static) if (parallel)
     for (int e = 0; e < ne; ++e) {
       if (!elem_active_[e]) continue;
       if (full)
@@ -453,6 +472,14 @@ bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailu
     const double es = element_surface_strain(e);
     if (es >= erosion_.strain_limit) {
       if (reason) *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(erosion_.strain_limit);
+      return true;
+    }
+  }
+  if (erosion_.time_step_ratio > 0.0) {
+    const double ratio = element_length(e) / length0_[e];  // the wave speed is fixed: dt / dt0
+    if (ratio < erosion_.time_step_ratio) {
+      if (reason) *reason = "stable step " + std::to_string(ratio) + " of its initial value < " +
+                            std::to_string(erosion_.time_step_ratio);
       return true;
     }
   }
@@ -570,13 +597,8 @@ double ShellModel::stable_time_step() const {
   double dt = std::numeric_limits<double>::infinity();
   const double rho = areal_density_ / thickness_;
   const double c = std::sqrt(E_wave_ / (rho * (1.0 - nu_wave_ * nu_wave_)));
-  for (int e = 0; e < n_elements(); ++e) {
-    if (!elem_active_[e]) continue;
-    const auto& cn = conn_[e];
-    double lmax = 0.0;
-    for (int I = 0; I < 4; ++I) lmax = std::max(lmax, (x_[cn[(I + 1) % 4]] - x_[cn[I]]).norm());
-    dt = std::min(dt, element_area(e) / lmax / c);
-  }
+  for (int e = 0; e < n_elements(); ++e)
+    if (elem_active_[e]) dt = std::min(dt, element_length(e) / c);
   return dt;
 }
 
@@ -606,6 +628,13 @@ Eigen::Vector3d ShellModel::element_normal(int e) const {
   Vector3d X[4];
   for (int I = 0; I < 4; ++I) X[I] = x_[conn_[e][I]];
   return element_frame(X).e3;
+}
+
+double ShellModel::element_length(int e) const {
+  const auto& cn = conn_[e];
+  double lmax = 0.0;
+  for (int I = 0; I < 4; ++I) lmax = std::max(lmax, (x_[cn[(I + 1) % 4]] - x_[cn[I]]).norm());
+  return lmax > 0.0 ? element_area(e) / lmax : 0.0;
 }
 
 double ShellModel::element_area(int e) const {
@@ -837,7 +866,9 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   m.elem_mass_.assign(ne, 0.0);
   m.elem_inertia_.assign(ne, 0.0);
   m.fe_.assign(ne, {});
+  m.length0_.resize(ne);
   for (int e = 0; e < ne; ++e) {
+    m.length0_[e] = m.element_length(e);
     const double A = m.element_area(e);
     m.elem_mass_[e] = m.areal_density_ * A;
     // Rotary inertia m (t^2/12 + A/6). The stiffest rotational mode is all

@@ -97,6 +97,8 @@ class ShellModel {
   int n_layers() const { return n_z_; }      ///< plies or isotropic thickness points
   int n_inplane_points() const { return n_gp_; }
   bool is_laminate() const { return laminate_; }
+  /// Characteristic length of Eq. 55: area / longest edge, m.
+  double element_length(int e) const;
   /// Element unit normal (e3 of its co-rotational frame) and area.
   Eigen::Vector3d element_normal(int e) const;
   double element_area(int e) const;
@@ -181,6 +183,7 @@ class ShellModel {
   std::vector<std::array<double, 5>> hg_;      ///< stiffness hourglass resultants (local)
   std::vector<std::array<double, 6>> strain_;  ///< membrane strain, curvature (local)
   std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;
+  std::vector<double> length0_;  ///< initial characteristic length area / longest edge (Eq. 55)
   std::vector<std::array<Eigen::Vector3d, 8>> fe_;  ///< 4 forces then 4 moments, global
 
   // section and formulation

@@ -188,6 +188,9 @@ void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
                                         " is out of range (allowed 0..." + std::to_string(n_layers) +
                                         ", 0 = all layers)");
   c.non_negative("erosion.strain_limit", spec.erosion.strain_limit);
+  if (!(spec.erosion.time_step_ratio >= 0.0 && spec.erosion.time_step_ratio < 1.0))
+    c.fail("erosion.time_step_ratio",
+           "= " + std::to_string(spec.erosion.time_step_ratio) + " is out of range (allowed [0, 1), 0 = off)");
   c.non_negative("mass_damping", spec.mass_damping);
 }
 

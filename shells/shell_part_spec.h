@@ -105,11 +105,15 @@ struct RigidRotationBoundary {
 };
 
 /// Element erosion: when failed_layers plies (or isotropic points) have
-/// failed (0: all of them), or when the effective strain at a surface
-/// exceeds strain_limit (0: off).
+/// failed (0: all of them), when the effective strain at a surface exceeds
+/// strain_limit (0: off), or when the element's stable step (Eq. 55) has
+/// fallen below time_step_ratio of its initial value (0: off) - a crushed
+/// element that would otherwise set the step of the whole run (the
+/// time-step erosion of commercial explicit codes).
 struct ErosionSpec {
   int failed_layers = 0;
   double strain_limit = 0.0;
+  double time_step_ratio = 0.0;
 };
 
 struct ShellPartSpec {

@@ -1,8 +1,7 @@
-// Bird on shell plates (issue 5, done-when list), run in-process at the
-// scenes' 8 mm pitch (coarsened from the issue's 4 mm so that each test
-// stays under 3 minutes on 2 cores; the 4 mm run is the same scene with
-// --set body.bird.pitch=4e-3), to 1.6 ms (the C1 force is back to zero by
-// ~1.1 ms, cases.md C1).
+// Bird on shell plates (issue 5, done-when list), run in-process to 1.6 ms
+// (the C1 force is back to zero by ~1.1 ms, cases.md C1): at the scenes'
+// 8 mm pitch, and the aluminium plate also at the issue's 4 mm
+// (--set body.bird.pitch=4e-3, about 2 minutes on 2 cores).
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -19,7 +18,7 @@ using sph::Vec3;
 
 namespace {
 
-constexpr double kPitch = 8e-3;
+constexpr double kPitch = 8e-3;  // the scenes' pitch
 
 struct PlateRun {
   nlohmann::json summary;
@@ -33,7 +32,7 @@ struct PlateRun {
 // Particles on the far side of an intact element: the point projects inside
 // an active quad (within the plate's thickness band plus a pitch) and lies
 // below its mid-surface (the bird comes from +z).
-std::size_t count_far_side(const sph::ParticleSet& P, const shells::ShellModel& m) {
+std::size_t count_far_side(const sph::ParticleSet& P, const shells::ShellModel& m, double pitch) {
   std::size_t n = 0;
   const auto x = m.positions();
   for (std::size_t i = 0; i < P.size(); ++i) {
@@ -43,7 +42,7 @@ std::size_t count_far_side(const sph::ParticleSet& P, const shells::ShellModel& 
       const contact::QuadProjection pr = contact::project_on_quad(P.x[i], x[q[0]], x[q[1]], x[q[2]], x[q[3]]);
       if (std::abs(pr.s) > 1.0 || std::abs(pr.t) > 1.0) continue;
       const double d = (P.x[i] - pr.point).dot(pr.normal);
-      if (d < 0.0 && d > -(m.thickness() + kPitch)) {
+      if (d < 0.0 && d > -(m.thickness() + pitch)) {
         ++n;
         break;
       }
@@ -66,7 +65,7 @@ PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overr
   if (const cases::ShellStage* s = sim.shells()) {
     r.shell_impulse = s->records()[0].impulse;
     r.normal_impulse = s->records()[0].normal_impulse;
-    r.far_side_at_end = count_far_side(sim.particles(), s->part(0));
+    r.far_side_at_end = count_far_side(sim.particles(), s->part(0), scene.bodies.at(0).pitch);
   }
   r.energy_error = r.summary["energy_error"].get<double>();
   std::printf("%s: %zu particles, %llu steps, %.1f s; impulse %.2f N s (shell normal %.2f), max penetration %.3g m, "
@@ -115,11 +114,10 @@ TEST(BirdShellPlate, RigidClampedPlateImpulseMatchesRigidWall) {
 //   hourglass energy below 10% of the plate's internal energy (physics.md §6).
 // At 228 m/s the 2 mm plate is perforated (Johnson-Cook damage erodes the
 // centre), so only part of the bird's momentum reaches it.
-TEST(BirdShellPlate, AluminiumPlate) {
-  const PlateRun r = run_scene("cases/scenes/bird_plate_al.toml", {});
+void check_aluminium_plate(const PlateRun& r, double pitch) {
   EXPECT_EQ(r.far_side_at_end, 0u);
   EXPECT_EQ(r.summary["max_far_side_particles"].get<std::size_t>(), 0u);
-  EXPECT_LT(r.summary["max_penetration_m"].get<double>(), 0.1 * kPitch)
+  EXPECT_LT(r.summary["max_penetration_m"].get<double>(), 0.1 * pitch)
       << "max penetration " << r.summary["max_penetration_m"] << " m";
   EXPECT_GT(r.summary["shells"][0]["max_plastic_strain"].get<double>(), 0.0);  // the plate did deform
 
@@ -131,4 +129,10 @@ TEST(BirdShellPlate, AluminiumPlate) {
   EXPECT_LT(r.energy_error, 0.03) << r.summary.dump();
   const auto& e = r.summary["shell_energy_final_J"];
   EXPECT_LT(e["hourglass"].get<double>(), 0.1 * e["internal"].get<double>());
+}
+
+TEST(BirdShellPlate, AluminiumPlate) { check_aluminium_plate(run_scene("cases/scenes/bird_plate_al.toml", {}), kPitch); }
+
+TEST(BirdShellPlate, AluminiumPlateAtTheIssuePitch4mm) {
+  check_aluminium_plate(run_scene("cases/scenes/bird_plate_al.toml", {"body.bird.pitch=4e-3"}), 4e-3);
 }

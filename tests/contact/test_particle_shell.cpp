@@ -174,6 +174,39 @@ TEST(ParticleShellContact, OutsideTheSegmentsNoContact) {
   EXPECT_EQ(c.apply(P, m, 1e-6).n_contacts, 0u);
 }
 
+// A free edge is rounded with the offset as radius: a particle in the
+// mid-plane, half an offset beyond the plate's edge x = 0.02, is pushed
+// along +x (away from the edge line) by SF mu (offset / 2) / dt^2, the
+// reaction going to the edge nodes; at the offset and beyond, no force. So
+// a particle met by a leading edge is loaded from the offset on instead of
+// being found at depth once it is over the face.
+TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
+  shells::ShellModel m = make_plate(0.02, 0.02, false);
+  const double offset = 0.5 * kThickness + kGap, dt = 1e-6, mass = 1e-3;
+  sph::ParticleSet P = particles({Vec3(0.02 + 0.5 * offset, 0.01, 0.0)}, Vec3::Zero(), mass);
+  ParticleShellContact c(params());
+  zero_forces(m);
+  const ShellLoad load = c.apply(P, m, dt);
+  ASSERT_EQ(load.n_contacts, 1u);
+  EXPECT_EQ(load.n_far_side, 0u);
+  double compliance = 0.0;  // the projection is the midpoint of the edge x = 0.02: N = 1/2 on its two nodes
+  for (int a = 0; a < m.n_nodes(); ++a)
+    if (m.positions()[a].x() > 0.019) compliance += 0.25 / m.masses()[a];
+  const double mu = mass / (1.0 + mass * compliance);
+  const double expected = 0.1 * mu * 0.5 * offset / (dt * dt);
+  EXPECT_NEAR(P.f_ext[0].x(), expected, 1e-9 * expected);
+  EXPECT_NEAR(P.f_ext[0].y(), 0.0, 1e-9 * expected);
+  EXPECT_NEAR(P.f_ext[0].z(), 0.0, 1e-9 * expected);
+  for (int a = 0; a < m.n_nodes(); ++a) {
+    const bool edge = m.positions()[a].x() > 0.019;
+    EXPECT_NEAR(m.forces()[a].x(), edge ? -0.5 * expected : 0.0, 1e-9 * expected) << "node " << a;
+  }
+  P.x[0].x() = 0.02 + 1.001 * offset;
+  P.f_ext[0].setZero();
+  zero_forces(m);
+  EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
+}
+
 // Momentum: a 5 x 5 cluster of free particles (no SPH forces) strikes a free
 // (unsupported) plate at 40 m/s and bounces. Over the whole contact the
 // particles' momentum change is minus the recorded impulse on the plate and

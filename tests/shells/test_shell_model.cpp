@@ -116,6 +116,68 @@ TEST(ShellModel, StrainLimitErosion) {
   EXPECT_NE(m.erosion_log().front().reason.find("strain"), std::string::npos);
 }
 
+// Time-step erosion (scene parameter erosion_time_step_ratio): element 0
+// of the strip crushed by moving its third node 80% of the way to its first
+// (L_e = area / longest edge, Eq. 55, falls to ~0.3 of its initial value)
+// erodes at the next force evaluation with a "stable step" reason, and the
+// part's stable step is then set by the elements left (all above half their
+// initial value); with the ratio at 0 (off) nothing erodes (elastic steel,
+// no point fails).
+TEST(ShellModel, TimeStepRatioErosion) {
+  for (double ratio : {0.5, 0.0}) {
+    ShellPartSpec s = strip(ElementFormulation::reduced_bt);
+    s.erosion.time_step_ratio = ratio;
+    ShellModel m = build_shell_model(s, steel_library());
+    m.compute_forces(0.0);
+    const double l0 = m.element_length(0);
+    const auto c = m.connectivity()[0];
+    auto x = m.positions();
+    x[c[2]] = x[c[0]] + 0.2 * (x[c[2]] - x[c[0]]);
+    ASSERT_LT(m.element_length(0), 0.5 * l0);
+    m.compute_forces(1e-9);
+    if (ratio > 0.0) {
+      ASSERT_FALSE(m.erosion_log().empty());
+      EXPECT_FALSE(m.element_active(0));
+      EXPECT_NE(m.erosion_log().front().reason.find("stable step"), std::string::npos) << m.erosion_log().front().reason;
+      for (int e = 0; e < m.n_elements(); ++e)
+        if (m.element_active(e)) EXPECT_GE(m.element_length(e), 0.5 * l0) << "element " << e;
+    } else {
+      EXPECT_TRUE(m.erosion_log().empty());
+      EXPECT_TRUE(m.element_active(0));
+    }
+  }
+}
+
+// A twisted (warped-element) blade turning rigidly - every node on the hub,
+// so no strain - loads no hourglass springs: the hourglass projection
+// removes rigid motion of a flat element only, and the element's spin is
+// taken out first so that the warp of a twisted element does not read as
+// an hourglass rate. Over 2 ms (26 deg of turn at 226.8 rad/s) the
+// hourglass energy stays below 1e-9 of the kinetic energy, for both forms
+// (without the spin correction: 253 J stiffness, 2.3 J viscous, against
+// ~0.3 MJ kinetic).
+TEST(ShellModel, TwistedBladeInRigidRotationHasNoHourglassEnergy) {
+  for (auto form : {HourglassControl::stiffness, HourglassControl::viscous}) {
+    ShellPartSpec s;
+    s.name = "twisted";
+    s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
+                          .twist_tip_deg = 15.7, .element_size = 0.05};
+    s.formulation.hourglass = form;
+    s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
+    s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
+                                       .axis_point = Eigen::Vector3d::Zero(),
+                                       .axis = Eigen::Vector3d::UnitZ(),
+                                       .omega = 226.8};
+    ShellModel m = build_shell_model(s, steel_library());
+    m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 226.8);
+    m.compute_forces(0.0);
+    const double dt = 0.9 * m.stable_time_step();
+    run_steps(m, static_cast<int>(2e-3 / dt), dt, nullptr, nullptr);
+    EXPECT_LT(std::abs(m.energies().hourglass), 1e-9 * m.energies().kinetic)
+        << (form == HourglassControl::stiffness ? "stiffness" : "viscous") << ": " << m.energies().hourglass << " J";
+  }
+}
+
 // Fan-blade generator: twisted, tapered strip. The chord at the root lies
 // along the axis (zero twist), the tip chord is turned by the tip twist,
 // ply 90 deg is radial; a [(90_3/0)_4/90/0]s 36-ply composite blade (C3 ply
