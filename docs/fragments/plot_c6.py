@@ -60,7 +60,7 @@ def main(argv):
     z_probe, r_split = splitter_and_plane(runs[0]["summary"]["scene"])
 
     rows = ["| impact height (m) | r (m) | core kg | bypass kg | core % of hail | source core % | fragments, spray kg "
-            "at the end | removed kg | energy error | particles, steps | wall s (threads) |",
+            "at the end | removed kg | energy error | particles left, steps | wall s (threads) |",
             "|---|---|---|---|---|---|---|---|---|---|---|"]
     heights, core_pct = [], []
     for r in runs:
