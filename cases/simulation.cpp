@@ -455,6 +455,23 @@ void Simulation::check_state() const {
       throw RunAborted(msg.str());
     }
   }
+  if (shells_)
+    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
+      const shells::ShellModel& m = shells_->part(k);
+      for (int n = 0; n < m.n_nodes(); ++n) {
+        if (!m.node_active(n)) continue;
+        const char* field = !m.positions()[n].allFinite()             ? "position"
+                            : !m.velocities()[n].allFinite()          ? "velocity"
+                            : !m.angular_velocities()[n].allFinite()  ? "angular velocity"
+                                                                      : nullptr;
+        if (field) {
+          std::ostringstream msg;
+          msg << "non-finite " << field << " at step " << state_.steps << ", t = " << state_.time << " s, shell part '"
+              << shells_->part_name(k) << "' node " << n << " at (" << m.positions()[n].transpose() << ")";
+          throw RunAborted(msg.str());
+        }
+      }
+    }
   // Smoothing lengths held at the lower bound mean compression beyond any
   // physical state (h = 0.2 h0 is rho/rho0 = 125): the run has collapsed.
   std::size_t at_lower_bound = 0;

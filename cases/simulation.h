@@ -105,6 +105,7 @@ class Simulation {
   std::size_t shell_bytes() const;
   /// The shell parts and their contacts; nullptr for a scene without shells.
   const ShellStage* shells() const { return shells_.get(); }
+  ShellStage* shells() { return shells_.get(); }
 
   /// The figures of summary.json (status and reason set by the caller).
   nlohmann::json summary() const;

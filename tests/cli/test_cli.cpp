@@ -319,6 +319,36 @@ TEST_F(Cli, ShortRunWritesSummaryHistoryAndSnapshots) {
   EXPECT_GE(s.value("snapshots", 0), 2) << "a snapshot at t = 0 and at the end";
 }
 
+// A tripped guard (issue 7): the default bird with h bounded below at
+// 0.999 h0 has most of its particles at that bound as soon as the impact
+// compresses it by 0.3%. The run stops with exit code 3 and a message
+// naming the guard, step and time; summary.json is complete with status
+// "aborted" and the reason; history.csv and the snapshots written before
+// the stop stay readable (an HDF5 file whose XDMF index lists them).
+TEST_F(Cli, TrippedGuardExitsWithCode3AndKeepsTheOutput) {
+  const fs::path out = tmp_ / "run";
+  const Result r = run(kBirdScene, out,
+                       {"run.end_time=\"0.3 ms\"", "body.bird.pitch=\"16 mm\"", "run.h_min_ratio=0.999",
+                        "output.snapshot_interval=\"0.02 ms\""});
+  ASSERT_EQ(r.code, 3) << r.err;
+  EXPECT_NE(r.err.find("smoothing length at the lower bound"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("at step"), std::string::npos) << r.err;
+  const json s = read_summary(out);
+  ASSERT_TRUE(s.is_object()) << "no summary.json";
+  EXPECT_EQ(s["status"], "aborted");
+  EXPECT_NE(s.value("reason", std::string()).find("lower bound"), std::string::npos) << s.dump();
+  for (const auto& key : kSummaryKeys) EXPECT_TRUE(s.contains(key)) << "summary.json lacks '" << key << "'";
+  EXPECT_GT(s["first_contact_s"].get<double>(), 0.0) << "the guard trips at the impact, not before";
+  EXPECT_LT(s["sim_time_s"].get<double>(), 3e-4);
+  const Csv csv = read_csv(out / "history.csv");
+  EXPECT_EQ(csv.rows.size(), s["steps"].get<std::size_t>());
+  const std::string h5 = read_file(out / "particles.h5");
+  ASSERT_GE(h5.size(), 8u);
+  EXPECT_EQ(h5.substr(0, 8), std::string("\x89HDF\r\n\x1a\n", 8)) << "not an HDF5 file";
+  EXPECT_GE(s.value("snapshots", 0), 1);
+  EXPECT_NE(read_file(out / "particles.xdmf").find("snapshot_000000"), std::string::npos);
+}
+
 /// Every figure of two summaries agrees to 1e-10 relative (integers
 /// exactly), except timings and the thread count.
 void expect_same_figures(const json& a, const json& b) {

@@ -4,12 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 
+#include "cases/run_guard.h"
 #include "cases/run_output.h"
 #include "cases/scene_error.h"
 #include "cases/scene_loader.h"
@@ -310,4 +312,27 @@ TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
   EXPECT_NEAR(a.energies().internal, b.energies().internal, 1e-6 * b.energies().internal);
   EXPECT_GT(a.energies().internal, 0.0);
   EXPECT_EQ(stage.summary()[1]["preload_relaxation_steps"], reference.summary()[0]["preload_relaxation_steps"]);
+}
+
+// The run guards watch shell nodes too (issue 7): a non-finite node velocity
+// stops the next step with a message naming the step, the part, the first
+// bad node (by then the NaN has reached the node's neighbours through their
+// elements' forces) and the field.
+TEST(ShellScene, NonFiniteNodeStateTripsTheGuard) {
+  cases::Simulation sim(cases::load_scene_from_string(kBase + kShell, "test.toml"));
+  sim.step();
+  shells::ShellModel& m = sim.shells()->part(0);
+  const int centre = m.nearest_node(Eigen::Vector3d::Zero());
+  m.velocities()[centre].x() = std::numeric_limits<double>::quiet_NaN();
+  try {
+    sim.step();
+    FAIL() << "no guard tripped";
+  } catch (const cases::RunAborted& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("shell part 'plate' node "), std::string::npos) << what;
+    EXPECT_TRUE(what.find("non-finite velocity") != std::string::npos ||
+                what.find("non-finite position") != std::string::npos)
+        << what;
+    EXPECT_NE(what.find("at step 2"), std::string::npos) << what;
+  }
 }
