@@ -235,18 +235,38 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
   else
     mid = end;
   const Frame& fr = end.fr;
-  // velocities in the mid frame (strain) and the end frame (hourglass)
+  // Velocities in the mid frame (strain) and the end frame (hourglass).
+  // The fully integrated element's Gauss points see the in-plane velocity
+  // that a turn about an in-plane axis gives a warped (twisted) element's
+  // nodes (proportional to their heights off the mean plane) as membrane
+  // strain; so its strain rates are taken after removing that rigid turn,
+  // from the slope of the normal velocity at the centre, from the nodal
+  // velocities and rotations alike (a rigid motion: objective rates are
+  // unchanged). The one-point element needs none: its centre derivatives
+  // are orthogonal to the warp pattern.
+  Vector3d spin_mid = Vector3d::Zero(), centre_mid = Vector3d::Zero();
+  if constexpr (kFull) {
+    double w1 = 0.0, w2 = 0.0;
+    for (int q = 0; q < 4; ++q)
+      for (int I = 0; I < 4; ++I) {
+        const double v3 = v_[cn[I]].dot(mid.fr.e3);
+        w1 += 0.25 * mid.gp[q].By[I] * v3;
+        w2 -= 0.25 * mid.gp[q].Bx[I] * v3;
+      }
+    spin_mid = w1 * mid.fr.e1 + w2 * mid.fr.e2;
+    centre_mid = 0.25 * (Xm[0] + Xm[1] + Xm[2] + Xm[3]);
+  }
   double vm[4][3], wm[4][2], wl[4][2];
   for (int I = 0; I < 4; ++I) {
-    const Vector3d& v = v_[cn[I]];
-    const Vector3d& w = w_[cn[I]];
+    const Vector3d v = v_[cn[I]] - spin_mid.cross(Xm[I] - centre_mid);
+    const Vector3d w = w_[cn[I]] - spin_mid;
     vm[I][0] = v.dot(mid.fr.e1);
     vm[I][1] = v.dot(mid.fr.e2);
     vm[I][2] = v.dot(mid.fr.e3);
     wm[I][0] = w.dot(mid.fr.e1);
     wm[I][1] = w.dot(mid.fr.e2);
-    wl[I][0] = w.dot(fr.e1);
-    wl[I][1] = w.dot(fr.e2);
+    wl[I][0] = w_[cn[I]].dot(fr.e1);
+    wl[I][1] = w_[cn[I]].dot(fr.e2);
   }
   double fl[4][3] = {}, ml[4][2] = {};
   double dW_int = 0.0, dW_hg = 0.0;

@@ -178,6 +178,37 @@ TEST(ShellModel, TwistedBladeInRigidRotationHasNoHourglassEnergy) {
   }
 }
 
+// Both formulations stay stress-free on the twisted blade of the test
+// above in rigid rotation (2 ms, 26 deg of turn): largest von Mises under
+// 1 kPa against E = 200 GPa, internal energy under 1e-9 of the kinetic.
+// (Before the fully integrated element's strain rates had the rigid turn
+// taken out, its Gauss points read the warp as membrane strain: the C5
+// fan's idle blades rose from 0.25 to 1.33 GPa in 9 ms.)
+TEST(ShellModel, TwistedBladeInRigidRotationIsStressFree) {
+  for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
+    ShellPartSpec s;
+    s.name = "twisted";
+    s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
+                          .twist_tip_deg = 15.7, .element_size = 0.05};
+    s.formulation.kind = f;
+    s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
+    s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
+                                       .axis_point = Eigen::Vector3d::Zero(),
+                                       .axis = Eigen::Vector3d::UnitZ(),
+                                       .omega = 226.8};
+    ShellModel m = build_shell_model(s, steel_library());
+    m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 226.8);
+    m.compute_forces(0.0);
+    const double dt = 0.9 * m.stable_time_step();
+    run_steps(m, static_cast<int>(2e-3 / dt), dt, nullptr, nullptr);
+    double vm = 0.0;
+    for (int e = 0; e < m.n_elements(); ++e) vm = std::max(vm, m.element_von_mises(e));
+    const char* name = f == ElementFormulation::full_2x2 ? "full_2x2" : "reduced_bt";
+    EXPECT_LT(vm, 1e3) << name;
+    EXPECT_LT(std::abs(m.energies().internal), 1e-9 * m.energies().kinetic) << name << ": " << m.energies().internal;
+  }
+}
+
 // Fan-blade generator: twisted, tapered strip. The chord at the root lies
 // along the axis (zero twist), the tip chord is turned by the tip twist,
 // ply 90 deg is radial; a [(90_3/0)_4/90/0]s 36-ply composite blade (C3 ply
