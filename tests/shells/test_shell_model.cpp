@@ -148,6 +148,27 @@ TEST(ShellModel, TimeStepRatioErosion) {
   }
 }
 
+// The C5 fan blade's geometry (twist 44 -> 15.7 deg, warped elements) in
+// steel, every node on a hub turning at 226.8 rad/s, run for 2 ms (26 deg).
+static ShellModel spin_twisted_blade(const FormulationSpec& formulation) {
+  ShellPartSpec s;
+  s.name = "twisted";
+  s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
+                        .twist_tip_deg = 15.7, .element_size = 0.05};
+  s.formulation = formulation;
+  s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
+  s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
+                                     .axis_point = Eigen::Vector3d::Zero(),
+                                     .axis = Eigen::Vector3d::UnitZ(),
+                                     .omega = 226.8};
+  ShellModel m = build_shell_model(s, steel_library());
+  m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 226.8);
+  m.compute_forces(0.0);
+  const double dt = 0.9 * m.stable_time_step();
+  run_steps(m, static_cast<int>(2e-3 / dt), dt, nullptr, nullptr);
+  return m;
+}
+
 // A twisted (warped-element) blade turning rigidly - every node on the hub,
 // so no strain - loads no hourglass springs: the hourglass projection
 // removes rigid motion of a flat element only, and the element's spin is
@@ -158,21 +179,7 @@ TEST(ShellModel, TimeStepRatioErosion) {
 // ~0.3 MJ kinetic).
 TEST(ShellModel, TwistedBladeInRigidRotationHasNoHourglassEnergy) {
   for (auto form : {HourglassControl::stiffness, HourglassControl::viscous}) {
-    ShellPartSpec s;
-    s.name = "twisted";
-    s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
-                          .twist_tip_deg = 15.7, .element_size = 0.05};
-    s.formulation.hourglass = form;
-    s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
-    s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
-                                       .axis_point = Eigen::Vector3d::Zero(),
-                                       .axis = Eigen::Vector3d::UnitZ(),
-                                       .omega = 226.8};
-    ShellModel m = build_shell_model(s, steel_library());
-    m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 226.8);
-    m.compute_forces(0.0);
-    const double dt = 0.9 * m.stable_time_step();
-    run_steps(m, static_cast<int>(2e-3 / dt), dt, nullptr, nullptr);
+    const ShellModel m = spin_twisted_blade(FormulationSpec{.hourglass = form});
     EXPECT_LT(std::abs(m.energies().hourglass), 1e-9 * m.energies().kinetic)
         << (form == HourglassControl::stiffness ? "stiffness" : "viscous") << ": " << m.energies().hourglass << " J";
   }
@@ -186,21 +193,7 @@ TEST(ShellModel, TwistedBladeInRigidRotationHasNoHourglassEnergy) {
 // fan's idle blades rose from 0.25 to 1.33 GPa in 9 ms.)
 TEST(ShellModel, TwistedBladeInRigidRotationIsStressFree) {
   for (auto f : {ElementFormulation::reduced_bt, ElementFormulation::full_2x2}) {
-    ShellPartSpec s;
-    s.name = "twisted";
-    s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
-                          .twist_tip_deg = 15.7, .element_size = 0.05};
-    s.formulation.kind = f;
-    s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
-    s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
-                                       .axis_point = Eigen::Vector3d::Zero(),
-                                       .axis = Eigen::Vector3d::UnitZ(),
-                                       .omega = 226.8};
-    ShellModel m = build_shell_model(s, steel_library());
-    m.set_rigid_rotation_velocity(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitZ(), 226.8);
-    m.compute_forces(0.0);
-    const double dt = 0.9 * m.stable_time_step();
-    run_steps(m, static_cast<int>(2e-3 / dt), dt, nullptr, nullptr);
+    const ShellModel m = spin_twisted_blade(FormulationSpec{.kind = f});
     double vm = 0.0;
     for (int e = 0; e < m.n_elements(); ++e) vm = std::max(vm, m.element_von_mises(e));
     const char* name = f == ElementFormulation::full_2x2 ? "full_2x2" : "reduced_bt";
