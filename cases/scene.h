@@ -132,6 +132,12 @@ struct ShellSpec {
   int thickness_points = 5;           ///< Gauss-Lobatto points through a metal section
   std::vector<double> layup_deg;      ///< ply angles from the bottom surface; non-empty = laminate
   double ply_thickness = 0.0;         ///< m, per ply
+  // blade: metal leading-edge strip (a sheath), elements within the width of the leading edge
+  double leading_edge_width = 0.0;    ///< m along the chord (0 = none)
+  std::string leading_edge_material = "Ti-6Al-4V";
+  double leading_edge_thickness = 0.0;   ///< m
+  int leading_edge_thickness_points = 5;
+  double leading_edge_strain_limit = 0.0;  ///< erosion surface strain of the strip (0 = off)
   std::string formulation = "reduced_bt";  ///< "reduced_bt" | "full_2x2"
   std::string hourglass = "viscous";       ///< "viscous" | "stiffness"
   double hourglass_coefficient = 0.05;

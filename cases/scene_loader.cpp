@@ -274,6 +274,17 @@ const ParameterSchema& shell_schema() {
         .integer("thickness_points", d.thickness_points, Range::closed(2, 9), "metal: Gauss-Lobatto points")
         .custom("layup", Presence::optional, "ply angles in degrees from the bottom surface, e.g. [0, 90, 90, 0]")
         .real("ply_thickness", D::length, d.ply_thickness, Range::non_negative(), "laminate: thickness of each ply")
+        .real("leading_edge_width", D::length, d.leading_edge_width, Range::non_negative(),
+              "blade: width along the chord of a metal leading-edge strip (a sheath), 0 = none")
+        .string("leading_edge_material", d.leading_edge_material, {"Al-6061-T6", "Ti-6Al-4V"},
+                "blade: metal of the leading-edge strip")
+        .real("leading_edge_thickness", D::length, d.leading_edge_thickness, Range::non_negative(),
+              "blade: thickness of the leading-edge strip")
+        .integer("leading_edge_thickness_points", d.leading_edge_thickness_points, Range::closed(2, 7),
+                 "blade: Gauss-Lobatto points through the leading-edge strip")
+        .real("leading_edge_strain_limit", D::dimensionless, d.leading_edge_strain_limit, Range::non_negative(),
+              "blade: erode a leading-edge element at this effective surface strain (0 = off; the metal's own "
+              "failure strain still applies)")
         .string("formulation", d.formulation, {"reduced_bt", "full_2x2"}, "element formulation (physics.md §6)")
         .string("hourglass", d.hourglass, {"viscous", "stiffness"}, "hourglass control of reduced_bt")
         .real("hourglass_coefficient", D::dimensionless, d.hourglass_coefficient, Range::open_closed(0, 0.5),
@@ -756,7 +767,9 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
   const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
-                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "count"};
+                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "count",
+                              "leading_edge_width", "leading_edge_material", "leading_edge_thickness",
+                              "leading_edge_thickness_points", "leading_edge_strain_limit"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
     if (r.has(k))
       r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
@@ -792,6 +805,22 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
     s.preload = r.boolean("preload");
     s.preload_damping = r.real("preload_damping");
     s.preload_tolerance = r.real("preload_tolerance");
+    s.leading_edge_width = r.real("leading_edge_width");
+    s.leading_edge_material = r.string("leading_edge_material");
+    s.leading_edge_thickness = r.real("leading_edge_thickness");
+    s.leading_edge_thickness_points = static_cast<int>(r.integer("leading_edge_thickness_points"));
+    s.leading_edge_strain_limit = r.real("leading_edge_strain_limit");
+    if (s.leading_edge_width > 0.0) {
+      const double chord = std::max(s.chord_root, s.chord_tip);
+      if (!(s.leading_edge_width < chord))
+        r.fail_value("leading_edge_width", "must be below the blade's chord (" + format_number(chord) + " m)");
+      if (!(s.leading_edge_thickness > 0.0))
+        r.fail_value("leading_edge_thickness", "must be > 0 m when leading_edge_width is set");
+    } else {
+      for (const char* k : {"leading_edge_material", "leading_edge_thickness", "leading_edge_thickness_points",
+                            "leading_edge_strain_limit"})
+        if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' needs leading_edge_width > 0");
+    }
     double along = 0.0;
     for (int k = 0; k < 3; ++k) along += s.axis[k] * s.radial[k];
     if (std::abs(along) > 1e-9) r.fail_value("radial", "must be perpendicular to axis");

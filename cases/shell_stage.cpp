@@ -64,6 +64,9 @@ void ShellSnapshotWriter::write(const std::vector<std::string>& names, const std
     const shells::ShellFields f = shells::element_fields(m);
     std::vector<std::int32_t> active(f.active.begin(), f.active.end());
     write_dataset(pg, "active", H5T_NATIVE_INT32, active.data(), ne, 1);
+    std::vector<std::int32_t> section(ne);  // 0: the part's section, 1: a blade's leading-edge strip
+    for (int e = 0; e < m.n_elements(); ++e) section[e] = m.element_section(e);
+    write_dataset(pg, "section", H5T_NATIVE_INT32, section.data(), ne, 1);
     write_dataset(pg, "von_mises", H5T_NATIVE_DOUBLE, f.von_mises.data(), ne, 1);
     write_dataset(pg, "plastic_strain", H5T_NATIVE_DOUBLE, f.plastic_strain.data(), ne, 1);
     for (int mode = 0; mode < 4; ++mode)
@@ -96,8 +99,10 @@ void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) cons
             << "connectivity</DataItem></Topology>\n"
             << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << nn
             << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
-        out << "    <Attribute Name=\"active\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
-            << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << "active</DataItem></Attribute>\n";
+        for (const char* field : {"active", "section"})
+          out << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\""
+              << ne << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << field
+              << "</DataItem></Attribute>\n";
         for (const char* field : kCellFields)
           out << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\""
               << ne << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << field
@@ -152,6 +157,13 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
     p.section = shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material,
                                          .n_points = s.thickness_points};
   }
+  if (s.leading_edge_width > 0.0)
+    p.leading_edge = shells::LeadingEdgeStrip{
+        .width = s.leading_edge_width,
+        .section = shells::IsotropicSection{.thickness_m = s.leading_edge_thickness,
+                                            .material = s.leading_edge_material,
+                                            .n_points = s.leading_edge_thickness_points},
+        .strain_limit = s.leading_edge_strain_limit};
   for (const std::string& set : s.clamp)
     p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
   p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers,

@@ -60,7 +60,7 @@ QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, co
 double ParticleShellContact::reach(const shells::ShellModel& shell) const {
   // A margin of one offset beyond the contact surface: far more than a
   // particle moves in one step, so the side is set before contact.
-  return 2.0 * offset(shell) + 0.5 * shell.thickness();
+  return 2.0 * max_offset(shell) + 0.5 * shell.max_thickness();
 }
 
 std::size_t ParticleShellContact::bytes() const {
@@ -92,7 +92,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     std::fill(side_.begin(), side_.end(), std::int8_t{0});
     return load;
   }
-  const double off = offset(shell), reach_d = reach(shell);
+  const double off_max = max_offset(shell), reach_d = reach(shell);
   cells_.build(centroid_, radius + reach_d);
   const double search2 = (radius + reach_d) * (radius + reach_d);
 
@@ -118,7 +118,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     // Narrow phase: the nearest segment whose projection lies inside it;
     // failing that, the nearest point of a segment's boundary within the
     // offset (a free edge: the part's outline or an eroded hole's rim).
-    double best = std::numeric_limits<double>::infinity(), best_edge = off;
+    double best = std::numeric_limits<double>::infinity(), best_edge = off_max;
     int best_seg = -1, edge_seg = -1;
     QuadProjection best_q, edge_q;
     cells_.for_each_candidate(p, [&](std::uint32_t k) {
@@ -133,6 +133,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
         const auto N = quad_shape_functions(on_edge.s, on_edge.t);
         on_edge.point = N[0] * xs[q[0]] + N[1] * xs[q[1]] + N[2] * xs[q[2]] + N[3] * xs[q[3]];
         const double dist = (p - on_edge.point).norm();
+        if (dist >= offset(shell, segment_element_[k])) return;
         if (dist < best_edge || (dist == best_edge && edge_seg >= 0 && static_cast<int>(k) < edge_seg)) {
           best_edge = dist;
           edge_seg = static_cast<int>(k);
@@ -157,7 +158,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
       if (side == 0) side = d >= 0.0 ? 1 : -1;
       n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
-      penetration = off - static_cast<double>(side) * d;
+      penetration = offset(shell, segment_element_[best_seg]) - static_cast<double>(side) * d;
       hit.far_side = static_cast<double>(side) * d < 0.0;
       if (penetration <= 0.0) {
         if (hit.far_side) hit.element = -2;  // counted, no force
@@ -171,7 +172,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       // particle met by a leading edge or an eroded rim is loaded from the
       // offset on, not first seen at depth when it reaches the face.
       n_out = (p - edge_q.point) / best_edge;
-      penetration = off - best_edge;
+      penetration = offset(shell, segment_element_[edge_seg]) - best_edge;
       hit.far_side = false;
       // No side is held at an edge: the push is away from the edge line, and
       // a particle that goes round it takes the face it arrives at.

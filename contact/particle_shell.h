@@ -84,8 +84,12 @@ class ParticleShellContact {
   /// Nodes held by a boundary condition (1 = fixed in translation): they
   /// count as infinitely heavy in the reduced mass. Empty: none.
   void set_fixed_nodes(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
-  /// Contact-surface offset from the mid-surface for this shell: t/2 + gap.
-  double offset(const shells::ShellModel& shell) const { return 0.5 * shell.thickness() + params_.gap; }
+  /// Contact-surface offset from the mid-surface of element e: t_e/2 + gap.
+  double offset(const shells::ShellModel& shell, int e) const {
+    return 0.5 * shell.element_thickness(e) + params_.gap;
+  }
+  /// The largest offset over the part's sections.
+  double max_offset(const shells::ShellModel& shell) const { return 0.5 * shell.max_thickness() + params_.gap; }
   /// Distance from the mid-surface within which a particle's side is held.
   double reach(const shells::ShellModel& shell) const;
   /// Side (+1 along the segment normal, -1 against, 0 not within reach) of

@@ -18,7 +18,10 @@ QuadMesh grid(int n1, int n2, Position pos, const char* s1min, const char* s1max
   for (int j = 0; j <= n2; ++j)
     for (int i = 0; i <= n1; ++i) m.x.push_back(pos(static_cast<double>(i) / n1, static_cast<double>(j) / n2));
   for (int j = 0; j < n2; ++j)
-    for (int i = 0; i < n1; ++i) m.conn.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+    for (int i = 0; i < n1; ++i) {
+      m.conn.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+      m.element_uv.push_back({(i + 0.5) / n1, (j + 0.5) / n2});
+    }
   auto& all = m.node_sets["all"];
   for (int k = 0; k < static_cast<int>(m.x.size()); ++k) all.push_back(k);
   for (int j = 0; j <= n2; ++j) {

@@ -14,6 +14,9 @@ struct QuadMesh {
   std::vector<Eigen::Vector3d> x;
   std::vector<std::array<int, 4>> conn;  ///< counter-clockwise about the normal
   std::map<std::string, std::vector<int>> node_sets;
+  /// Grid parameters (u along direction 1, v along 2, each in [0, 1]) of
+  /// each element's centre; on a blade u runs from the leading edge.
+  std::vector<std::array<double, 2>> element_uv;
 };
 
 /// Rectangular plate or fan blade at the requested element size (the count

@@ -221,7 +221,7 @@ void element_ops(const Vector3d X[4], ElementOps& op) {
 // nodal forces from the end-of-step configuration (local, then global).
 
 template <class Law, bool kFull>
-void ShellModel::element_forces(int e, double dt, const Law& law) {
+void ShellModel::element_forces(int e, double dt, const Law& law, const Section& S) {
   const auto& cn = conn_[e];
   Vector3d X[4], Xm[4];
   for (int I = 0; I < 4; ++I) {
@@ -299,8 +299,8 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
     PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
     double wz_energy = 0.0;
-    for (int k = 0; k < n_z_; ++k) {
-      const Layer& L = layers_[k];
+    for (const Layer& L : S.layers) {
+      const int k = static_cast<int>(&L - S.layers.data());
       const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
       double so[5];
       wz_energy += L.w * update_layer(law, L, pts[k], de, dt, so);
@@ -359,7 +359,7 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       qd[3] += gam[I] * wl[I][0];
       qd[4] += gam[I] * wl[I][1];
     }
-    const double t = thickness_, A = fr.area, Q = hg_coef_;
+    const double t = S.thickness, A = fr.area, Q = hg_coef_;
     double Qh[5];
     if (hourglass_ == HourglassControl::viscous) {
       // Q is the fraction of critical damping of each one-element hourglass
@@ -369,8 +369,8 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
       // for the membrane modes; the out-of-plane and rotation modes are
       // twist-like, so they use the twisting modulus 2 (1 + nu) G (= E for
       // a metal, much less than E1 for a ply).
-      const double rho = areal_density_ / t;
-      const double c = std::sqrt(E_hg_ / rho), cb = std::sqrt(E_hg_twist_ / rho);
+      const double rho = S.areal_density / t;
+      const double c = std::sqrt(S.E_hg / rho), cb = std::sqrt(S.E_hg_twist / rho);
       const double rm = 4.0 * Q * rho * c * t * std::sqrt(A);
       const double rw = 4.0 * Q * rho * cb * t * t;
       const double rt = 0.5 * Q * rho * cb * t * t * A;
@@ -382,8 +382,8 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
     } else {
       // k = Q x (stiffness of the matching physical mode): membrane 4 E t,
       // out-of-plane 4 E t^3 / A, rotation E t^3 / 3.
-      const double km = 4.0 * Q * E_hg_ * t;
-      const double kb = Q * E_hg_twist_ * t * t * t;
+      const double km = 4.0 * Q * S.E_hg * t;
+      const double kb = Q * S.E_hg_twist * t * t * t;
       const double kk[5] = {km, km, 4.0 * kb / A, kb / 3.0, kb / 3.0};
       auto& H = hg_[e];
       for (int k = 0; k < 5; ++k) {
@@ -416,27 +416,33 @@ void ShellModel::element_forces(int e, double dt, const Law& law) {
 
 void ShellModel::compute_forces(double dt) {
   const int ne = n_elements();
-  auto run = [&](const auto& law) {
-    using L = std::decay_t<decltype(law)>;
-    const bool full = formulation_ == ElementFormulation::full_2x2;
-    // The element loop's work is elements x layers x in-plane points: a
-    // 480-element blade of 36 plies is worth the threads, a 480-element
-    // single-layer plate is not.
-    const bool parallel = static_cast<long long>(ne) * n_z_ * n_gp_ >= 4LL * parallel_min_;
+  // One loop per section, so the material law is a template argument of
+  // the element kernel, not a branch inside it.
+  for (const Section& S : sections_) {
+    auto run = [&](const auto& law) {
+      using L = std::decay_t<decltype(law)>;
+      const bool full = formulation_ == ElementFormulation::full_2x2;
+      const int n = static_cast<int>(S.elements.size());
+      // The element loop's work is elements x layers x in-plane points: a
+      // 480-element blade of 36 plies is worth the threads, a 480-element
+      // single-layer plate is not.
+      const bool parallel = static_cast<long long>(n) * static_cast<long long>(S.layers.size()) * n_gp_ >= 4LL * parallel_min_;
 #pragma omp parallel for schedule(static) if (parallel)
-    for (int e = 0; e < ne; ++e) {
-      if (!elem_active_[e]) continue;
-      if (full)
-        element_forces<L, true>(e, dt, law);
-      else
-        element_forces<L, false>(e, dt, law);
-      erode_flag_[e] = should_erode(e, nullptr, nullptr) ? 1 : 0;
-    }
-  };
-  if (laminate_)
-    run(LaminateLaw{});
-  else
-    std::visit(run, metal_);
+      for (int k = 0; k < n; ++k) {
+        const int e = S.elements[k];
+        if (!elem_active_[e]) continue;
+        if (full)
+          element_forces<L, true>(e, dt, law, S);
+        else
+          element_forces<L, false>(e, dt, law, S);
+        erode_flag_[e] = should_erode(e, nullptr, nullptr) ? 1 : 0;
+      }
+    };
+    if (S.laminate)
+      run(LaminateLaw{});
+    else
+      std::visit(run, S.metal);
+  }
 
   // deterministic sums in element order
   for (int e = 0; e < ne; ++e) {
@@ -466,9 +472,11 @@ void ShellModel::gather_forces() {
 }
 
 bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const {
+  const Section& S = sections_[elem_section_[e]];
+  const int nz = static_cast<int>(S.layers.size());
   int n_failed = 0;
-  const std::uint8_t fail_bits = laminate_ ? fibre_failed_bits : static_cast<std::uint8_t>(point_failed);
-  for (int k = 0; k < n_z_; ++k) {
+  const std::uint8_t fail_bits = S.laminate ? fibre_failed_bits : static_cast<std::uint8_t>(point_failed);
+  for (int k = 0; k < nz; ++k) {
     bool all_gp = true;
     std::uint8_t modes = 0;
     for (int q = 0; q < n_gp_; ++q) {
@@ -479,19 +487,19 @@ bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailu
     if (all_gp) ++n_failed;
     if (modes && layers) layers->push_back({k, modes});
   }
-  const int need = erosion_.failed_layers > 0 ? erosion_.failed_layers : n_z_;
-  const char* what = laminate_ ? " plies failed:" : " points failed:";
+  const int need = erosion_.failed_layers > 0 ? std::min(erosion_.failed_layers, nz) : nz;
+  const char* what = S.laminate ? " plies failed:" : " points failed:";
   if (n_failed >= need) {
     if (reason) {
-      *reason = std::to_string(n_failed) + "/" + std::to_string(n_z_) + what;
+      *reason = std::to_string(n_failed) + "/" + std::to_string(nz) + what;
       for (const auto& l : *layers) *reason += " " + std::to_string(l.layer) + "[" + mode_names(l.modes) + "]";
     }
     return true;
   }
-  if (erosion_.strain_limit > 0.0) {
+  if (S.strain_limit > 0.0) {
     const double es = element_surface_strain(e);
-    if (es >= erosion_.strain_limit) {
-      if (reason) *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(erosion_.strain_limit);
+    if (es >= S.strain_limit) {
+      if (reason) *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(S.strain_limit);
       return true;
     }
   }
@@ -615,11 +623,19 @@ void ShellModel::drift(double dt) {
 
 double ShellModel::stable_time_step() const {
   double dt = std::numeric_limits<double>::infinity();
-  const double rho = areal_density_ / thickness_;
-  const double c = std::sqrt(E_wave_ / (rho * (1.0 - nu_wave_ * nu_wave_)));
-  for (int e = 0; e < n_elements(); ++e)
-    if (elem_active_[e]) dt = std::min(dt, element_length(e) / c);
+  for (const Section& S : sections_) {
+    const double rho = S.areal_density / S.thickness;
+    const double c = std::sqrt(S.E_wave / (rho * (1.0 - S.nu_wave * S.nu_wave)));
+    for (int e : S.elements)
+      if (elem_active_[e]) dt = std::min(dt, element_length(e) / c);
+  }
   return dt;
+}
+
+double ShellModel::max_thickness() const {
+  double t = 0.0;
+  for (const Section& S : sections_) t = std::max(t, S.thickness);
+  return t;
 }
 
 // ---------------------------------------------------------------------------
@@ -672,12 +688,13 @@ std::array<double, 5> ShellModel::layer_stress(int e, int k) const {
 }
 
 Eigen::Matrix3d ShellModel::element_stress_global(int e) const {
+  const Section& S = sections_[elem_section_[e]];
   double avg[5] = {};
-  for (int k = 0; k < n_z_; ++k) {
+  for (int k = 0; k < n_layers(elem_section_[e]); ++k) {
     auto p = layer_stress(e, k);
     double so[5];
-    if (laminate_) {
-      const Layer& L = layers_[k];
+    const Layer& L = S.layers[k];
+    if (S.laminate) {
       const double c = L.c, s = L.s, cc = c * c, ss = s * s, cs = c * s;
       so[0] = cc * p[0] + ss * p[1] - 2 * cs * p[2];
       so[1] = ss * p[0] + cc * p[1] + 2 * cs * p[2];
@@ -687,7 +704,7 @@ Eigen::Matrix3d ShellModel::element_stress_global(int e) const {
     } else {
       std::copy(p.begin(), p.end(), so);
     }
-    for (int c = 0; c < 5; ++c) avg[c] += layers_[k].w * so[c] / thickness_;
+    for (int c = 0; c < 5; ++c) avg[c] += L.w * so[c] / S.thickness;
   }
   Eigen::Matrix3d sl;
   sl << avg[0], avg[2], avg[4], avg[2], avg[1], avg[3], avg[4], avg[3], 0.0;
@@ -718,9 +735,12 @@ double ShellModel::element_plastic_strain(int e) const {
 }
 
 double ShellModel::element_damage(int e, FailureBits mode) const {
+  const int nz = n_layers(elem_section_[e]);
   int n = 0;
-  for (int q = 0; q < n_gp_ * n_z_; ++q) n += (points_[static_cast<std::size_t>(e) * n_gp_ * n_z_ + q].flags & mode) ? 1 : 0;
-  return static_cast<double>(n) / (n_gp_ * n_z_);
+  for (int q = 0; q < n_gp_; ++q)
+    for (int k = 0; k < nz; ++k)
+      n += (points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k].flags & mode) ? 1 : 0;
+  return static_cast<double>(n) / (n_gp_ * nz);
 }
 
 std::uint8_t ShellModel::layer_failure(int e, int k) const {
@@ -731,7 +751,7 @@ std::uint8_t ShellModel::layer_failure(int e, int k) const {
 
 double ShellModel::element_surface_strain(int e) const {
   const auto& s = strain_[e];
-  const double h = 0.5 * thickness_;
+  const double h = 0.5 * element_thickness(e);
   return std::max(effective_strain(s[0] + h * s[3], s[1] + h * s[4], s[2] + h * s[5]),
                   effective_strain(s[0] - h * s[3], s[1] - h * s[4], s[2] - h * s[5]));
 }
@@ -796,6 +816,61 @@ std::vector<int> select_nodes(const NodeSelection& s, const QuadMesh& mesh, cons
 }
 }  // namespace
 
+/// Layers (bottom to top), law and wave/hourglass moduli of one section;
+/// ply materials are added to `plies` (shared by the part's sections).
+ShellModel::Section ShellModel::make_section(const SectionSpec& spec, const MaterialLibrary& lib,
+                                             std::vector<OrthotropicPly>& plies) {
+  Section S;
+  if (const auto* iso = std::get_if<IsotropicSection>(&spec)) {
+    const Material& mat = lib.find(iso->material)->second;
+    if (const auto* a = std::get_if<ElasticLinearHardening>(&mat))
+      S.metal = *a;
+    else
+      S.metal = std::get<JohnsonCook>(mat);
+    std::vector<double> z, w;
+    lobatto(iso->n_points, z, w);
+    S.thickness = iso->thickness_m;
+    for (std::size_t k = 0; k < z.size(); ++k)
+      S.layers.push_back({0.5 * iso->thickness_m * z[k], 0.5 * iso->thickness_m * w[k], 1.0, 0.0, -1});
+    S.areal_density = density(mat) * iso->thickness_m;
+    S.E_wave = wave_modulus(mat);
+    S.nu_wave = poisson(mat);
+    S.E_hg = S.E_wave;
+    S.E_hg_twist = S.E_wave;
+  } else {
+    const auto& lay = std::get<LayupSection>(spec);
+    S.laminate = true;
+    double t = 0.0;
+    for (const auto& p : lay.plies) t += p.thickness_m;
+    S.thickness = t;
+    double zb = -0.5 * t, c_max = 0.0, e_avg = 0.0, g_avg = 0.0;
+    std::map<std::string, int> index;
+    for (const auto& p : lay.plies) {
+      auto [it, added] = index.try_emplace(p.material, static_cast<int>(plies.size()));
+      const auto& ply = std::get<OrthotropicPly>(lib.find(p.material)->second);
+      if (added) plies.push_back(ply);
+      const double th = p.angle_deg * std::numbers::pi / 180.0;
+      S.layers.push_back({zb + 0.5 * p.thickness_m, p.thickness_m, std::cos(th), std::sin(th), it->second});
+      zb += p.thickness_m;
+      S.areal_density += ply.rho * p.thickness_m;
+      const double c2 = ply.E1 / (ply.rho * (1.0 - ply.nu12 * ply.nu21()));
+      if (c2 > c_max) {
+        c_max = c2;
+        S.E_wave = ply.E1 / (1.0 - ply.nu12 * ply.nu21());
+      }
+      e_avg += 0.5 * (ply.E1 + ply.E2) * p.thickness_m / t;
+      g_avg += 2.0 * (1.0 + ply.nu12) * ply.G12 * p.thickness_m / t;
+    }
+    // E_wave / (rho_avg (1 - nu^2)) must give the fastest ply's wave speed
+    const double rho_avg = S.areal_density / t;
+    S.E_wave = c_max * rho_avg;
+    S.nu_wave = 0.0;
+    S.E_hg = e_avg;
+    S.E_hg_twist = g_avg;
+  }
+  return S;
+}
+
 ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& lib) {
   validate(spec, lib);
   QuadMesh mesh = generate_mesh(spec.geometry);
@@ -808,58 +883,27 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   m.erosion_ = spec.erosion;
   m.alpha_ = spec.mass_damping;
 
-  // section: layers bottom to top
-  if (const auto* iso = std::get_if<IsotropicSection>(&spec.section)) {
-    const Material& mat = lib.find(iso->material)->second;
-    if (const auto* a = std::get_if<ElasticLinearHardening>(&mat))
-      m.metal_ = *a;
-    else
-      m.metal_ = std::get<JohnsonCook>(mat);
-    std::vector<double> z, w;
-    lobatto(iso->n_points, z, w);
-    m.thickness_ = iso->thickness_m;
-    for (std::size_t k = 0; k < z.size(); ++k)
-      m.layers_.push_back({0.5 * iso->thickness_m * z[k], 0.5 * iso->thickness_m * w[k], 1.0, 0.0, -1});
-    m.areal_density_ = density(mat) * iso->thickness_m;
-    m.E_wave_ = wave_modulus(mat);
-    m.nu_wave_ = poisson(mat);
-    m.E_hg_ = m.E_wave_;
-    m.E_hg_twist_ = m.E_wave_;
-  } else {
-    const auto& lay = std::get<LayupSection>(spec.section);
-    m.laminate_ = true;
-    double t = 0.0;
-    for (const auto& p : lay.plies) t += p.thickness_m;
-    m.thickness_ = t;
-    double zb = -0.5 * t, c_max = 0.0, e_avg = 0.0, g_avg = 0.0;
-    std::map<std::string, int> index;
-    for (const auto& p : lay.plies) {
-      auto [it, added] = index.try_emplace(p.material, static_cast<int>(m.plies_.size()));
-      const auto& ply = std::get<OrthotropicPly>(lib.find(p.material)->second);
-      if (added) m.plies_.push_back(ply);
-      const double th = p.angle_deg * std::numbers::pi / 180.0;
-      m.layers_.push_back({zb + 0.5 * p.thickness_m, p.thickness_m, std::cos(th), std::sin(th), it->second});
-      zb += p.thickness_m;
-      m.areal_density_ += ply.rho * p.thickness_m;
-      const double c2 = ply.E1 / (ply.rho * (1.0 - ply.nu12 * ply.nu21()));
-      if (c2 > c_max) {
-        c_max = c2;
-        m.E_wave_ = ply.E1 / (1.0 - ply.nu12 * ply.nu21());
-      }
-      e_avg += 0.5 * (ply.E1 + ply.E2) * p.thickness_m / t;
-      g_avg += 2.0 * (1.0 + ply.nu12) * ply.G12 * p.thickness_m / t;
+  // sections: the part's own, and a blade's leading-edge strip
+  const int ne = static_cast<int>(mesh.conn.size());
+  m.sections_.push_back(ShellModel::make_section(spec.section, lib, m.plies_));
+  m.sections_[0].strain_limit = spec.erosion.strain_limit;
+  m.elem_section_.assign(ne, 0);
+  if (spec.leading_edge) {
+    m.sections_.push_back(ShellModel::make_section(spec.leading_edge->section, lib, m.plies_));
+    m.sections_[1].strain_limit = spec.leading_edge->strain_limit;
+    const auto& b = std::get<FanBlade>(spec.geometry);
+    for (int e = 0; e < ne; ++e) {
+      const auto [u, v] = mesh.element_uv[e];
+      const double chord = b.chord_root + v * (b.chord_tip - b.chord_root);
+      if (u * chord < spec.leading_edge->width) m.elem_section_[e] = 1;
     }
-    // E_wave_ / (rho_avg (1 - nu^2)) must give the fastest ply's wave speed
-    const double rho_avg = m.areal_density_ / t;
-    m.E_wave_ = c_max * rho_avg;
-    m.nu_wave_ = 0.0;
-    m.E_hg_ = e_avg;
-    m.E_hg_twist_ = g_avg;
   }
-  m.n_z_ = static_cast<int>(m.layers_.size());
+  m.n_z_ = 0;
+  for (int e = 0; e < ne; ++e) m.sections_[m.elem_section_[e]].elements.push_back(e);
+  for (const auto& S : m.sections_) m.n_z_ = std::max(m.n_z_, static_cast<int>(S.layers.size()));
 
   // nodes and elements
-  const int nn = static_cast<int>(mesh.x.size()), ne = static_cast<int>(mesh.conn.size());
+  const int nn = static_cast<int>(mesh.x.size());
   m.x_ = mesh.x;
   m.x_ref_ = mesh.x;
   m.v_.assign(nn, Vector3d::Zero());
@@ -890,13 +934,14 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   for (int e = 0; e < ne; ++e) {
     m.length0_[e] = m.element_length(e);
     const double A = m.element_area(e);
-    m.elem_mass_[e] = m.areal_density_ * A;
+    const ShellModel::Section& S = m.sections_[m.elem_section_[e]];
+    m.elem_mass_[e] = S.areal_density * A;
     // Rotary inertia m (t^2/12 + A/6). The stiffest rotational mode is all
     // nodes turning together against the transverse shear,
     // omega^2 = kappa G t A / I; the stable step of Eq. 55 needs
     // I >= m L^2 kappa (G/E)(1 - nu^2) / 4, at most 0.104 m L^2 (isotropic,
     // nu = 0), so A/6 >= L^2/6 leaves a margin.
-    m.elem_inertia_[e] = 0.25 * m.elem_mass_[e] * (m.thickness_ * m.thickness_ / 12.0 + A / 6.0);
+    m.elem_inertia_[e] = 0.25 * m.elem_mass_[e] * (S.thickness * S.thickness / 12.0 + A / 6.0);
     for (int I = 0; I < 4; ++I) {
       m.m_[m.conn_[e][I]] += 0.25 * m.elem_mass_[e];
       m.inertia_[m.conn_[e][I]] += m.elem_inertia_[e];

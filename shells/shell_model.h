@@ -93,10 +93,19 @@ class ShellModel {
   int n_elements() const { return static_cast<int>(conn_.size()); }
   std::span<const std::array<int, 4>> connectivity() const { return conn_; }
   bool element_active(int e) const { return elem_active_[e] != 0; }
-  double thickness() const { return thickness_; }
-  int n_layers() const { return n_z_; }      ///< plies or isotropic thickness points
+  /// A part has one section, or two on a blade with a leading-edge strip;
+  /// element_section(e) indexes them (0: the part's own section).
+  int n_sections() const { return static_cast<int>(sections_.size()); }
+  int element_section(int e) const { return elem_section_[e]; }
+  double thickness(int section = 0) const { return sections_[section].thickness; }
+  double element_thickness(int e) const { return sections_[elem_section_[e]].thickness; }
+  double max_thickness() const;
+  bool is_laminate(int section = 0) const { return sections_[section].laminate; }
+  /// Plies or isotropic thickness points of a section; n_layers() is the
+  /// largest over the sections, the stride of point_states().
+  int n_layers(int section) const { return static_cast<int>(sections_[section].layers.size()); }
+  int n_layers() const { return n_z_; }
   int n_inplane_points() const { return n_gp_; }
-  bool is_laminate() const { return laminate_; }
   /// Characteristic length of Eq. 55: area / longest edge, m.
   double element_length(int e) const;
   /// Element unit normal (e3 of its co-rotational frame) and area.
@@ -153,9 +162,21 @@ class ShellModel {
   };
   struct LaminateLaw {};
   using MetalLaw = std::variant<ElasticLinearHardening, JohnsonCook>;
+  /// Through-thickness description shared by the elements of one section.
+  struct Section {
+    bool laminate = false;
+    std::vector<Layer> layers;  ///< bottom to top
+    MetalLaw metal = ElasticLinearHardening{};
+    double thickness = 0.0, areal_density = 0.0;
+    double E_wave = 0.0, nu_wave = 0.0;  ///< wave speed of Eq. 55: sqrt(E / (rho (1 - nu^2)))
+    double E_hg = 0.0, E_hg_twist = 0.0;  ///< hourglass moduli (membrane, twist-like modes)
+    double strain_limit = 0.0;            ///< erosion at this surface strain (0: off)
+    std::vector<int> elements;            ///< elements of this section, ascending
+  };
 
+  static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<OrthotropicPly>& plies);
   template <class Law, bool kFull>
-  void element_forces(int e, double dt, const Law& law);
+  void element_forces(int e, double dt, const Law& law, const Section& S);
   template <class Law>
   double update_layer(const Law& law, const Layer& L, PointState& st, const double de[5], double dt,
                       double s_out[5]) const;
@@ -190,13 +211,10 @@ class ShellModel {
   ElementFormulation formulation_ = ElementFormulation::reduced_bt;
   HourglassControl hourglass_ = HourglassControl::viscous;
   double hg_coef_ = 0.1;
-  bool laminate_ = false;
-  std::vector<Layer> layers_;
-  std::vector<OrthotropicPly> plies_;
-  MetalLaw metal_ = ElasticLinearHardening{};
-  int n_z_ = 1, n_gp_ = 1;
-  double thickness_ = 0.0, areal_density_ = 0.0, E_wave_ = 0.0, nu_wave_ = 0.0, E_hg_ = 0.0,
-         E_hg_twist_ = 0.0;
+  std::vector<Section> sections_;
+  std::vector<int> elem_section_;
+  std::vector<OrthotropicPly> plies_;  ///< ply materials of all laminate sections
+  int n_z_ = 1, n_gp_ = 1;             ///< point stride: largest layer count, in-plane points
   ErosionSpec erosion_;
   double alpha_ = 0.0;
   int parallel_min_ = 1024;

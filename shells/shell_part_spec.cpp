@@ -104,6 +104,43 @@ void check_selection(const Checker& c, const std::string& f, const NodeSelection
     if (id < 0) c.fail(f + ".ids", "contains " + std::to_string(id) + " (node ids are >= 0)");
 }
 
+/// Checks one section (field prefix f) and returns its number of layers.
+int check_section(const Checker& c, const std::string& f, const SectionSpec& section, const MaterialLibrary& lib) {
+  int n_layers = 0;
+  if (const auto* iso = std::get_if<IsotropicSection>(&section)) {
+    c.positive(f + ".thickness_m", iso->thickness_m);
+    if (iso->n_points < 2 || iso->n_points > 7)
+      c.fail(f + ".n_points", "= " + std::to_string(iso->n_points) + " is out of range (allowed 2..7)");
+    n_layers = iso->n_points;
+    const auto it = lib.find(iso->material);
+    if (it == lib.end())
+      c.fail(f + ".material", "'" + iso->material + "' is not defined (known: " + known_names(lib) + ")");
+    if (std::holds_alternative<OrthotropicPly>(it->second))
+      c.fail(f + ".material", "'" + iso->material +
+                                     "' is an orthotropic ply; an isotropic section needs a metal "
+                                     "(elastic-linear-hardening or Johnson-Cook)");
+    check_metal(c, "material '" + iso->material + "'", it->second);
+  } else {
+    const auto& lay = std::get<LayupSection>(section);
+    if (lay.plies.empty()) c.fail(f + ".plies", "is empty (a lay-up needs at least 1 ply)");
+    n_layers = static_cast<int>(lay.plies.size());
+    for (std::size_t k = 0; k < lay.plies.size(); ++k) {
+      const std::string fp = f + ".plies[" + std::to_string(k) + "]";
+      const PlySpec& p = lay.plies[k];
+      c.positive(fp + ".thickness_m", p.thickness_m);
+      c.range(fp + ".angle_deg", p.angle_deg, -360.0, 360.0, false);
+      const auto it = lib.find(p.material);
+      if (it == lib.end())
+        c.fail(fp + ".material", "'" + p.material + "' is not defined (known: " + known_names(lib) + ")");
+      const auto* ply = std::get_if<OrthotropicPly>(&it->second);
+      if (!ply) c.fail(fp + ".material", "'" + p.material + "' is not an orthotropic ply material");
+      check_ply_material(c, "material '" + p.material + "'", *ply);
+    }
+  }
+
+  return n_layers;
+}
+
 }  // namespace
 
 void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
@@ -137,36 +174,14 @@ void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
   if (spec.formulation.kind == ElementFormulation::reduced_bt)
     c.range("formulation.hourglass_coefficient", spec.formulation.hourglass_coefficient, 0.0, 0.5, true);
 
-  int n_layers = 0;
-  if (const auto* iso = std::get_if<IsotropicSection>(&spec.section)) {
-    c.positive("section.thickness_m", iso->thickness_m);
-    if (iso->n_points < 2 || iso->n_points > 7)
-      c.fail("section.n_points", "= " + std::to_string(iso->n_points) + " is out of range (allowed 2..7)");
-    n_layers = iso->n_points;
-    const auto it = lib.find(iso->material);
-    if (it == lib.end())
-      c.fail("section.material", "'" + iso->material + "' is not defined (known: " + known_names(lib) + ")");
-    if (std::holds_alternative<OrthotropicPly>(it->second))
-      c.fail("section.material", "'" + iso->material +
-                                     "' is an orthotropic ply; an isotropic section needs a metal "
-                                     "(elastic-linear-hardening or Johnson-Cook)");
-    check_metal(c, "material '" + iso->material + "'", it->second);
-  } else {
-    const auto& lay = std::get<LayupSection>(spec.section);
-    if (lay.plies.empty()) c.fail("section.plies", "is empty (a lay-up needs at least 1 ply)");
-    n_layers = static_cast<int>(lay.plies.size());
-    for (std::size_t k = 0; k < lay.plies.size(); ++k) {
-      const std::string f = "section.plies[" + std::to_string(k) + "]";
-      const PlySpec& p = lay.plies[k];
-      c.positive(f + ".thickness_m", p.thickness_m);
-      c.range(f + ".angle_deg", p.angle_deg, -360.0, 360.0, false);
-      const auto it = lib.find(p.material);
-      if (it == lib.end())
-        c.fail(f + ".material", "'" + p.material + "' is not defined (known: " + known_names(lib) + ")");
-      const auto* ply = std::get_if<OrthotropicPly>(&it->second);
-      if (!ply) c.fail(f + ".material", "'" + p.material + "' is not an orthotropic ply material");
-      check_ply_material(c, "material '" + p.material + "'", *ply);
-    }
+  const int n_layers = check_section(c, "section", spec.section, lib);
+  if (spec.leading_edge) {
+    if (!std::holds_alternative<FanBlade>(spec.geometry))
+      c.fail("leading_edge", "is for fan blades only (this part is a plate)");
+    const auto& b = std::get<FanBlade>(spec.geometry);
+    c.range("leading_edge.width", spec.leading_edge->width, 0.0, std::max(b.chord_root, b.chord_tip), true);
+    check_section(c, "leading_edge.section", spec.leading_edge->section, lib);
+    c.non_negative("leading_edge.strain_limit", spec.leading_edge->strain_limit);
   }
 
   for (std::size_t k = 0; k < spec.fixed.size(); ++k)

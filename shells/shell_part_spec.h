@@ -116,11 +116,23 @@ struct ErosionSpec {
   double time_step_ratio = 0.0;
 };
 
+/// A blade's strip along its leading edge with a section of its own (a
+/// metal sheath on a composite blade): the elements whose centre lies
+/// within `width` of the leading edge, measured along the chord. Its
+/// elements erode by their own rules (failed points of the metal, its own
+/// surface strain limit) and by the part's time-step ratio.
+struct LeadingEdgeStrip {
+  double width = 0.0;  ///< m along the chord
+  SectionSpec section = IsotropicSection{};
+  double strain_limit = 0.0;  ///< erosion surface strain of the strip (0: off)
+};
+
 struct ShellPartSpec {
   std::string name = "shell";
   Geometry geometry = RectangularPlate{};
   FormulationSpec formulation;
   SectionSpec section = IsotropicSection{};
+  std::optional<LeadingEdgeStrip> leading_edge;  ///< fan blades only
   std::vector<FixedBoundary> fixed;
   std::vector<PrescribedVelocityBoundary> prescribed;
   std::optional<RigidRotationBoundary> rotation;

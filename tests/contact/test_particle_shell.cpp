@@ -207,6 +207,40 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
   EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
 }
 
+// A blade with a thinner leading-edge strip: each segment's contact surface
+// is its own half-thickness plus the gap (physics.md §7), so a particle at
+// the same height over the strip and over the blade body sees the two
+// offsets; at a height between them only the body pushes.
+TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
+  shells::ShellPartSpec s;
+  s.name = "blade";  // untwisted: the blade is the x-z plane (radial x, chord z), normal y
+  s.geometry = shells::FanBlade{.r_root = 0.4, .r_tip = 0.6, .chord_root = 0.2, .chord_tip = 0.2, .element_size = 0.025};
+  const double t_body = 0.01, t_strip = 0.004;
+  s.section = shells::IsotropicSection{.thickness_m = t_body, .material = "Al-6061-T6", .n_points = 3};
+  s.leading_edge = shells::LeadingEdgeStrip{
+      .width = 0.02, .section = shells::IsotropicSection{.thickness_m = t_strip, .material = "Ti-6Al-4V", .n_points = 3}};
+  shells::ShellModel m = shells::build_shell_model(s, shells::builtin_materials());
+  m.compute_forces(0.0);
+  const double dt = 1e-6, mass = 1e-3, y = 0.5 * t_strip + kGap - 2e-4;
+  const Vec3 over_strip(0.5, y, -0.1 + 0.008), over_body(0.5, y, 0.0);
+  ParticleShellContact c(params());
+  for (const Vec3& x : {over_strip, over_body}) {
+    sph::ParticleSet P = particles({x}, Vec3::Zero(), mass);
+    zero_forces(m);
+    const ShellLoad load = c.apply(P, m, dt);
+    ASSERT_EQ(load.n_contacts, 1u);
+    const double t = x.z() < -0.09 ? t_strip : t_body;
+    EXPECT_NEAR(load.max_penetration, 0.5 * t + kGap - y, 1e-12) << "z = " << x.z();
+  }
+  const double between = 0.5 * t_strip + kGap + 1e-4;  // outside the strip's surface, inside the body's
+  sph::ParticleSet P = particles({Vec3(0.5, between, -0.1 + 0.008), Vec3(0.5, between, 0.0)}, Vec3::Zero(), mass);
+  zero_forces(m);
+  const ShellLoad load = c.apply(P, m, dt);
+  EXPECT_EQ(load.n_contacts, 1u);
+  EXPECT_EQ(P.f_ext[0].norm(), 0.0);
+  EXPECT_GT(P.f_ext[1].y(), 0.0);
+}
+
 // Momentum: a 5 x 5 cluster of free particles (no SPH forces) strikes a free
 // (unsupported) plate at 40 m/s and bounces. Over the whole contact the
 // particles' momentum change is minus the recorded impulse on the plate and

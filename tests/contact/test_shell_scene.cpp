@@ -283,6 +283,31 @@ thickness = "5 mm"
   EXPECT_NE(message(clash).find("part names must be unique"), std::string::npos) << message(clash);
 }
 
+TEST(ShellScene, LeadingEdgeStripKeysAndTheirChecks) {
+  std::string text = bird_far_from_blades(kBase + kBladeRow);
+  const std::string strip = "leading_edge_width = \"20 mm\"\nleading_edge_thickness = \"2 mm\"\n";
+  text.replace(text.find("thickness = \"5 mm\""), 0, strip);
+  const cases::Scene s = cases::load_scene_from_string(text, "test.toml");
+  EXPECT_DOUBLE_EQ(s.shells[0].leading_edge_width, 0.02);
+  EXPECT_DOUBLE_EQ(s.shells[0].leading_edge_thickness, 0.002);
+  EXPECT_EQ(s.shells[0].leading_edge_material, "Ti-6Al-4V");
+  const shells::ShellPartSpec p = cases::to_part_spec(s.shells[0]);
+  ASSERT_TRUE(p.leading_edge.has_value());
+  EXPECT_DOUBLE_EQ(std::get<shells::IsotropicSection>(p.leading_edge->section).thickness_m, 0.002);
+
+  std::string wide = text;
+  wide.replace(wide.find("\"20 mm\""), 7, "\"0.1 m\"");
+  EXPECT_NE(message(wide).find("test.toml:"), std::string::npos);
+  EXPECT_NE(message(wide).find("leading_edge_width"), std::string::npos) << message(wide);
+  EXPECT_NE(message(wide).find("must be below the blade's chord (0.1 m)"), std::string::npos) << message(wide);
+  std::string no_thickness = text;
+  no_thickness.replace(no_thickness.find("leading_edge_thickness = \"2 mm\"\n"), 31, "");
+  EXPECT_NE(message(no_thickness).find("leading_edge_thickness"), std::string::npos) << message(no_thickness);
+  std::string no_width = text;
+  no_width.replace(no_width.find("leading_edge_width = \"20 mm\"\n"), 28, "");
+  EXPECT_NE(message(no_width).find("needs leading_edge_width > 0"), std::string::npos) << message(no_width);
+}
+
 TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
   // physics.md §6: every blade starts from the steady centrifugal state. The
   // row relaxes blade 1 only and turns that state about the axis; the state
