@@ -10,6 +10,7 @@ target_include_directories(foisph_scene PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(foisph_cases
   particle_snapshots.cpp
+  preload_file.cpp
   restart_file.cpp
   run_output.cpp
   shell_stage.cpp

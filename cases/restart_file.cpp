@@ -2,6 +2,8 @@
 
 #include <hdf5.h>
 
+#include "cases/hdf5_io.h"
+
 #include <stdexcept>
 
 namespace foisph::cases {
@@ -38,29 +40,6 @@ void read_array(hid_t loc, const std::string& name, std::vector<T>& data, const 
   if (dims[0] > 0) H5Dread(set, H5Type<T>::id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
   H5Sclose(space);
   H5Dclose(set);
-}
-
-void write_string(hid_t loc, const char* name, const std::string& value) {
-  const hid_t type = H5Tcopy(H5T_C_S1);
-  H5Tset_size(type, value.size() + 1);
-  const hid_t space = H5Screate(H5S_SCALAR);
-  const hid_t attr = H5Acreate2(loc, name, type, space, H5P_DEFAULT, H5P_DEFAULT);
-  H5Awrite(attr, type, value.c_str());
-  H5Aclose(attr);
-  H5Sclose(space);
-  H5Tclose(type);
-}
-
-std::string read_string(hid_t loc, const char* name) {
-  const hid_t attr = H5Aopen(loc, name, H5P_DEFAULT);
-  if (attr < 0) return {};
-  const hid_t type = H5Aget_type(attr);
-  std::string value(H5Tget_size(type), '\0');
-  H5Aread(attr, type, value.data());
-  H5Tclose(type);
-  H5Aclose(attr);
-  value.resize(value.find('\0') == std::string::npos ? value.size() : value.find('\0'));
-  return value;
 }
 
 /// The run scalars, by name, in one place for writing and reading.
@@ -100,11 +79,11 @@ void write_restart(const std::filesystem::path& path, const Simulation& sim, con
   const std::filesystem::path tmp = path.string() + ".tmp";
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error("cannot create " + tmp.string());
-  write_string(file, "scene", scene_path);
-  write_string(file, "format", "foisph restart 1");
+  h5::write_string_attribute(file, "scene", scene_path);
+  h5::write_string_attribute(file, "format", "foisph restart 1");
   std::string joined;
   for (const auto& o : overrides) joined += o + '\n';
-  write_string(file, "overrides", joined);
+  h5::write_string_attribute(file, "overrides", joined);
 
   const RunState& state = sim.state();
   std::vector<double> scalars;
@@ -145,8 +124,8 @@ RestartData read_restart(const std::filesystem::path& path) {
   const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error(name + ": not a readable HDF5 restart file");
   RestartData d;
-  d.scene_path = read_string(file, "scene");
-  const std::string joined = read_string(file, "overrides");
+  d.scene_path = h5::read_string_attribute(file, "scene");
+  const std::string joined = h5::read_string_attribute(file, "overrides");
   for (std::size_t start = 0, end; (end = joined.find('\n', start)) != std::string::npos; start = end + 1)
     d.overrides.push_back(joined.substr(start, end - start));
 

@@ -122,6 +122,10 @@ struct ShellSpec {
   bool preload = true;                ///< rotating blade: centrifugal preload by dynamic relaxation (physics.md §6)
   double preload_damping = 0.0;       ///< 1/s, mass damping of the relaxation (0: kinetic damping)
   double preload_tolerance = 1e-6;    ///< relaxation stops when kinetic energy / its peak < tolerance
+  /// Preload state file (resolved against the scene file's folder; empty:
+  /// none): read when it was written for this table, else relaxed and written.
+  std::string preload_file;
+  std::string table_text;             ///< the [[shell]] table as read (less preload_file): the file's fingerprint
   /// A [[shell]] blade with count = N > 1 becomes N parts at equal angles
   /// about the axis, named <group>_1 .. <group>_N (radial turned by
   /// 2 pi (k - 1) / N); a [[contact]] whose master is the group applies to each.

@@ -267,6 +267,9 @@ const ParameterSchema& shell_schema() {
               "blade's first bending frequency (rad/s) relaxes it in a few of its periods")
         .real("preload_tolerance", D::dimensionless, d.preload_tolerance, Range::open(0, 1),
               "blade: the relaxation stops when the kinetic energy falls below this fraction of its peak")
+        .string("preload_file", "", {},
+                "blade: HDF5 file of the preload state, relative to the scene file: used when it was made for this "
+                "[[shell]] table, else written after the relaxation (other impact points skip the relaxation)")
         .integer("count", 1, Range::closed(1, 360),
                  "blade: number of blades at equal angles about the axis, parts <name>_1 .. <name>_N")
         .required_string("material", kShellMaterials, "material of the section or of every ply")
@@ -767,7 +770,7 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
   const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip",
-                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "count",
+                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "preload_file", "count",
                               "leading_edge_width", "leading_edge_material", "leading_edge_thickness",
                               "leading_edge_thickness_points", "leading_edge_strain_limit"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
@@ -805,6 +808,15 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
     s.preload = r.boolean("preload");
     s.preload_damping = r.real("preload_damping");
     s.preload_tolerance = r.real("preload_tolerance");
+    if (const std::string file = r.string("preload_file"); !file.empty()) {
+      const std::filesystem::path scene_dir = std::filesystem::path(src.file).parent_path();
+      s.preload_file = (scene_dir / file).lexically_normal().string();
+      toml::table fingerprint = t;
+      fingerprint.erase("preload_file");
+      std::ostringstream text;
+      text << fingerprint;
+      s.table_text = text.str();
+    }
     s.leading_edge_width = r.real("leading_edge_width");
     s.leading_edge_material = r.string("leading_edge_material");
     s.leading_edge_thickness = r.real("leading_edge_thickness");

@@ -1,6 +1,7 @@
 #include "cases/shell_stage.h"
 
 #include "cases/hdf5_io.h"
+#include "cases/preload_file.h"
 
 #include <Eigen/Geometry>
 
@@ -10,6 +11,8 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
+#include <sstream>
 #include <stdexcept>
 
 namespace foisph::cases {
@@ -178,6 +181,7 @@ ShellStage::ShellStage(const Scene& scene) {
   struct GroupPreload {
     shells::PreloadState state;
     Eigen::Vector3d radial;  ///< of the part it was relaxed for
+    bool from_file = false;  ///< read from the preload file, not relaxed in this run
   };
   std::map<std::string, GroupPreload> group_preload;
   for (const ShellSpec& s : scene.shells) {
@@ -198,16 +202,29 @@ ShellStage::ShellStage(const Scene& scene) {
         // are in co-rotational element frames, unchanged by a rigid turn).
         auto first = group_preload.find(s.group);
         if (s.group.empty() || first == group_preload.end()) {
-          shells::RelaxationSettings relax;
-          relax.mass_damping = s.preload_damping;
-          relax.tolerance = s.preload_tolerance;
-          GroupPreload g{shells::centrifugal_preload(m, relax), to_eigen(s.radial)};
-          if (!g.state.relaxation.converged)
-            throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
-                                        "': centrifugal preload did not converge in " +
-                                        std::to_string(g.state.relaxation.steps) + " steps (kinetic energy ratio " +
-                                        std::to_string(g.state.relaxation.ke_ratio) + ")");
-          first = group_preload.insert_or_assign(s.group, std::move(g)).first;
+          // The file's fingerprint: the table, and what the built part's
+          // material constants show (mass; stable step, from E / rho).
+          std::ostringstream fingerprint;
+          fingerprint.precision(17);
+          fingerprint << s.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
+                      << m.total_mass() << " dt " << m.stable_time_step();
+          std::optional<shells::PreloadState> cached;
+          if (!s.preload_file.empty()) cached = read_preload(s.preload_file, fingerprint.str());
+          const bool from_file = cached.has_value();
+          if (!from_file) {
+            shells::RelaxationSettings relax;
+            relax.mass_damping = s.preload_damping;
+            relax.tolerance = s.preload_tolerance;
+            cached = shells::centrifugal_preload(m, relax);
+            if (!cached->relaxation.converged)
+              throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
+                                          "': centrifugal preload did not converge in " +
+                                          std::to_string(cached->relaxation.steps) + " steps (kinetic energy ratio " +
+                                          std::to_string(cached->relaxation.ke_ratio) + ")");
+            if (!s.preload_file.empty()) write_preload(s.preload_file, fingerprint.str(), *cached);
+          }
+          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), to_eigen(s.radial), from_file})
+                      .first;
         }
         shells::PreloadState pre = first->second.state;
         const Eigen::Vector3d axis = to_eigen(s.axis), radial = to_eigen(s.radial), r1 = first->second.radial;
@@ -216,13 +233,16 @@ ShellStage::ShellStage(const Scene& scene) {
         const Eigen::Vector3d c = to_eigen(s.hub_centre);
         for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         shells::apply_preload(m, pre);
-        preload_steps_.push_back(pre.relaxation.steps);
+        preload_steps_.push_back(first->second.from_file ? 0 : pre.relaxation.steps);
+        preload_from_file_.push_back(first->second.from_file);
       } else {
         m.set_rigid_rotation_velocity(to_eigen(s.hub_centre), to_eigen(s.axis), s.omega);
         preload_steps_.push_back(0);
+        preload_from_file_.push_back(false);
       }
     } else {
       preload_steps_.push_back(0);
+      preload_from_file_.push_back(false);
     }
   }
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
@@ -380,6 +400,7 @@ nlohmann::json ShellStage::summary() const {
                      {"elements", p.n_elements()},
                      {"eroded_elements", eroded},
                      {"preload_relaxation_steps", preload_steps_[k]},
+                     {"preload_from_file", static_cast<bool>(preload_from_file_[k])},
                      {"eroded_mass_kg", p.eroded_mass()},
                      {"mass_kg", p.total_mass()},
                      {"impulse_Ns", R.normal_impulse},

@@ -110,7 +110,8 @@ class ShellStage {
   std::vector<std::string> names_;
   std::vector<shells::ShellModel> parts_;
   std::vector<std::size_t> initial_elements_;
-  std::vector<int> preload_steps_;  ///< dynamic-relaxation steps of each part's preload (0: none)
+  std::vector<int> preload_steps_;  ///< dynamic-relaxation steps of each part's preload (0: none or from file)
+  std::vector<std::uint8_t> preload_from_file_;  ///< preload read from the scene's preload_file
   std::vector<Contact> contacts_;
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;

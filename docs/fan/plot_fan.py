@@ -2,8 +2,10 @@
 """C5 reduced fan (cases.md C5): per-blade impulse, force and damage figures
 and the results table of docs/fan/README.md, from finished `foisph run`s.
 
-usage: plot_fan.py OUTDIR HEIGHT=RUNDIR [HEIGHT=RUNDIR ...]
+usage: plot_fan.py [--no-damage] OUTDIR HEIGHT=RUNDIR [HEIGHT=RUNDIR ...]
        e.g. plot_fan.py docs/fan 0.3=runs/h030 0.5=runs/h050 0.75=runs/h075
+       (the titanium leading-edge runs go to their own OUTDIR, docs/fan/ti_le);
+       --no-damage: impulse and force figures and the table only
 
 HEIGHT is the impact height above the blade root in m. Writes into OUTDIR:
 impulse_per_blade.png, force_per_blade.png, damage_<height>.png, results.md.
@@ -130,12 +132,16 @@ def plot_damage(r, out):
             conn = first[b["name"]]["connectivity"][()]
             quads = np.stack([x0[conn][..., 2], np.hypot(x0[conn][..., 0], x0[conn][..., 1])], axis=-1)
             active = last[b["name"]]["active"][()]
+            section = first[b["name"]]["section"][()] if "section" in first[b["name"]] else np.zeros(len(conn))
+            strip = quads[section == 1]  # a metal leading-edge strip: no ply modes, outlined
             for col, (field, label) in enumerate(MODES):
                 ax = axes[row][col]
                 values = last[b["name"]][field][()]
                 pc = PolyCollection(quads, array=values, cmap="inferno", edgecolors="none")
                 pc.set_clim(0.0, 1.0)
                 ax.add_collection(pc)
+                if len(strip):
+                    ax.add_collection(PolyCollection(strip, facecolors="none", edgecolors="w", linewidths=0.4))
                 gone = quads[active == 0]
                 if len(gone):
                     ax.add_collection(PolyCollection(gone, facecolors="none", edgecolors="c", linewidths=0.6))
@@ -147,7 +153,7 @@ def plot_damage(r, out):
                     ax.set_ylabel("radius (m)", fontsize=7)
                 if row == len(blades) - 1:
                     ax.set_xlabel("axial position (m)", fontsize=7)
-        fig.colorbar(pc, ax=axes, shrink=0.6, label="failed fraction of ply points (cyan: eroded)")
+        fig.colorbar(pc, ax=axes, shrink=0.6, label="failed fraction of ply points (cyan: eroded; white: metal leading-edge strip)")
         name = f"damage_{int(round(100 * r['height'])):03d}.png"
         fig.savefig(out / name, dpi=120)
         plt.close(fig)
@@ -178,6 +184,8 @@ def table(results, out, damage_files):
 
 
 def main(argv):
+    damage_maps = "--no-damage" not in argv
+    argv = [a for a in argv if a != "--no-damage"]
     if len(argv) < 3:
         sys.exit(__doc__)
     out = Path(argv[1])
@@ -188,7 +196,7 @@ def main(argv):
         results.append(analyse(float(height), Path(run)))
     plot_impulse(results, out)
     plot_force(results, out)
-    damage = [plot_damage(r, out) for r in results]
+    damage = [plot_damage(r, out) for r in results] if damage_maps else []
     table(results, out, damage)
 
 

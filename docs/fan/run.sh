@@ -1,14 +1,25 @@
 #!/bin/sh
-# C5 reduced fan at the three impact heights of cases.md C5, then the
-# figures and table of docs/fan/README.md. Run from the repository root
-# after ./scripts/build.sh; RUNS (default runs/fan) receives the run folders.
+# C5 reduced fan at the three impact heights of cases.md C5, with the
+# composite blades and with the titanium leading-edge option, then the
+# figures and tables of docs/fan/README.md (docs/fan and docs/fan/ti_le).
+# Run from the repository root after ./scripts/build.sh; RUNS (default
+# runs/fan) receives the run folders; extra arguments go to every run.
 set -e
 RUNS=${RUNS:-runs/fan}
 FOISPH=${FOISPH:-build/tools/foisph}
 SCENE=cases/scenes/fan_bird.toml
-# Bird axis at r = 0.42 m + height, 10 deg ahead of blade 1; nose 10 mm
-# upstream of the leading edges at r + D/2 (see the scene's header).
-"$FOISPH" run "$SCENE" --out "$RUNS/h030" "$@"
-"$FOISPH" run "$SCENE" --out "$RUNS/h050" --set 'body.bird.position=[0.90602, 0.15976, -0.1232]' "$@"
-"$FOISPH" run "$SCENE" --out "$RUNS/h075" --set 'body.bird.position=[1.15223, 0.20317, -0.1414]' "$@"
+. docs/fan/positions.sh
+TI='shell.fan.leading_edge_width="25 mm"'
+TI_T='shell.fan.leading_edge_thickness="8 mm"'
+# One relaxation per blade design: the first run writes the preload file,
+# the others read it.
+mkdir -p "$RUNS"
+PRE="shell.fan.preload_file=\"$(cd "$RUNS" && pwd)/preload.h5\""
+PRE_TI="shell.fan.preload_file=\"$(cd "$RUNS" && pwd)/preload_ti.h5\""
+for h in 030 050 075; do
+  eval pos=\$POS_$h
+  "$FOISPH" run "$SCENE" --out "$RUNS/h$h" --set "$pos" --set "$PRE" "$@"
+  "$FOISPH" run "$SCENE" --out "$RUNS/ti_h$h" --set "$pos" --set "$TI" --set "$TI_T" --set "$PRE_TI" "$@"
+done
 /usr/bin/python3 docs/fan/plot_fan.py docs/fan 0.3="$RUNS/h030" 0.5="$RUNS/h050" 0.75="$RUNS/h075"
+/usr/bin/python3 docs/fan/plot_fan.py docs/fan/ti_le 0.3="$RUNS/ti_h030" 0.5="$RUNS/ti_h050" 0.75="$RUNS/ti_h075"

@@ -339,6 +339,51 @@ TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
   EXPECT_EQ(stage.summary()[1]["preload_relaxation_steps"], reference.summary()[0]["preload_relaxation_steps"]);
 }
 
+// preload_file: the first run relaxes and writes the state, a second run
+// of the same [[shell]] table reads it instead (the same state, bit for
+// bit, no relaxation steps); a changed table relaxes again and rewrites it;
+// a file that is not HDF5 stops with a message naming it.
+TEST(ShellScene, PreloadFileIsWrittenReadAndRefreshedWhenTheTableChanges) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "foisph_preload_file_test";
+  std::filesystem::remove_all(dir);
+  const std::string file = (dir / "fan_preload.h5").string();
+  std::string text = bird_far_from_blades(kBase + kBladeRow);
+  text.replace(text.find("omega = 226.8"), 0, "preload_file = \"" + file + "\"\n");
+  const cases::Scene scene = cases::load_scene_from_string(text, "test.toml");
+  EXPECT_EQ(scene.shells[0].preload_file, file);
+  cases::ShellStage first(scene);
+  ASSERT_TRUE(std::filesystem::exists(file));
+  EXPECT_FALSE(first.summary()[0]["preload_from_file"].get<bool>());
+  EXPECT_GT(first.summary()[0]["preload_relaxation_steps"].get<int>(), 0);
+
+  cases::ShellStage second(scene);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_TRUE(second.summary()[k]["preload_from_file"].get<bool>());
+    EXPECT_EQ(second.summary()[k]["preload_relaxation_steps"].get<int>(), 0);
+    const shells::ShellModel &a = first.part(k), &b = second.part(k);
+    for (int i = 0; i < a.n_nodes(); ++i) {
+      ASSERT_EQ(a.positions()[i], b.positions()[i]) << "part " << k << " node " << i;
+      ASSERT_EQ(a.velocities()[i], b.velocities()[i]) << "part " << k << " node " << i;
+    }
+    EXPECT_EQ(a.energies().internal, b.energies().internal);
+  }
+
+  const cases::Scene changed = cases::load_scene_from_string(text, "test.toml", {"shell.fan.twist_tip=25.0"});
+  cases::ShellStage third(changed);
+  EXPECT_FALSE(third.summary()[0]["preload_from_file"].get<bool>());
+  cases::ShellStage fourth(changed);
+  EXPECT_TRUE(fourth.summary()[0]["preload_from_file"].get<bool>());
+
+  { std::ofstream(file) << "not hdf5"; }
+  try {
+    cases::ShellStage broken(scene);
+    ADD_FAILURE() << "a broken preload file was accepted";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(file), std::string::npos) << e.what();
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // The run guards watch shell nodes too (issue 7): a non-finite node velocity
 // stops the next step with a message naming the step, the part, the first
 // bad node (by then the NaN has reached the node's neighbours through their
