@@ -299,8 +299,8 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
     PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
     double wz_energy = 0.0;
-    for (const Layer& L : S.layers) {
-      const int k = static_cast<int>(&L - S.layers.data());
+    for (std::size_t k = 0; k < S.layers.size(); ++k) {
+      const Layer& L = S.layers[k];
       const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
       double so[5];
       wz_energy += L.w * update_layer(law, L, pts[k], de, dt, so);
@@ -426,7 +426,8 @@ void ShellModel::compute_forces(double dt) {
       // The element loop's work is elements x layers x in-plane points: a
       // 480-element blade of 36 plies is worth the threads, a 480-element
       // single-layer plate is not.
-      const bool parallel = static_cast<long long>(n) * static_cast<long long>(S.layers.size()) * n_gp_ >= 4LL * parallel_min_;
+      const long long work = static_cast<long long>(n) * static_cast<long long>(S.layers.size()) * n_gp_;
+      const bool parallel = work >= 4LL * parallel_min_;
 #pragma omp parallel for schedule(static) if (parallel)
       for (int k = 0; k < n; ++k) {
         const int e = S.elements[k];
@@ -491,8 +492,18 @@ bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailu
   const char* what = S.laminate ? " plies failed:" : " points failed:";
   if (n_failed >= need) {
     if (reason) {
-      *reason = std::to_string(n_failed) + "/" + std::to_string(nz) + what;
-      for (const auto& l : *layers) *reason += " " + std::to_string(l.layer) + "[" + mode_names(l.modes) + "]";
+      std::string& r = *reason;  // appended piece by piece (GCC 12 warns, wrongly, on the + chain)
+      r = std::to_string(n_failed);
+      r += '/';
+      r += std::to_string(nz);
+      r += what;
+      for (const auto& l : *layers) {
+        r += ' ';
+        r += std::to_string(l.layer);
+        r += '[';
+        r += mode_names(l.modes);
+        r += ']';
+      }
     }
     return true;
   }
