@@ -2,6 +2,7 @@
 // Small helpers shared by the shell verification tests.
 #include <omp.h>
 
+#include <Eigen/Core>
 #include <functional>
 
 #include "shells/shells.h"
@@ -30,6 +31,27 @@ inline void run_steps(ShellModel& m, int n, double dt, const std::function<void(
     m.kick(0.5 * dt);
     if (each) each(m);
   }
+}
+
+/// Relax a rotating blade to its centrifugal state (physics.md §6) and
+/// start it from there (when the relaxation converged, which the result says).
+inline RelaxationResult start_preloaded(ShellModel& m, double tolerance) {
+  RelaxationSettings rs;
+  rs.tolerance = tolerance;
+  const PreloadState pre = centrifugal_preload(m, rs);
+  if (pre.relaxation.converged) apply_preload(m, pre);
+  return pre.relaxation;
+}
+
+/// Radial force (about the z axis) the blade puts on its hub nodes ("root").
+inline double hub_radial_force(const ShellModel& m) {
+  double F = 0.0;
+  for (int n : m.node_set("root")) {
+    Eigen::Vector3d r = m.positions()[n];
+    r.z() = 0.0;
+    F += m.forces()[n].dot(r.normalized());
+  }
+  return F;
 }
 
 }  // namespace foisph::shells::testing

@@ -19,7 +19,9 @@
 #include "shell_test_util.h"
 
 using namespace foisph::shells;
+using foisph::shells::testing::hub_radial_force;
 using foisph::shells::testing::run_steps;
+using foisph::shells::testing::start_preloaded;
 
 namespace {
 constexpr double kOmega = 226.8, kRoot = 0.42, kTip = 1.42, kChord = 0.2, kT = 0.02, kRho = 4430.0;
@@ -43,24 +45,13 @@ ShellPartSpec blade_spec() {
 double eq5() { return kRho * kOmega * kOmega * (kTip * kTip - kRoot * kRoot) / 2.0; }
 
 /// Radial force of the blade on the hub nodes over the root section.
-double root_stress(const ShellModel& m) {
-  double F = 0.0;
-  for (int n : m.node_set("root")) {
-    Eigen::Vector3d r = m.positions()[n];
-    r.z() = 0.0;
-    F += m.forces()[n].dot(r.normalized());
-  }
-  return F / (kChord * kT);
-}
+double root_stress(const ShellModel& m) { return hub_radial_force(m) / (kChord * kT); }
 }  // namespace
 
 TEST(C4Blade, PreloadedRootStressAndTangentialVelocity) {
   ShellModel m = build_shell_model(blade_spec(), builtin_materials());
-  RelaxationSettings rs;
-  rs.tolerance = 1e-6;
-  const PreloadState pre = centrifugal_preload(m, rs);
-  ASSERT_TRUE(pre.relaxation.converged);
-  apply_preload(m, pre);
+  const RelaxationResult relax = start_preloaded(m, 1e-6);
+  ASSERT_TRUE(relax.converged);
   const double dt = 0.9 * m.stable_time_step();
   const int n = static_cast<int>(3e-3 / dt);
   double worst = 0.0, smin = 1e30, smax = -1e30;
@@ -82,7 +73,7 @@ TEST(C4Blade, PreloadedRootStressAndTangentialVelocity) {
   }
   std::printf("C4 preloaded: relaxation %d steps (KE ratio %.1e); root stress %.2f..%.2f MPa over 3 ms, Eq. 5 %.2f MPa, "
               "worst deviation %.3f%%; v_t root %.2f m/s, tip %.2f m/s (Omega r_tip %.2f), worst |v_t/(Omega r)-1| %.2e\n",
-              pre.relaxation.steps, pre.relaxation.ke_ratio, smin / 1e6, smax / 1e6, eq5() / 1e6, 100 * worst,
+              relax.steps, relax.ke_ratio, smin / 1e6, smax / 1e6, eq5() / 1e6, 100 * worst,
               v_root, v_tip, kOmega * kTip, worst_v);
   EXPECT_LT(worst, 0.02);
   EXPECT_LT(worst_v, 0.005);

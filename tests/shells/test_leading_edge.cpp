@@ -20,7 +20,9 @@
 #include "shell_test_util.h"
 
 using namespace foisph::shells;
+using foisph::shells::testing::hub_radial_force;
 using foisph::shells::testing::run_steps;
+using foisph::shells::testing::start_preloaded;
 
 namespace {
 constexpr double kOmega = 226.8, kRoot = 0.42, kTip = 1.42;
@@ -110,21 +112,11 @@ TEST(LeadingEdgeStrip, PreloadedRootCarriesTheCentrifugalForceOfBothSections) {
   for (int i = 0; i < m.n_nodes(); ++i)
     if (std::find(root.begin(), root.end(), i) == root.end())
       F_expected += m.masses()[i] * kOmega * kOmega * m.positions()[i].head<2>().norm();
-  RelaxationSettings rs;
-  rs.tolerance = 1e-6;
-  const PreloadState pre = centrifugal_preload(m, rs);
-  ASSERT_TRUE(pre.relaxation.converged);
-  apply_preload(m, pre);
+  ASSERT_TRUE(start_preloaded(m, 1e-6).converged);
   const double dt = 0.9 * m.stable_time_step();
   double worst = 0.0;
   run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr, [&](const ShellModel& mm) {
-    double F = 0.0;  // radial pull of the blade on the hub nodes
-    for (int n : mm.node_set("root")) {
-      Eigen::Vector3d r = mm.positions()[n];
-      r.z() = 0.0;
-      F += mm.forces()[n].dot(r.normalized());
-    }
-    worst = std::max(worst, std::abs(F / F_expected - 1.0));
+    worst = std::max(worst, std::abs(hub_radial_force(mm) / F_expected - 1.0));
   });
   EXPECT_LT(worst, 0.02) << "expected " << F_expected << " N";
 }

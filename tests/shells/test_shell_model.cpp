@@ -9,7 +9,9 @@
 #include "shell_test_util.h"
 
 using namespace foisph::shells;
+using foisph::shells::testing::hub_radial_force;
 using foisph::shells::testing::run_steps;
+using foisph::shells::testing::start_preloaded;
 using foisph::shells::testing::steel_library;
 
 namespace {
@@ -139,8 +141,11 @@ TEST(ShellModel, TimeStepRatioErosion) {
       ASSERT_FALSE(m.erosion_log().empty());
       EXPECT_FALSE(m.element_active(0));
       EXPECT_NE(m.erosion_log().front().reason.find("stable step"), std::string::npos) << m.erosion_log().front().reason;
-      for (int e = 0; e < m.n_elements(); ++e)
-        if (m.element_active(e)) EXPECT_GE(m.element_length(e), 0.5 * l0) << "element " << e;
+      for (int e = 0; e < m.n_elements(); ++e) {
+        if (m.element_active(e)) {
+          EXPECT_GE(m.element_length(e), 0.5 * l0) << "element " << e;
+        }
+      }
     } else {
       EXPECT_TRUE(m.erosion_log().empty());
       EXPECT_TRUE(m.element_active(0));
@@ -246,27 +251,15 @@ TEST(FanBlade, TwistedTaperedCompositeBladePreloads) {
   for (int e = 0; e < m.n_elements(); ++e) area += m.element_area(e);
   EXPECT_NEAR(area / (0.5 * (0.30 + 0.15) * 1.0), 1.0, 0.01);  // twist adds < 1% for this pitch
 
-  RelaxationSettings rs;
-  rs.tolerance = 1e-4;  // bending-torsion modes of the twisted blade relax slowly
-  const PreloadState pre = centrifugal_preload(m, rs);
-  ASSERT_TRUE(pre.relaxation.converged);
-  apply_preload(m, pre);
-  auto root_force = [&](const ShellModel& mm) {
-    double F = 0.0;
-    for (int n : mm.node_set("root")) {
-      Eigen::Vector3d r = mm.positions()[n];
-      r.z() = 0.0;
-      F += mm.forces()[n].dot(r.normalized());
-    }
-    return F;
-  };
+  const RelaxationResult relax = start_preloaded(m, 1e-4);  // bending-torsion modes of the twisted blade relax slowly
+  ASSERT_TRUE(relax.converged);
   // the hub carries the centrifugal force of the blade mass beyond the root row
-  const double F0 = root_force(m);
+  const double F0 = hub_radial_force(m);
   EXPECT_GT(F0, 0.0);
   const double dt = 0.9 * m.stable_time_step();
   double worst = 0.0;
   run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr,
-            [&](const ShellModel& mm) { worst = std::max(worst, std::abs(root_force(mm) / F0 - 1.0)); });
+            [&](const ShellModel& mm) { worst = std::max(worst, std::abs(hub_radial_force(mm) / F0 - 1.0)); });
   EXPECT_LT(worst, 0.02);
   // radial plies in tension at mid span
   const int e_mid = m.n_elements() / 2;
@@ -275,5 +268,5 @@ TEST(FanBlade, TwistedTaperedCompositeBladePreloads) {
   EXPECT_EQ(f.layer_modes.size(), static_cast<std::size_t>(m.n_elements()) * 36);
   for (double d : f.damage[2]) EXPECT_EQ(d, 0.0);
   std::printf("composite blade: %d elements x 36 plies, preload %d steps, root force %.1f kN, worst drift %.2e\n",
-              m.n_elements(), pre.relaxation.steps, F0 / 1e3, worst);
+              m.n_elements(), relax.steps, F0 / 1e3, worst);
 }
