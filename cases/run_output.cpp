@@ -59,6 +59,9 @@ void RunOutput::write_history_header(const Simulation& sim) {
   if (const ShellStage* shells = sim.shells())
     for (std::size_t k = 0; k < shells->n_parts(); ++k)
       std::fprintf(history_, ",force_%s_N", shells->part_name(k).c_str());
+  if (const ShellStage* shells = sim.shells())
+    for (std::size_t k = 0; k < shells->n_parts(); ++k)
+      if (shells->spinning(k)) std::fprintf(history_, ",torque_%s_N_m", shells->part_name(k).c_str());
   std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J");
   // Shell energies after the particle columns (shell-less files are unchanged).
   if (sim.shells()) std::fprintf(history_, ",shell_kinetic_J,shell_internal_J,hourglass_J,eroded_J");
@@ -76,6 +79,8 @@ void RunOutput::write_history_rows(const Simulation& sim) {
     for (std::size_t w = 0; w < sim.walls().size(); ++w)
       if (sim.walls()[w].pressure_disc_radius > 0.0) std::fprintf(history_, ",%.17g", H.wall_disc_pressure[w][n]);
     for (const auto& series : H.shell_force) std::fprintf(history_, ",%.17g", series[n]);
+    for (const auto& series : H.shell_torque)  // empty for parts that do not spin
+      if (!series.empty()) std::fprintf(history_, ",%.17g", series[n]);
     std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.kinetic[n], H.internal[n], H.contact[n], H.total[n]);
     if (sim.shells())
       std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.shell_kinetic[n], H.shell_internal[n], H.hourglass[n],

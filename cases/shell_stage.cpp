@@ -191,6 +191,9 @@ ShellStage::ShellStage(const Scene& scene) {
       throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': " + e.what());
     }
     names_.push_back(s.name);
+    hubs_.push_back(s.generator == "blade" && s.omega != 0.0
+                        ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
+                        : Hub{});
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
     shells::ShellModel& m = parts_.back();
     if (s.generator == "blade" && s.omega != 0.0) {
@@ -273,6 +276,7 @@ ShellStage::ShellStage(const Scene& scene) {
   }
   loads_.resize(parts_.size());
   records_.resize(parts_.size());
+  torques_.resize(parts_.size(), 0.0);
   power_first_half_.resize(parts_.size(), 0.0);
 }
 
@@ -306,6 +310,16 @@ void ShellStage::evaluate(sph::ParticleSet& particles, double dt) {
   forces_initialised_ = true;
   std::fill(loads_.begin(), loads_.end(), contact::ShellLoad{});
   for (Contact& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts_[c.part], dt);
+  std::fill(torques_.begin(), torques_.end(), 0.0);
+  for (const Contact& c : contacts_) {
+    const Hub& hub = hubs_[c.part];
+    if (hub.omega == 0.0) continue;
+    const auto x = parts_[c.part].positions();
+    const auto& f = c.contact.node_forces();
+    double t = 0.0;
+    for (std::size_t a = 0; a < f.size(); ++a) t += (x[a] - hub.centre).cross(f[a]).dot(hub.axis);
+    torques_[c.part] += t;
+  }
 }
 
 void ShellStage::end_step(double dt, double time) {
@@ -322,6 +336,14 @@ void ShellStage::end_step(double dt, double time) {
       R.max_penetration_point = L.deepest_point;
     }
     R.max_far_side = std::max(R.max_far_side, L.n_far_side);
+    const Hub& hub = hubs_[k];
+    if (hub.omega != 0.0) {
+      // The hub's angle at the evaluation (end of the step), from t = 0.
+      const sph::Vec3 e_r = Eigen::AngleAxisd(hub.omega * time, hub.axis) * hub.radial;
+      const sph::Vec3 e_t = hub.axis.cross(e_r);
+      R.spinning_frame_impulse += dt * sph::Vec3(L.force.dot(e_r), L.force.dot(e_t), L.force.dot(hub.axis));
+      R.angular_impulse += torques_[k] * dt;
+    }
   }
 }
 
@@ -419,6 +441,11 @@ nlohmann::json ShellStage::summary() const {
                        {"internal", e.internal},
                        {"hourglass", e.hourglass},
                        {"eroded", e.eroded()}}}});
+    if (spinning(k)) {
+      const sph::Vec3& I = R.spinning_frame_impulse;
+      parts.back()["angular_impulse_Nms"] = R.angular_impulse;
+      parts.back()["spinning_frame_impulse_Ns"] = {{"radial", I.x()}, {"tangential", I.y()}, {"axial", I.z()}};
+    }
   }
   return parts;
 }

@@ -31,6 +31,13 @@ struct ShellPartRecord {
   double max_penetration_time = 0.0;  ///< s, end of the step where it occurred
   sph::Vec3 max_penetration_point = sph::Vec3::Zero();  ///< m, where
   std::size_t max_far_side = 0;   ///< most particles past a mid-surface at one evaluation
+  // Spinning parts only (omega != 0):
+  double angular_impulse = 0.0;   ///< N m s, integral of the contact torque about the hub axis
+  /// N s, the contact force integrated in the part's co-rotating basis
+  /// (radial, tangential = axis x radial, axial): the impulse as the blade
+  /// feels it, where the inertial `impulse` mixes directions the blade
+  /// turned through during the contact.
+  sph::Vec3 spinning_frame_impulse = sph::Vec3::Zero();
 };
 
 /// Shell snapshots in one HDF5 file (/snapshot_000000/<part>/: position,
@@ -93,6 +100,10 @@ class ShellStage {
   double contact_work() const;
   const std::vector<contact::ShellLoad>& loads() const { return loads_; }
   const std::vector<ShellPartRecord>& records() const { return records_; }
+  /// Whether part k turns about a hub (omega != 0).
+  bool spinning(std::size_t k) const { return hubs_[k].omega != 0.0; }
+  /// Contact torque on part k about its hub axis at the last evaluation, N m (0: not spinning).
+  double torque(std::size_t k) const { return torques_[k]; }
   /// Total momentum of the shell nodes, N s.
   sph::Vec3 momentum() const;
   std::size_t bytes() const;
@@ -107,6 +118,12 @@ class ShellStage {
     std::size_t part;
     contact::ParticleShellContact contact;
   };
+  /// The hub a part turns with: at time t its radial direction is `radial`
+  /// turned by omega t about `axis` through `centre`.
+  struct Hub {
+    sph::Vec3 centre = sph::Vec3::Zero(), axis = sph::Vec3::UnitZ(), radial = sph::Vec3::UnitX();
+    double omega = 0.0;  ///< rad/s; 0: the part does not spin
+  };
   std::vector<std::string> names_;
   std::vector<shells::ShellModel> parts_;
   std::vector<std::size_t> initial_elements_;
@@ -115,6 +132,8 @@ class ShellStage {
   std::vector<Contact> contacts_;
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;
+  std::vector<Hub> hubs_;          ///< by part
+  std::vector<double> torques_;    ///< N m, by part, last evaluation
   std::vector<double> power_first_half_;  ///< W, last contact forces . half-step node velocities
   bool forces_initialised_ = false;
   mutable std::unique_ptr<ShellSnapshotWriter> writer_;  // output only, created on the first snapshot

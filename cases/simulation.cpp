@@ -124,6 +124,7 @@ Simulation::Simulation(const Scene& scene) : scene_(scene) {
                                   "(shells step kick-drift-kick)");
     shells_ = std::make_unique<ShellStage>(scene_);
     history_.shell_force.resize(shells_->n_parts());
+    history_.shell_torque.resize(shells_->n_parts());
   }
   for (const ContactSpec& c : scene_.contacts) {
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
@@ -384,6 +385,7 @@ void Simulation::record_history() {
       const contact::ShellLoad& load = shells_->loads()[k];
       force += load.normal_force;
       H.shell_force[k].push_back(load.normal_force);
+      if (shells_->spinning(k)) H.shell_torque[k].push_back(shells_->torque(k));
       state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
     }
   H.force.push_back(force);

@@ -31,6 +31,7 @@ struct History {
   std::vector<double> kinetic, internal, contact, total;  ///< J
   // Scenes with [[shell]] parts only:
   std::vector<std::vector<double>> shell_force;   ///< N, per shell part (normal contact force)
+  std::vector<std::vector<double>> shell_torque;  ///< N m, per spinning shell part (about its hub axis)
   std::vector<double> shell_kinetic, shell_internal, hourglass, eroded;  ///< J
 };
 

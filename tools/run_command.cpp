@@ -117,14 +117,17 @@ void print_summary(const nlohmann::json& s) {
   std::printf("  simulated time    %.6g s\n", num("sim_time_s"));
   std::printf("  wall time         %.3f s  (%.1f ns per particle-step)\n", num("wall_s"), num("ns_per_particle_step"));
   std::printf("  mass, momentum    %.6g kg, %.6g N s\n", num("mass_kg"), num("momentum_Ns"));
-  std::printf("  impulse on walls  %.6g N s  (%.2f%% of momentum)\n", num("impulse_Ns"),
+  // Walls and shell parts together (per-part impulses: summary.json "shells").
+  std::printf("  target impulse    %.6g N s  (%.2f%% of momentum)\n", num("impulse_Ns"),
               num("momentum_Ns") > 0 ? 100.0 * num("impulse_Ns") / num("momentum_Ns") : 0.0);
   std::printf("  peak force        %.4g N raw, %.4g N over %.3g us", num("peak_force_N"),
               num("peak_force_windowed_N"), 1e6 * num("peak_force_window_s"));
   if (s.contains("peak_force_filtered_N"))
     std::printf(", %.4g N filtered at %.4g Hz", num("peak_force_filtered_N"), num("filter_cutoff_Hz"));
-  std::printf("\n  max wall pressure %.4g Pa (centre disc); max particle pressure %.4g Pa\n",
-              num("max_wall_pressure_Pa"), num("max_particle_pressure_Pa"));
+  std::printf("\n");
+  if (!s.contains("shells") || num("max_wall_pressure_Pa") > 0.0)
+    std::printf("  max wall pressure %.4g Pa (centre disc)\n", num("max_wall_pressure_Pa"));
+  std::printf("  particle pressure %.4g Pa (largest)\n", num("max_particle_pressure_Pa"));
   std::printf("  energy error      %.3g (max over the run %.3g)\n", num("energy_error"), num("energy_error_max"));
   std::printf("  stage seconds    ");
   for (const auto& [stage, seconds] : s["stage_seconds"].items())

@@ -3,6 +3,7 @@
 // time step (physics.md §2, Eq. 55-56) and the stage's allocation.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -17,6 +18,7 @@
 #include "cases/scene_loader.h"
 #include "cases/shell_stage.h"
 #include "cases/simulation.h"
+#include "tools/verify/history_csv.h"
 
 using namespace foisph;
 
@@ -405,4 +407,90 @@ TEST(ShellScene, NonFiniteNodeStateTripsTheGuard) {
         << what;
     EXPECT_NE(what.find("at step 2"), std::string::npos) << what;
   }
+}
+
+// A spinning blade sweeping into a body at rest. The chord lies along the
+// axis (no twist), so the face the body meets faces the rotation and,
+// frictionless, the contact pushes the blade back along its own tangential
+// direction. Checks (physics.md §7, Eq. 62):
+// - angular momentum: the contact torque about the hub axis integrated over
+//   the run is minus the particles' angular momentum change about that axis
+//   within 1% (the node forces sit at the projection points, so their
+//   moments balance the particles' for normal forces);
+// - the history's torque column integrates to the summary's angular impulse;
+// - the impulse in the blade's turning frame is tangential: |tangential|
+//   equals the normal impulse within 5% and the radial and axial parts stay
+//   below 10% of it, while the inertial impulse vector has turned away from
+//   the blade's starting tangential direction by the angle the blade swept
+//   during the contact (more than 5 degrees here).
+TEST(ShellScene, SpinningBladeRecordsTorqueAndTheImpulseInItsOwnFrame) {
+  // kBase's material; its body becomes a 6 cm cube at rest in the blade's
+  // path (15 degrees ahead at r = 0.52 m).
+  std::string text = kBase;
+  const auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  replace("end_time = \"20 us\"", "end_time = \"3 ms\"");
+  replace("cfl = 0.3", "cfl = 0.3\n\n[output]\nsnapshot_interval = \"0 s\"\nplots = false");
+  replace("mass = \"0.9 kg\"", "mass = \"0.194 kg\"");
+  replace("box_size = [0.1, 0.1, 0.1]", "box_size = [0.06, 0.06, 0.06]");
+  replace("position = [0.0, 0.0, 0.02]", "position = [0.50228, 0.13459, 0.03]");
+  replace("direction = [0.0, 0.0, -1.0]", "direction = [0.0, 0.0, 1.0]");
+  replace("speed = \"100 m/s\"", "speed = \"0 m/s\"");
+  text += R"(
+[[shell]]
+name = "blade"
+generator = "blade"
+r_root = 0.42
+r_tip = 0.62
+chord_root = 0.1
+chord_tip = 0.1
+twist_root = 0.0
+twist_tip = 0.0
+element_size = "25 mm"
+axis = [0.0, 0.0, 1.0]
+radial = [1.0, 0.0, 0.0]
+omega = 226.8
+preload = false
+material = "Ti-6Al-4V"
+thickness = "5 mm"
+
+[[contact]]
+slave = "bird"
+master = "blade"
+penalty_scale = 0.2
+)";
+  cases::Simulation sim(cases::load_scene_from_string(text, "test.toml"));
+  const std::filesystem::path dir = std::filesystem::path(FOISPH_BINARY_DIR) / "test_spinning_blade_output";
+  std::filesystem::remove_all(dir);
+  {
+    cases::RunOutput out(dir);
+    sim.run(&out);
+  }
+
+  const sph::ParticleSet& P = sim.particles();
+  double L = 0.0;  // about +z through the origin; the body starts at rest
+  for (std::size_t i = 0; i < P.size(); ++i) L += P.m[i] * P.x[i].cross(P.v[i]).z();
+  const cases::ShellPartRecord& R = sim.shells()->records()[0];
+  const nlohmann::json part = sim.summary()["shells"][0];
+  std::printf("dL %.4g N m s, angular impulse %.4g N m s, normal impulse %.4g N s, turning frame %s, inertial %s\n", L,
+              R.angular_impulse, R.normal_impulse, part["spinning_frame_impulse_Ns"].dump().c_str(),
+              part["impulse_vector_Ns"].dump().c_str());
+  ASSERT_EQ(sim.state().removed_particles, 0u);
+  ASSERT_GT(L, 1.0);  // the blade did throw the body round
+  EXPECT_NEAR(-R.angular_impulse / L, 1.0, 0.01) << "torque impulse " << R.angular_impulse << ", dL " << L;
+
+  EXPECT_DOUBLE_EQ(part["angular_impulse_Nms"].get<double>(), R.angular_impulse);
+  const verify::CsvTable history = verify::read_csv(dir / "history.csv");
+  const std::vector<double>& dt = history.column("dt_s");
+  const std::vector<double>& torque = history.column("torque_blade_N_m");
+  double torque_impulse = 0.0;
+  for (std::size_t n = 0; n < dt.size(); ++n) torque_impulse += torque[n] * dt[n];
+  EXPECT_NEAR(torque_impulse, R.angular_impulse, 1e-9 * std::abs(R.angular_impulse));
+
+  const Eigen::Vector3d& I = R.spinning_frame_impulse;  // radial, tangential, axial
+  EXPECT_LT(I.y(), 0.0);  // the body holds the blade back
+  EXPECT_NEAR(-I.y() / R.normal_impulse, 1.0, 0.05) << I.transpose() << ", normal " << R.normal_impulse;
+  EXPECT_LT(std::abs(I.x()), 0.1 * R.normal_impulse);
+  EXPECT_LT(std::abs(I.z()), 0.1 * R.normal_impulse);
+  const double turned = std::acos(std::abs(R.impulse.normalized().dot(Eigen::Vector3d::UnitY())));
+  EXPECT_GT(turned, 5.0 * M_PI / 180.0) << "inertial impulse " << R.impulse.transpose();
 }
