@@ -271,7 +271,8 @@ ShellStage::ShellStage(const Scene& scene) {
                                                         .penalty_scale = c.penalty_scale,
                                                         .gap = c.offset_factor * scene.bodies[body].pitch,
                                                         .friction = c.friction,
-                                                        .damping = c.damping})});
+                                                        .damping = c.damping,
+                                                        .edge_rounding = c.edge_rounding})});
     contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
   }
   loads_.resize(parts_.size());
