@@ -86,7 +86,6 @@ struct ContactSpec {
   double offset_factor = 0.5;      ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
   double friction = 0.0;           ///< Coulomb coefficient, >= 0
   double damping = 0.25;           ///< fraction of critical damping of the penalty spring, [0, 1]
-  double edge_rounding = 1.0;      ///< shell free-edge radius / contact offset, [0, 1] (0: sharp edges)
 };
 
 /// An ingestion probe (issue: fragments and ingestion accounting): a plane

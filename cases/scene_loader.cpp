@@ -212,10 +212,7 @@ const ParameterSchema& contact_schema() {
               "contact gap = offset_factor * pitch of the slave body")
         .real("friction", D::dimensionless, d.friction, Range::non_negative(), "Coulomb coefficient")
         .real("damping", D::dimensionless, d.damping, Range::closed(0, 1),
-              "fraction of critical damping of the penalty spring (stops the contact layer's rebound)")
-        .real("edge_rounding", D::dimensionless, d.edge_rounding, Range::closed(0, 1),
-              "shell master: radius of its rounded free edges (outline, eroded rims) as a fraction of the contact "
-              "offset; 0 = sharp edges, contact on the faces only");
+              "fraction of critical damping of the penalty spring (stops the contact layer's rebound)");
     return p;
   }();
   return s;
@@ -919,7 +916,6 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
   c.offset_factor = r.real("offset_factor");
   c.friction = r.real("friction");
   c.damping = r.real("damping");
-  c.edge_rounding = r.real("edge_rounding");
   if (!wall) return c;  // a shell part has two contact faces: no side to start on
   double gap = 0.0;
   for (int k = 0; k < 3; ++k) gap += (body->position[k] - wall->point[k]) * wall->normal[k];

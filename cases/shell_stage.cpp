@@ -271,8 +271,7 @@ ShellStage::ShellStage(const Scene& scene) {
                                                         .penalty_scale = c.penalty_scale,
                                                         .gap = c.offset_factor * scene.bodies[body].pitch,
                                                         .friction = c.friction,
-                                                        .damping = c.damping,
-                                                        .edge_rounding = c.edge_rounding})});
+                                                        .damping = c.damping})});
     contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
   }
   loads_.resize(parts_.size());

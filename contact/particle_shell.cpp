@@ -133,7 +133,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
         const auto N = quad_shape_functions(on_edge.s, on_edge.t);
         on_edge.point = N[0] * xs[q[0]] + N[1] * xs[q[1]] + N[2] * xs[q[2]] + N[3] * xs[q[3]];
         const double dist = (p - on_edge.point).norm();
-        if (dist >= params_.edge_rounding * offset(shell, segment_element_[k])) return;
+        if (dist >= offset(shell, segment_element_[k])) return;
         if (dist < best_edge || (dist == best_edge && edge_seg >= 0 && static_cast<int>(k) < edge_seg)) {
           best_edge = dist;
           edge_seg = static_cast<int>(k);
@@ -167,12 +167,12 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       seg = best_seg;
       at = best_q;
     } else if (edge_seg >= 0 && best_edge > 0.0) {
-      // Round edge of radius edge_rounding x offset (the offset surface closes around a free
+      // Round edge of radius `off` (the offset surface closes around a free
       // edge): the push is along the line from the edge point, so a
       // particle met by a leading edge or an eroded rim is loaded from the
       // offset on, not first seen at depth when it reaches the face.
       n_out = (p - edge_q.point) / best_edge;
-      penetration = params_.edge_rounding * offset(shell, segment_element_[edge_seg]) - best_edge;
+      penetration = offset(shell, segment_element_[edge_seg]) - best_edge;
       hit.far_side = false;
       // No side is held at an edge: the push is away from the edge line, and
       // a particle that goes round it takes the face it arrives at.

@@ -22,9 +22,6 @@ struct ShellContactParams {
   double gap = 0.0;            ///< m; particle gap added to half the shell thickness
   double friction = 0.0;       ///< Coulomb coefficient
   double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
-  /// Radius of the rounded free edges as a fraction of the offset, [0, 1];
-  /// 0: sharp edges, contact on the faces only.
-  double edge_rounding = 1.0;
 };
 
 /// What one shell part felt in one evaluation.
@@ -58,9 +55,8 @@ struct ShellLoad {
 /// limited to what stops it in one step. Each particle meets at most one
 /// segment, the nearest one whose bilinear projection lies inside it; where
 /// no projection does, the nearest boundary point of a segment within the
-/// edge radius: free edges (the outline, an eroded hole's rim) are rounded
-/// with radius edge_rounding x offset, pushing along the line from the edge
-/// point (edge_rounding 0: sharp edges, as a thin blade's leading edge).
+/// offset: free edges (the outline, an eroded hole's rim) are rounded with
+/// radius `offset`, pushing along the line from the edge point.
 ///
 /// Side: the face a particle is pushed towards is the side it stood on when
 /// it came within reach of the part (offset + reach margin), kept while it

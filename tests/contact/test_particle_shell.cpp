@@ -207,37 +207,6 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
   EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
 }
 
-// edge_rounding scales the edge radius: at 0.4 the particle half an offset
-// beyond the edge is out of reach and one at 0.3 offset is pushed by
-// SF mu (0.4 - 0.3) offset / dt^2; at 0 (sharp edges) neither is, while a
-// particle over the face still is.
-TEST(ParticleShellContact, EdgeRoundingSetsTheEdgeRadiusAndZeroMakesEdgesSharp) {
-  shells::ShellModel m = make_plate(0.02, 0.02, false);
-  const double offset = 0.5 * kThickness + kGap, dt = 1e-6, mass = 1e-3;
-  ShellContactParams p = params();
-  p.edge_rounding = 0.4;
-  sph::ParticleSet P = particles({Vec3(0.02 + 0.5 * offset, 0.01, 0.0), Vec3(0.02 + 0.3 * offset, 0.01, 0.0)},
-                                 Vec3::Zero(), mass);
-  ParticleShellContact c(p);
-  zero_forces(m);
-  ASSERT_EQ(c.apply(P, m, dt).n_contacts, 1u);
-  EXPECT_EQ(P.f_ext[0].norm(), 0.0);
-  double compliance = 0.0;  // as in FreeEdgeIsRoundedWithTheOffset
-  for (int a = 0; a < m.n_nodes(); ++a)
-    if (m.positions()[a].x() > 0.019) compliance += 0.25 / m.masses()[a];
-  const double mu = mass / (1.0 + mass * compliance);
-  const double expected = 0.1 * mu * 0.1 * offset / (dt * dt);
-  EXPECT_NEAR(P.f_ext[1].x(), expected, 1e-9 * expected);
-
-  p.edge_rounding = 0.0;
-  ParticleShellContact sharp(p);
-  sph::ParticleSet Q = particles({Vec3(0.02 + 0.3 * offset, 0.01, 0.0), Vec3(0.01, 0.01, 0.5 * offset)}, Vec3::Zero(), mass);
-  zero_forces(m);
-  ASSERT_EQ(sharp.apply(Q, m, dt).n_contacts, 1u);
-  EXPECT_EQ(Q.f_ext[0].norm(), 0.0);
-  EXPECT_GT(Q.f_ext[1].z(), 0.0);
-}
-
 // A blade with a thinner leading-edge strip: each segment's contact surface
 // is its own half-thickness plus the gap (physics.md §7), so a particle at
 // the same height over the strip and over the blade body sees the two

@@ -107,9 +107,6 @@ TEST(ShellScene, OutOfRangeAndMisplacedValuesAreRefused) {
   std::string root = kBase + kShell;
   root.replace(root.find("clamp = [\"x_min\""), 16, "clamp = [\"root\"");
   EXPECT_NE(message(root).find("does not exist on a plate"), std::string::npos) << message(root);
-  std::string edge = kBase + kShell + "edge_rounding = 1.5\n";
-  EXPECT_NE(message(edge).find("edge_rounding"), std::string::npos) << message(edge);
-  EXPECT_NE(message(edge).find("[0, 1]"), std::string::npos) << message(edge);
 }
 
 TEST(ShellScene, ExplicitLeapfrogWithShellsIsRefused) {
