@@ -2,13 +2,16 @@
 """C5 reduced fan (cases.md C5): per-blade impulse, force and damage figures
 and the results table of docs/fan/README.md, from finished `foisph run`s.
 
-usage: plot_fan.py [--no-damage] OUTDIR HEIGHT=RUNDIR [HEIGHT=RUNDIR ...]
+usage: plot_fan.py [--no-damage] [--twist ROOT TIP] OUTDIR HEIGHT=RUNDIR [HEIGHT=RUNDIR ...]
        e.g. plot_fan.py docs/fan 0.3=runs/h030 0.5=runs/h050 0.75=runs/h075
        (the titanium leading-edge runs go to their own OUTDIR, docs/fan/ti_le);
-       --no-damage: impulse and force figures and the table only
+       --no-damage: impulse, force and torque figures and the tables only;
+       --twist: the blade setting of the runs in degrees (default the scene's 35.8 13.1)
 
 HEIGHT is the impact height above the blade root in m. Writes into OUTDIR:
-impulse_per_blade.png, force_per_blade.png, damage_<height>.png, results.md.
+impulse_per_blade.png, force_per_blade.png, torque_per_blade.png,
+damage_<height>.png, results.md and budget.md (where the impulse goes: the
+angular and axial balances, see budget()).
 """
 import json
 import math
@@ -28,6 +31,7 @@ BIRD_MASS = 2.5  # kg
 BIRD_SPEED = 92.0  # m/s, axial
 OMEGA = 226.8  # rad/s
 R_ROOT = 0.42  # m
+R_TIP = 1.42  # m
 SOURCE_ANALYTIC = {0.3: 456.0, 0.5: 546.0, 0.75: 670.0}  # N s, source's m v_r
 SHARE_SHOWN = 0.01  # blades with at least this share of m v_r are plotted
 MODES = [("damage_ft", "fibre tension"), ("damage_fc", "fibre compression"),
@@ -69,9 +73,21 @@ def analyse(height, run):
             "vector": float(np.linalg.norm(part["impulse_vector_Ns"])),
             "peak": part["peak_force_N"],
             "eroded": part["eroded_elements"],
+            "torque": h.get(f"torque_{name}_N_m"),
+            "angular_impulse": part.get("angular_impulse_Nms"),
+            "frame_impulse": part.get("spinning_frame_impulse_Ns"),
         })
     return {"height": height, "run": run, "time": h["time_s"], "mvr": mvr, "blades": blades,
             "summary": summary}
+
+
+def bird_at_start(run):
+    """Mass, sum m r^2 about the axis and mean axial speed of the particles
+    in the first snapshot."""
+    with h5py.File(run / "particles.h5", "r") as f:
+        first = f[sorted(k for k in f if k.startswith("snapshot"))[0]]
+        m, x, v = first["mass"][()], first["position"][()], first["velocity"][()]
+    return m.sum(), float((m * (x[:, 0] ** 2 + x[:, 1] ** 2)).sum()), float(np.average(v[:, 2], weights=m))
 
 
 def loaded(result):
@@ -113,6 +129,59 @@ def plot_force(results, out):
             ax.plot(1e3 * r["time"], 1e-3 * b["force"], lw=0.8, label=b["name"])
         ax.set_title(f"{r['height']:.2f} m above root", fontsize=9)
     finish(fig, axes, "contact force on the blade (kN)", out / "force_per_blade.png")
+
+
+def plot_torque(results, out):
+    fig, axes = plt.subplots(1, len(results), figsize=(4.2 * len(results), 3.6), sharey=True, squeeze=False)
+    for ax, r in zip(axes[0], results):
+        total = np.zeros_like(r["time"])
+        for b in r["blades"]:
+            if b["torque"] is not None:
+                total += b["torque"]
+        ax.plot(1e3 * r["time"], 1e-3 * total, color="0.6", lw=2.0, label="fan (sum)")
+        for b in loaded(r):
+            if b["torque"] is not None:
+                ax.plot(1e3 * r["time"], 1e-3 * b["torque"], lw=0.8, label=b["name"])
+        ax.set_title(f"{r['height']:.2f} m above root", fontsize=9)
+    finish(fig, axes, "contact torque about the axis (kN m)", out / "torque_per_blade.png")
+
+
+def budget(results, out, twist):
+    """Where the impulse goes. Two balances hold exactly for the bird as a
+    whole (tests/contact/test_shell_scene.cpp, SpinningBladeRecordsTorque...):
+    the blades' angular impulse about the axis is minus the bird's angular
+    momentum change, and their axial impulse is minus its axial momentum
+    change. Normalised by what stopping the bird on the blades at the radius
+    each particle started at takes, j = -sum J / (Omega sum m r0^2) and
+    a = sum I_axial / (m V_p): j > 1 the bird was carried outward at blade
+    speed, j < 1 part of it left before it was brought up to blade speed;
+    a > 1 it was thrown back upstream. For contacts at the impact radius the
+    face-normal impulse is j cos^2 phi + a sin^2 phi of m v_r (phi: chord
+    angle to the axis; with the face normal to v_r, cos phi = Omega r / v_r).
+    The face-normal impulse itself comes from each blade's impulse in its
+    turning frame; the sum of normal forces also counts loads on the edges
+    and the back faces."""
+    lines = ["| height above root (m) | sum of normal impulses / m v_r | face-normal impulse / m v_r "
+             "| j, angular | a, axial | j cos²φ + a sin²φ | fan angular impulse (N m s) | peak fan torque (kN m) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for r in results:
+        if any(b["frame_impulse"] is None for b in r["blades"]):
+            continue  # a run from before the torque records
+        mass, mr2, v_p = bird_at_start(r["run"])
+        radius = R_ROOT + r["height"]
+        phi = math.radians(twist[0] + (radius - R_ROOT) / (R_TIP - R_ROOT) * (twist[1] - twist[0]))
+        tangential = sum(b["frame_impulse"]["tangential"] for b in r["blades"])
+        axial = sum(b["frame_impulse"]["axial"] for b in r["blades"])
+        angular = sum(b["angular_impulse"] for b in r["blades"])
+        face = -math.cos(phi) * tangential + math.sin(phi) * axial
+        j, a = -angular / (OMEGA * mr2), axial / (mass * v_p)
+        c2 = math.cos(phi) ** 2
+        torque = sum(b["torque"] for b in r["blades"])
+        normal = sum(b["impulse"] for b in r["blades"])
+        lines.append(f"| {r['height']:.2f} | {normal / r['mvr']:.1%} | {face / r['mvr']:.1%} | {j:.3f} | {a:.3f} | "
+                     f"{j * c2 + a * (1 - c2):.1%} | {angular:.0f} | {1e-3 * np.abs(torque).max():.0f} |")
+    (out / "budget.md").write_text("\n".join(lines) + "\n")
+    print("\n".join(lines))
 
 
 def plot_damage(r, out):
@@ -186,6 +255,11 @@ def table(results, out, damage_files):
 def main(argv):
     damage_maps = "--no-damage" not in argv
     argv = [a for a in argv if a != "--no-damage"]
+    twist = (35.8, 13.1)  # cases/scenes/fan_bird.toml
+    if "--twist" in argv:
+        k = argv.index("--twist")
+        twist = (float(argv[k + 1]), float(argv[k + 2]))
+        del argv[k:k + 3]
     if len(argv) < 3:
         sys.exit(__doc__)
     out = Path(argv[1])
@@ -196,6 +270,8 @@ def main(argv):
         results.append(analyse(float(height), Path(run)))
     plot_impulse(results, out)
     plot_force(results, out)
+    plot_torque(results, out)
+    budget(results, out, twist)
     damage = [plot_damage(r, out) for r in results] if damage_maps else []
     table(results, out, damage)
 

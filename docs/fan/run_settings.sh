@@ -20,7 +20,7 @@ for setting in 44:15.7:le 34:5.7:te; do
     "$FOISPH" run "$SCENE" --out "$RUNS/${tag}_h$h" --set "$pos" --set shell.fan.twist_root=$root \
       --set shell.fan.twist_tip=$tip --set "$PRE" "$@"
   done
-  /usr/bin/python3 docs/fan/plot_fan.py --no-damage docs/fan/setting_$tag 0.3="$RUNS/${tag}_h030" 0.5="$RUNS/${tag}_h050" \
+  /usr/bin/python3 docs/fan/plot_fan.py --no-damage --twist $root $tip docs/fan/setting_$tag 0.3="$RUNS/${tag}_h030" 0.5="$RUNS/${tag}_h050" \
     0.75="$RUNS/${tag}_h075"
 done
 /usr/bin/python3 docs/fan/plot_blade_frame.py docs/fan/blade_frame_075.png 0.75 \
