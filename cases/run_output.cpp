@@ -56,12 +56,12 @@ void RunOutput::write_history_header(const Simulation& sim) {
   for (const auto& w : sim.walls()) std::fprintf(history_, ",force_%s_N", w.name.c_str());
   for (const auto& w : sim.walls())
     if (w.pressure_disc_radius > 0.0) std::fprintf(history_, ",disc_pressure_%s_Pa", w.name.c_str());
-  if (const ShellStage* shells = sim.shells())
+  if (const ShellStage* shells = sim.shells()) {
     for (std::size_t k = 0; k < shells->n_parts(); ++k)
       std::fprintf(history_, ",force_%s_N", shells->part_name(k).c_str());
-  if (const ShellStage* shells = sim.shells())
     for (std::size_t k = 0; k < shells->n_parts(); ++k)
       if (shells->spinning(k)) std::fprintf(history_, ",torque_%s_N_m", shells->part_name(k).c_str());
+  }
   std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J");
   // Shell energies after the particle columns (shell-less files are unchanged).
   if (sim.shells()) std::fprintf(history_, ",shell_kinetic_J,shell_internal_J,hourglass_J,eroded_J");

@@ -394,7 +394,7 @@ std::size_t ShellStage::bytes() const {
     b += p.point_states().size() * sizeof(shells::PointState);
   }
   for (const auto& c : contacts_) b += c.contact.bytes();
-  b += capacity_bytes(loads_) + capacity_bytes(records_);
+  b += capacity_bytes(loads_) + capacity_bytes(records_) + capacity_bytes(hubs_) + capacity_bytes(torques_);
   return b;
 }
 
