@@ -49,27 +49,49 @@ ParameterSchema& ParameterSchema::optional_real(std::string key, Dimension dim, 
   return add({std::move(key), ParamType::real, dim, Presence::optional, {}, range, {}, std::move(doc)});
 }
 ParameterSchema& ParameterSchema::integer(std::string key, std::int64_t def, Range range, std::string doc) {
-  return add({std::move(key), ParamType::integer, Dimension::dimensionless, Presence::defaulted, def, range, {},
+  return add({std::move(key),
+              ParamType::integer,
+              Dimension::dimensionless,
+              Presence::defaulted,
+              def,
+              range,
+              {},
               std::move(doc)});
 }
 ParameterSchema& ParameterSchema::boolean(std::string key, bool def, std::string doc) {
-  return add({std::move(key), ParamType::boolean, Dimension::dimensionless, Presence::defaulted, def, {}, {},
-              std::move(doc)});
+  return add(
+      {std::move(key), ParamType::boolean, Dimension::dimensionless, Presence::defaulted, def, {}, {}, std::move(doc)});
 }
 ParameterSchema& ParameterSchema::string(std::string key, std::string def, std::vector<std::string> choices,
                                          std::string doc) {
-  return add({std::move(key), ParamType::string, Dimension::dimensionless, Presence::defaulted, std::move(def),
-              {}, std::move(choices), std::move(doc)});
+  return add({std::move(key),
+              ParamType::string,
+              Dimension::dimensionless,
+              Presence::defaulted,
+              std::move(def),
+              {},
+              std::move(choices),
+              std::move(doc)});
 }
-ParameterSchema& ParameterSchema::required_string(std::string key, std::vector<std::string> choices,
-                                                  std::string doc) {
-  return add({std::move(key), ParamType::string, Dimension::dimensionless, Presence::required, {}, {},
-              std::move(choices), std::move(doc)});
+ParameterSchema& ParameterSchema::required_string(std::string key, std::vector<std::string> choices, std::string doc) {
+  return add({std::move(key),
+              ParamType::string,
+              Dimension::dimensionless,
+              Presence::required,
+              {},
+              {},
+              std::move(choices),
+              std::move(doc)});
 }
-ParameterSchema& ParameterSchema::optional_string(std::string key, std::vector<std::string> choices,
-                                                  std::string doc) {
-  return add({std::move(key), ParamType::string, Dimension::dimensionless, Presence::optional, {}, {},
-              std::move(choices), std::move(doc)});
+ParameterSchema& ParameterSchema::optional_string(std::string key, std::vector<std::string> choices, std::string doc) {
+  return add({std::move(key),
+              ParamType::string,
+              Dimension::dimensionless,
+              Presence::optional,
+              {},
+              {},
+              std::move(choices),
+              std::move(doc)});
 }
 ParameterSchema& ParameterSchema::vector3(std::string key, Dimension dim, Vec3 def, std::string doc) {
   return add({std::move(key), ParamType::vector3, dim, Presence::defaulted, def, {}, {}, std::move(doc)});
@@ -79,8 +101,14 @@ ParameterSchema& ParameterSchema::optional_vector3(std::string key, Dimension di
 }
 ParameterSchema& ParameterSchema::string_list(std::string key, std::vector<std::string> def,
                                               std::vector<std::string> choices, std::string doc) {
-  return add({std::move(key), ParamType::string_list, Dimension::dimensionless, Presence::defaulted,
-              std::move(def), {}, std::move(choices), std::move(doc)});
+  return add({std::move(key),
+              ParamType::string_list,
+              Dimension::dimensionless,
+              Presence::defaulted,
+              std::move(def),
+              {},
+              std::move(choices),
+              std::move(doc)});
 }
 ParameterSchema& ParameterSchema::table(std::string key, Presence presence, std::string doc) {
   return add({std::move(key), ParamType::table, Dimension::dimensionless, presence, {}, {}, {}, std::move(doc)});
@@ -111,13 +139,11 @@ std::string quoted_list(const std::vector<std::string>& v) {
 
 std::string type_words(const ParamDecl& d) {
   switch (d.type) {
-    case ParamType::real:
-      return d.dim == Dimension::dimensionless ? "number" : "number, " + si_unit(d.dim);
+    case ParamType::real: return d.dim == Dimension::dimensionless ? "number" : "number, " + si_unit(d.dim);
     case ParamType::integer: return "integer";
     case ParamType::boolean: return "true/false";
     case ParamType::string: return d.choices.empty() ? "string" : "one of " + quoted_list(d.choices);
-    case ParamType::vector3:
-      return d.dim == Dimension::dimensionless ? "[x, y, z]" : "[x, y, z] " + si_unit(d.dim);
+    case ParamType::vector3: return d.dim == Dimension::dimensionless ? "[x, y, z]" : "[x, y, z] " + si_unit(d.dim);
     case ParamType::string_list: return "array of strings from " + quoted_list(d.choices);
     case ParamType::table: return "table";
     case ParamType::custom: return "see doc";
@@ -131,15 +157,20 @@ std::string default_words(const ParamDecl& d) {
   return std::visit(
       [&](const auto& v) -> std::string {
         using T = std::decay_t<decltype(v)>;
-        if constexpr (std::is_same_v<T, std::monostate>) return "optional";
+        if constexpr (std::is_same_v<T, std::monostate>)
+          return "optional";
         else if constexpr (std::is_same_v<T, double>)
           return "default " + format_number(v) + (si_unit(d.dim).empty() ? "" : " " + si_unit(d.dim));
-        else if constexpr (std::is_same_v<T, std::int64_t>) return "default " + std::to_string(v);
-        else if constexpr (std::is_same_v<T, bool>) return std::string("default ") + (v ? "true" : "false");
-        else if constexpr (std::is_same_v<T, std::string>) return "default \"" + v + "\"";
+        else if constexpr (std::is_same_v<T, std::int64_t>)
+          return "default " + std::to_string(v);
+        else if constexpr (std::is_same_v<T, bool>)
+          return std::string("default ") + (v ? "true" : "false");
+        else if constexpr (std::is_same_v<T, std::string>)
+          return "default \"" + v + "\"";
         else if constexpr (std::is_same_v<T, Vec3>)
           return "default [" + format_number(v[0]) + ", " + format_number(v[1]) + ", " + format_number(v[2]) + "]";
-        else return "default [" + quoted_list(v) + "]";
+        else
+          return "default [" + quoted_list(v) + "]";
       },
       d.default_value);
 }
@@ -187,8 +218,8 @@ std::string where_node(const SceneSource& source, const toml::source_region& reg
   return source.file + ":" + std::to_string(region.begin.line);
 }
 
-ParameterReader::ParameterReader(const toml::table& table, const ParameterSchema& schema,
-                                 const SceneSource& source, std::string path, std::string what)
+ParameterReader::ParameterReader(const toml::table& table, const ParameterSchema& schema, const SceneSource& source,
+                                 std::string path, std::string what)
     : table_(table), schema_(schema), source_(source), path_(std::move(path)), what_(std::move(what)) {}
 
 const ParamDecl& ParameterReader::decl(const std::string& key) const {
@@ -218,16 +249,14 @@ void ParameterReader::check_keys() const {
       loc = source_.file + ": command line (--set " + it->second + ")";
     else
       loc = where_node(source_, k.source().begin.line ? k.source() : v.source());
-    throw SceneError(loc + ": unknown key '" + key + "' in " + what_ + " (allowed: " + schema_.key_list() + ")" +
-                     hint);
+    throw SceneError(loc + ": unknown key '" + key + "' in " + what_ + " (allowed: " + schema_.key_list() + ")" + hint);
   }
   for (const auto& d : schema_.decls()) {
     if (d.presence != Presence::required || table_.contains(d.key)) continue;
     std::string detail = type_words(d);
     if ((d.type == ParamType::real || d.type == ParamType::integer) && (d.range.lo || d.range.hi))
       detail += ", " + d.range.describe(si_unit(d.dim));
-    throw SceneError(where_table() + ": missing key '" + d.key + "' in " + what_ + " (" + d.doc + "; " + detail +
-                     ")");
+    throw SceneError(where_table() + ": missing key '" + d.key + "' in " + what_ + " (" + d.doc + "; " + detail + ")");
   }
 }
 
@@ -253,9 +282,7 @@ void ParameterReader::fail_at(const std::string& key, const std::string& message
   throw SceneError(where(key) + ": " + message);
 }
 
-void ParameterReader::fail_table(const std::string& message) const {
-  throw SceneError(where_table() + ": " + message);
-}
+void ParameterReader::fail_table(const std::string& message) const { throw SceneError(where_table() + ": " + message); }
 
 bool ParameterReader::has(const std::string& key) const {
   decl(key);
@@ -272,8 +299,8 @@ void ParameterReader::check_range(double v, const ParamDecl& d, const std::strin
     const std::string shown = format_number(v) + (si_unit(d.dim).empty() ? "" : " " + si_unit(d.dim));
     const toml::node* n = table_.get(key);
     const std::string written = (n && n->is_string()) ? " (" + shown + ")" : "";
-    fail_value(key, "must be " + std::string(d.range.lo && d.range.hi ? "in " : "") +
-                        d.range.describe(si_unit(d.dim)) + written);
+    fail_value(key, "must be " + std::string(d.range.lo && d.range.hi ? "in " : "") + d.range.describe(si_unit(d.dim)) +
+                        written);
   }
 }
 
@@ -292,11 +319,11 @@ double ParameterReader::to_real(const toml::node& n, const ParamDecl& d, const s
       fail_value(key, e.what());
     }
   } else {
-    fail_value(key, what + " must be a number" +
-                        (d.dim == Dimension::dimensionless
-                             ? std::string()
-                             : " (in " + si_unit(d.dim) + ") or a string with a unit, e.g. \"" +
-                                   unit_example(d.dim) + "\""));
+    fail_value(
+        key, what + " must be a number" +
+                 (d.dim == Dimension::dimensionless
+                      ? std::string()
+                      : " (in " + si_unit(d.dim) + ") or a string with a unit, e.g. \"" + unit_example(d.dim) + "\""));
   }
   if (!std::isfinite(v)) fail_value(key, what + " must be finite");
   return v;
@@ -334,8 +361,7 @@ std::int64_t ParameterReader::integer(const std::string& key) const {
   }
   if (!i) fail_value(key, "must be an integer" + range);
   const std::int64_t v = i->get();
-  if (!d.range.contains(static_cast<double>(v)))
-    fail_value(key, "must be an integer" + range);
+  if (!d.range.contains(static_cast<double>(v))) fail_value(key, "must be an integer" + range);
   return v;
 }
 

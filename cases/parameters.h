@@ -30,7 +30,7 @@ struct Range {
   std::optional<Bound> lo, hi;
 
   static Range any() { return {}; }
-  static Range positive() { return {Bound{0.0, true}, std::nullopt}; }      ///< (0, inf)
+  static Range positive() { return {Bound{0.0, true}, std::nullopt}; }       ///< (0, inf)
   static Range non_negative() { return {Bound{0.0, false}, std::nullopt}; }  ///< [0, inf)
   static Range at_least(double a) { return {Bound{a, false}, std::nullopt}; }
   static Range above(double a) { return {Bound{a, true}, std::nullopt}; }
@@ -115,8 +115,8 @@ class ParameterReader {
  public:
   /// path: key path prefix for messages and overrides ("run", "body.bird",
   /// "material.bird.eos"); what: the table in words ("[[body]] 'bird'").
-  ParameterReader(const toml::table& table, const ParameterSchema& schema, const SceneSource& source,
-                  std::string path, std::string what);
+  ParameterReader(const toml::table& table, const ParameterSchema& schema, const SceneSource& source, std::string path,
+                  std::string what);
 
   /// Throws on an undeclared key or a missing required key. Call first.
   void check_keys() const;

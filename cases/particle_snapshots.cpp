@@ -93,13 +93,20 @@ void ParticleSnapshotWriter::write(const sph::ParticleSet& P, double time, std::
   std::vector<std::int32_t> material(P.material.begin(), P.material.end());
   write_dataset(group, "material", H5T_NATIVE_INT32, material.data(), n, 1);
   for (const std::string& f : fields_) {
-    if (f == "velocity") write_vectors(group, "velocity", P.v);
-    else if (f == "acceleration") write_vectors(group, "acceleration", P.a);
-    else if (f == "density") write_scalars(group, "density", P.rho);
-    else if (f == "pressure") write_scalars(group, "pressure", P.p);
-    else if (f == "energy") write_scalars(group, "energy", P.e);
-    else if (f == "smoothing_length") write_scalars(group, "smoothing_length", P.h);
-    else if (f == "sound_speed") write_scalars(group, "sound_speed", P.c);
+    if (f == "velocity")
+      write_vectors(group, "velocity", P.v);
+    else if (f == "acceleration")
+      write_vectors(group, "acceleration", P.a);
+    else if (f == "density")
+      write_scalars(group, "density", P.rho);
+    else if (f == "pressure")
+      write_scalars(group, "pressure", P.p);
+    else if (f == "energy")
+      write_scalars(group, "energy", P.e);
+    else if (f == "smoothing_length")
+      write_scalars(group, "smoothing_length", P.h);
+    else if (f == "sound_speed")
+      write_scalars(group, "sound_speed", P.c);
   }
   H5Gclose(group);
   H5Fflush(file_, H5F_SCOPE_GLOBAL);
@@ -123,9 +130,8 @@ void ParticleSnapshotWriter::write_xdmf() const {
           << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
       auto attribute = [&](const char* name, bool vector, const char* type, int precision) {
         out << "  <Attribute Name=\"" << name << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
-            << "\" Center=\"Node\"><DataItem Dimensions=\"" << s.n << (vector ? " 3" : "") << "\" NumberType=\""
-            << type << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << at << name
-            << "</DataItem></Attribute>\n";
+            << "\" Center=\"Node\"><DataItem Dimensions=\"" << s.n << (vector ? " 3" : "") << "\" NumberType=\"" << type
+            << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << at << name << "</DataItem></Attribute>\n";
       };
       attribute("id", false, "UInt", 4);
       attribute("mass", false, "Float", 8);

@@ -59,7 +59,8 @@ std::optional<shells::PreloadState> read_preload(const std::filesystem::path& pa
       s.points.push_back(q);
     }
     const auto hg = read_doubles(file, "hourglass", 5, where);
-    for (std::size_t i = 0; i < hg.size(); i += 5) s.hourglass.push_back({hg[i], hg[i + 1], hg[i + 2], hg[i + 3], hg[i + 4]});
+    for (std::size_t i = 0; i < hg.size(); i += 5)
+      s.hourglass.push_back({hg[i], hg[i + 1], hg[i + 2], hg[i + 3], hg[i + 4]});
     const auto st = read_doubles(file, "strain", 6, where);
     for (std::size_t i = 0; i < st.size(); i += 6)
       s.strain.push_back({st[i], st[i + 1], st[i + 2], st[i + 3], st[i + 4], st[i + 5]});
@@ -86,8 +87,7 @@ std::optional<shells::PreloadState> read_preload(const std::filesystem::path& pa
   return s;
 }
 
-void write_preload(const std::filesystem::path& path, const std::string& fingerprint,
-                   const shells::PreloadState& s) {
+void write_preload(const std::filesystem::path& path, const std::string& fingerprint, const shells::PreloadState& s) {
   const std::filesystem::path tmp = path.string() + ".tmp";
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);

@@ -11,12 +11,33 @@ namespace foisph::cases {
 namespace {
 
 // Element type traits for the arrays a restart holds.
-template <class T> struct H5Type;
-template <> struct H5Type<double> { static hid_t id() { return H5T_NATIVE_DOUBLE; } static constexpr int cols = 1; };
-template <> struct H5Type<std::uint16_t> { static hid_t id() { return H5T_NATIVE_UINT16; } static constexpr int cols = 1; };
-template <> struct H5Type<std::uint32_t> { static hid_t id() { return H5T_NATIVE_UINT32; } static constexpr int cols = 1; };
-template <> struct H5Type<sph::Vec3> { static hid_t id() { return H5T_NATIVE_DOUBLE; } static constexpr int cols = 3; };
-template <> struct H5Type<sph::Mat3> { static hid_t id() { return H5T_NATIVE_DOUBLE; } static constexpr int cols = 9; };
+template <class T>
+struct H5Type;
+template <>
+struct H5Type<double> {
+  static hid_t id() { return H5T_NATIVE_DOUBLE; }
+  static constexpr int cols = 1;
+};
+template <>
+struct H5Type<std::uint16_t> {
+  static hid_t id() { return H5T_NATIVE_UINT16; }
+  static constexpr int cols = 1;
+};
+template <>
+struct H5Type<std::uint32_t> {
+  static hid_t id() { return H5T_NATIVE_UINT32; }
+  static constexpr int cols = 1;
+};
+template <>
+struct H5Type<sph::Vec3> {
+  static hid_t id() { return H5T_NATIVE_DOUBLE; }
+  static constexpr int cols = 3;
+};
+template <>
+struct H5Type<sph::Mat3> {
+  static hid_t id() { return H5T_NATIVE_DOUBLE; }
+  static constexpr int cols = 9;
+};
 
 template <class T>
 void write_array(hid_t loc, const std::string& name, const std::vector<T>& data) {
@@ -45,31 +66,63 @@ void read_array(hid_t loc, const std::string& name, std::vector<T>& data, const 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>
 void for_each_scalar(State& s, F&& f) {
-  f("time", s.time); f("dt", s.dt); f("first_dt", s.first_dt); f("external_work", s.external_work);
-  f("initial_energy", s.initial_energy); f("max_energy_error", s.max_energy_error);
-  f("max_particle_pressure", s.max_particle_pressure); f("max_penetration", s.max_penetration);
-  f("first_contact_time", s.first_contact_time); f("wall_seconds", s.wall_seconds);
-  f("removed_mass", s.removed_mass); f("removed_energy", s.removed_energy); f("initial_mass", s.initial_mass);
+  f("time", s.time);
+  f("dt", s.dt);
+  f("first_dt", s.first_dt);
+  f("external_work", s.external_work);
+  f("initial_energy", s.initial_energy);
+  f("max_energy_error", s.max_energy_error);
+  f("max_particle_pressure", s.max_particle_pressure);
+  f("max_penetration", s.max_penetration);
+  f("first_contact_time", s.first_contact_time);
+  f("wall_seconds", s.wall_seconds);
+  f("removed_mass", s.removed_mass);
+  f("removed_energy", s.removed_energy);
+  f("initial_mass", s.initial_mass);
 }
 
 template <class State, class F>
 void for_each_count(State& s, F&& f) {
-  f("steps", s.steps); f("removed_particles", s.removed_particles);
-  f("sound_speed_clamps", s.sound_speed_clamps); f("tension_clips", s.tension_clips);
+  f("steps", s.steps);
+  f("removed_particles", s.removed_particles);
+  f("sound_speed_clamps", s.sound_speed_clamps);
+  f("tension_clips", s.tension_clips);
 }
 
 template <class Particles, class F>
 void for_each_particle_array(Particles& P, F&& f) {
-  f("x", P.x); f("v", P.v); f("m", P.m); f("rho", P.rho); f("h", P.h); f("p", P.p); f("c", P.c);
-  f("material", P.material); f("S", P.S); f("a", P.a); f("drho", P.drho); f("de", P.de);
-  f("f_ext", P.f_ext); f("e", P.e); f("h0", P.h0); f("eps_min", P.eps_min); f("id", P.id); f("body", P.body);
-  f("v_old", P.v_old); f("rho_old", P.rho_old); f("e_old", P.e_old);
+  f("x", P.x);
+  f("v", P.v);
+  f("m", P.m);
+  f("rho", P.rho);
+  f("h", P.h);
+  f("p", P.p);
+  f("c", P.c);
+  f("material", P.material);
+  f("S", P.S);
+  f("a", P.a);
+  f("drho", P.drho);
+  f("de", P.de);
+  f("f_ext", P.f_ext);
+  f("e", P.e);
+  f("h0", P.h0);
+  f("eps_min", P.eps_min);
+  f("id", P.id);
+  f("body", P.body);
+  f("v_old", P.v_old);
+  f("rho_old", P.rho_old);
+  f("e_old", P.e_old);
 }
 
 template <class H, class F>
 void for_each_history_series(H& h, F&& f) {
-  f("time", h.time); f("dt", h.dt); f("force", h.force); f("kinetic", h.kinetic);
-  f("internal", h.internal); f("contact", h.contact); f("total", h.total);
+  f("time", h.time);
+  f("dt", h.dt);
+  f("force", h.force);
+  f("kinetic", h.kinetic);
+  f("internal", h.internal);
+  f("contact", h.contact);
+  f("total", h.total);
 }
 
 }  // namespace
@@ -119,7 +172,8 @@ void write_restart(const std::filesystem::path& path, const Simulation& sim, con
 
 RestartData read_restart(const std::filesystem::path& path) {
   const std::string name = path.string();
-  if (!std::filesystem::exists(path)) throw std::runtime_error(name + ": no restart file (a run writes it at each snapshot interval)");
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error(name + ": no restart file (a run writes it at each snapshot interval)");
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
   const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
   if (file < 0) throw std::runtime_error(name + ": not a readable HDF5 restart file");

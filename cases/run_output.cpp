@@ -117,8 +117,7 @@ void RunOutput::finish(const Simulation& sim, const std::string& status, const s
   for (std::size_t k = 0; k < sim.probes().size(); ++k) {
     const std::string name = sim.scene().probes[k].name;
     sim.probes()[k].write_history_csv((dir_ / (name + "_ingestion.csv")).string());
-    sim.probes()[k].grid().write((dir_ / (name + "_ingestion.vdb")).string(),
-                                 {{"units", "kg"}, {"probe", name}});
+    sim.probes()[k].grid().write((dir_ / (name + "_ingestion.vdb")).string(), {{"units", "kg"}, {"probe", name}});
   }
   nlohmann::json summary = sim.summary();
   summary["status"] = status;

@@ -35,8 +35,7 @@ const ParameterSchema& run_schema() {
                 "time integrator (leapfrog = drift-kick-drift; scenes with [[shell]] parts use velocity_verlet)")
         .real("first_step_factor", D::dimensionless, d.first_step_factor, Range::open_closed(0, 1),
               "first dt = factor * CFL estimate (safe first step)")
-        .real("max_dt_growth", D::dimensionless, d.max_dt_growth, Range::open_closed(1, 2),
-              "dt_{n+1} <= growth * dt_n")
+        .real("max_dt_growth", D::dimensionless, d.max_dt_growth, Range::open_closed(1, 2), "dt_{n+1} <= growth * dt_n")
         .real("min_dt_fraction", D::dimensionless, d.min_dt_fraction, Range::open(0, 1),
               "abort when dt < fraction * first dt")
         .real("h_factor", D::dimensionless, d.h_factor, Range::closed(1, 2), "h0 = h_factor * pitch")
@@ -168,7 +167,8 @@ const ParameterSchema& body_schema() {
     p.required_string("name", {}, "body name")
         .required_string("material", {}, "name of a [[material]]")
         .required_string("shape", kShapes, "generator shape")
-        .required_real("pitch", D::length, Range::closed(1e-6, 1), "lattice spacing (from 1 um: a finer lattice would not fit in memory)")
+        .required_real("pitch", D::length, Range::closed(1e-6, 1),
+                       "lattice spacing (from 1 um: a finer lattice would not fit in memory)")
         .required_real("mass", D::mass, Range::positive(), "total mass (exact after generation)")
         .real("diameter", D::length, d.diameter, Range::non_negative(),
               "cylinders, sphere; 0 = from mass, density and aspect_ratio")
@@ -253,15 +253,18 @@ const ParameterSchema& shell_schema() {
         .real("r_tip", D::length, d.r_tip, Range::non_negative(), "blade: tip radius")
         .real("chord_root", D::length, d.chord_root, Range::non_negative(), "blade: chord at the root")
         .real("chord_tip", D::length, d.chord_tip, Range::non_negative(), "blade: chord at the tip")
-        .real("twist_root", D::dimensionless, d.twist_root_deg, Range::closed(-90, 90), "blade: twist at the root, degrees")
-        .real("twist_tip", D::dimensionless, d.twist_tip_deg, Range::closed(-90, 90), "blade: twist at the tip, degrees")
+        .real("twist_root", D::dimensionless, d.twist_root_deg, Range::closed(-90, 90),
+              "blade: twist at the root, degrees")
+        .real("twist_tip", D::dimensionless, d.twist_tip_deg, Range::closed(-90, 90),
+              "blade: twist at the tip, degrees")
         .string("twist_shape", d.twist_shape, {"manufactured", "running"},
                 "blade: what twist_root/twist_tip describe: the mesh as built, or the blade turning at omega "
                 "after its preload (the manufactured twist is then found by repeated relaxations)")
         .vector3("hub_centre", D::length, d.hub_centre, "blade: hub centre on the rotation axis")
         .vector3("axis", D::dimensionless, d.axis, "blade: rotation axis")
         .vector3("radial", D::dimensionless, d.radial, "blade: stacking line direction")
-        .real("omega", D::dimensionless, d.omega, Range::any(), "blade: hub speed, rad/s (root nodes on the rotating hub)")
+        .real("omega", D::dimensionless, d.omega, Range::any(),
+              "blade: hub speed, rad/s (root nodes on the rotating hub)")
         .boolean("preload", d.preload,
                  "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, physics.md §6); "
                  "false: start in rigid rotation, unstressed")
@@ -295,7 +298,8 @@ const ParameterSchema& shell_schema() {
         .string("hourglass", d.hourglass, {"viscous", "stiffness"}, "hourglass control of reduced_bt")
         .real("hourglass_coefficient", D::dimensionless, d.hourglass_coefficient, Range::open_closed(0, 0.5),
               "hourglass coefficient")
-        .string_list("clamp", d.clamp, {"all", "x_min", "x_max", "y_min", "y_max", "root", "tip", "leading_edge", "trailing_edge"},
+        .string_list("clamp", d.clamp,
+                     {"all", "x_min", "x_max", "y_min", "y_max", "root", "tip", "leading_edge", "trailing_edge"},
                      "node sets fixed in all six dofs")
         .integer("erosion_failed_layers", d.erosion_failed_layers, Range::closed(0, 1000),
                  "erode an element when this many layers failed (0 = all)")
@@ -316,9 +320,9 @@ struct TopTable {
 };
 
 const TopTable kTopTables[] = {
-    {"run", false, run_schema},         {"output", false, output_schema}, {"material", true, material_schema},
-    {"body", true, body_schema},        {"wall", true, wall_schema},      {"contact", true, contact_schema},
-    {"probe", true, probe_schema},      {"shell", true, shell_schema},
+    {"run", false, run_schema},    {"output", false, output_schema}, {"material", true, material_schema},
+    {"body", true, body_schema},   {"wall", true, wall_schema},      {"contact", true, contact_schema},
+    {"probe", true, probe_schema}, {"shell", true, shell_schema},
 };
 
 const TopTable* find_top(const std::string& name) {
@@ -329,7 +333,8 @@ const TopTable* find_top(const std::string& name) {
 
 std::string top_list() {
   std::string s;
-  for (const auto& t : kTopTables) s += (s.empty() ? "" : ", ") + std::string(t.array ? "[[" : "[") + t.name + (t.array ? "]]" : "]");
+  for (const auto& t : kTopTables)
+    s += (s.empty() ? "" : ", ") + std::string(t.array ? "[[" : "[") + t.name + (t.array ? "]]" : "]");
   return s;
 }
 
@@ -374,7 +379,9 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     if (s.empty()) fail("empty segment in key path '" + path + "'");
 
   const TopTable* top = find_top(seg[0]);
-  if (!top) fail("unknown table '" + seg[0] + "' in key path '" + path + "' (allowed: run, output, material, body, wall, contact, probe, shell)");
+  if (!top)
+    fail("unknown table '" + seg[0] + "' in key path '" + path +
+         "' (allowed: run, output, material, body, wall, contact, probe, shell)");
 
   toml::table* target = nullptr;
   std::string key;
@@ -392,7 +399,8 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
     if (!target) fail("'" + seg[0] + "' in the scene file is not a table");
   } else {
     if (seg.size() < 3 || seg.size() > 4)
-      fail("key path '" + path + "' must be " + seg[0] + ".<name>.<key>" + (seg[0] == "material" ? " or material.<name>.<eos|artificial_viscosity>.<key>" : ""));
+      fail("key path '" + path + "' must be " + seg[0] + ".<name>.<key>" +
+           (seg[0] == "material" ? " or material.<name>.<eos|artificial_viscosity>.<key>" : ""));
     toml::array* arr = root[seg[0]].as_array();
     std::vector<std::string> names;
     if (arr)
@@ -438,9 +446,11 @@ void apply_override(toml::table& root, const std::string& text, SceneSource& sou
   try {
     parsed = toml::parse("v = " + value, std::string_view("command line"));
   } catch (const toml::parse_error& e) {
-    fail("value '" + value + "' is not a TOML value (" + std::string(e.description()) +
-         "); write numbers bare (" + path + "=4e-3), a value with a unit as a quoted TOML string "
-         "(--set '" + path + "=\"1 ms\"'), arrays as [x, y, z], text in quotes");
+    fail("value '" + value + "' is not a TOML value (" + std::string(e.description()) + "); write numbers bare (" +
+         path +
+         "=4e-3), a value with a unit as a quoted TOML string "
+         "(--set '" +
+         path + "=\"1 ms\"'), arrays as [x, y, z], text in quotes");
   }
   if (parsed.size() != 1 || !parsed.contains("v")) fail("value '" + value + "' is not a single TOML value");
   toml::node* node = parsed.get("v");
@@ -456,7 +466,8 @@ Vec3 unit_vector(const ParameterReader& r, const std::string& key) {
   Vec3 v = r.vector3(key);
   // Scale by the largest component first so huge entries cannot overflow the norm.
   const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
-  if (!(scale > 0.0) || !std::isfinite(scale)) r.fail_value(key, "must be a finite, non-zero vector (it is normalised)");
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    r.fail_value(key, "must be a finite, non-zero vector (it is normalised)");
   for (auto& x : v) x /= scale;
   const double n = norm(v);
   for (auto& x : v) x /= n;
@@ -516,7 +527,8 @@ eos::Eos read_eos(const toml::table& t, const SceneSource& src, const std::strin
                   double rho0) {
   const ParameterReader type_reader(t, eos_type_schema(), src, path, what);
   if (!t.contains("type"))
-    type_reader.fail_table("missing key 'type' in " + what + " (one of \"gruneisen\", \"tabulated\", \"polynomial\", \"ideal_gas\")");
+    type_reader.fail_table("missing key 'type' in " + what +
+                           " (one of \"gruneisen\", \"tabulated\", \"polynomial\", \"ideal_gas\")");
   const std::string type = type_reader.string("type");
   ParameterReader r(t, eos_schema(type), src, path, what + " with type \"" + type + "\"");
   r.check_keys();
@@ -534,7 +546,9 @@ eos::Eos read_eos(const toml::table& t, const SceneSource& src, const std::strin
     const toml::node* rows = r.node("rows");
     const double gamma = r.real("gamma");
     if (table && rows) r.fail_at("rows", "give either table = \"ice\" or rows in " + r.what() + ", not both");
-    if (!table && !rows) r.fail_table("missing key 'table' or 'rows' in " + r.what() + " (table = \"ice\" or rows = [[eps_v, p, K], ...])");
+    if (!table && !rows)
+      r.fail_table("missing key 'table' or 'rows' in " + r.what() +
+                   " (table = \"ice\" or rows = [[eps_v, p, K], ...])");
     if (table) {
       if (gamma != 0.0) {
         const eos::Tabulated ice = eos::Tabulated::ice(rho0);
@@ -645,13 +659,17 @@ BodySpec read_body(const toml::table& t, const SceneSource& src, const std::stri
   b.direction = unit_vector(r, "direction");
 
   auto not_for_shape = [&](const char* key) {
-    if (r.has(key)) r.fail_at(key, "key '" + std::string(key) + "' does not apply to shape \"" + b.shape + "\" in [[body]] '" + b.name + "'");
+    if (r.has(key))
+      r.fail_at(key, "key '" + std::string(key) + "' does not apply to shape \"" + b.shape + "\" in [[body]] '" +
+                         b.name + "'");
   };
   double smallest = 0.0;  // smallest dimension, for the pitch check
   if (b.shape == "box") {
     for (const char* k : {"diameter", "length", "aspect_ratio"}) not_for_shape(k);
     const auto size = r.optional_vector3("box_size");
-    if (!size) r.fail_table("missing key 'box_size' in [[body]] '" + b.name + "' (shape \"box\": edge lengths [x, y, z] in m, each > 0)");
+    if (!size)
+      r.fail_table("missing key 'box_size' in [[body]] '" + b.name +
+                   "' (shape \"box\": edge lengths [x, y, z] in m, each > 0)");
     for (double x : *size)
       if (!(x > 0.0)) r.fail_value("box_size", "every edge must be > 0 m");
     b.box_size = *size;
@@ -663,7 +681,8 @@ BodySpec read_body(const toml::table& t, const SceneSource& src, const std::stri
       not_for_shape("aspect_ratio");
     } else {
       if (b.diameter > 0.0 && b.length > 0.0 && r.has("aspect_ratio"))
-        r.fail_at("aspect_ratio", "give two of diameter, length and aspect_ratio in [[body]] '" + b.name + "', not all three");
+        r.fail_at("aspect_ratio",
+                  "give two of diameter, length and aspect_ratio in [[body]] '" + b.name + "', not all three");
       if (b.shape == "hemi_cylinder" && b.aspect_ratio < 1.0)
         r.fail_value("aspect_ratio", "must be >= 1 for a hemi_cylinder (the two end caps take one diameter)");
       if (b.diameter > 0.0 && b.length == 0.0) b.length = b.aspect_ratio * b.diameter;
@@ -685,10 +704,14 @@ BodySpec read_body(const toml::table& t, const SceneSource& src, const std::stri
   if (b.shape == "box" || b.diameter > 0.0) {
     constexpr double pi = std::numbers::pi;
     double volume = 0.0;
-    if (b.shape == "box") volume = b.box_size[0] * b.box_size[1] * b.box_size[2];
-    else if (b.shape == "sphere") volume = pi * std::pow(b.diameter, 3) / 6.0;
-    else if (b.shape == "cylinder") volume = pi * b.diameter * b.diameter * b.length / 4.0;
-    else volume = pi * std::pow(b.diameter, 3) / 6.0 + pi * b.diameter * b.diameter * (b.length - b.diameter) / 4.0;
+    if (b.shape == "box")
+      volume = b.box_size[0] * b.box_size[1] * b.box_size[2];
+    else if (b.shape == "sphere")
+      volume = pi * std::pow(b.diameter, 3) / 6.0;
+    else if (b.shape == "cylinder")
+      volume = pi * b.diameter * b.diameter * b.length / 4.0;
+    else
+      volume = pi * std::pow(b.diameter, 3) / 6.0 + pi * b.diameter * b.diameter * (b.length - b.diameter) / 4.0;
     const double implied = b.mass / volume;
     if (implied > 2.0 * mat->density || implied < 0.5 * mat->density)
       r.fail_value("mass", "in the given size (" + format_number(volume) + " m^3) implies a density of " +
@@ -706,7 +729,8 @@ BodySpec read_body(const toml::table& t, const SceneSource& src, const std::stri
   if (!velocity && !speed)
     r.fail_table("missing key 'velocity' or 'speed' in [[body]] '" + b.name +
                  "' (velocity = [vx, vy, vz] m/s, or speed in m/s along direction)");
-  if (velocity) b.velocity = *velocity;
+  if (velocity)
+    b.velocity = *velocity;
   else
     for (int k = 0; k < 3; ++k) b.velocity[k] = *speed * b.direction[k];
   return b;
@@ -772,10 +796,27 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
   s.element_size = r.real("element_size");
   const bool plate = s.generator == "plate";
   const char* plate_keys[] = {"length", "width", "origin", "e_length", "e_width"};
-  const char* blade_keys[] = {"r_root", "r_tip", "chord_root", "chord_tip", "twist_root", "twist_tip", "twist_shape",
-                              "hub_centre", "axis", "radial", "omega", "preload", "preload_damping", "preload_tolerance", "preload_file", "count",
-                              "leading_edge_width", "leading_edge_material", "leading_edge_thickness",
-                              "leading_edge_thickness_points", "leading_edge_strain_limit"};
+  const char* blade_keys[] = {"r_root",
+                              "r_tip",
+                              "chord_root",
+                              "chord_tip",
+                              "twist_root",
+                              "twist_tip",
+                              "twist_shape",
+                              "hub_centre",
+                              "axis",
+                              "radial",
+                              "omega",
+                              "preload",
+                              "preload_damping",
+                              "preload_tolerance",
+                              "preload_file",
+                              "count",
+                              "leading_edge_width",
+                              "leading_edge_material",
+                              "leading_edge_thickness",
+                              "leading_edge_thickness_points",
+                              "leading_edge_strain_limit"};
   for (const char* k : plate ? std::span<const char* const>(blade_keys) : std::span<const char* const>(plate_keys))
     if (r.has(k))
       r.fail_at(k, "key '" + std::string(k) + "' does not apply to generator \"" + s.generator + "\" in [[shell]] '" +
@@ -792,8 +833,8 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
     for (int k = 0; k < 3; ++k) dot += s.e_length[k] * s.e_width[k];
     if (std::abs(dot) > 1e-9) r.fail_value("e_width", "must be perpendicular to e_length");
     if (s.element_size > std::min(s.length, s.width))
-      r.fail_value("element_size", "must not exceed the plate's smaller edge (" +
-                                       format_number(std::min(s.length, s.width)) + " m)");
+      r.fail_value("element_size",
+                   "must not exceed the plate's smaller edge (" + format_number(std::min(s.length, s.width)) + " m)");
   } else {
     s.r_root = r.real("r_root");
     s.r_tip = r.real("r_tip");
@@ -855,18 +896,22 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
       std::optional<double> a;
       if (auto i = v.as_integer()) a = static_cast<double>(i->get());
       if (auto f = v.as_floating_point()) a = f->get();
-      if (!a || !(std::abs(*a) <= 180.0)) r.fail_value("layup", "every ply angle must be a number in [-180, 180] degrees");
+      if (!a || !(std::abs(*a) <= 180.0))
+        r.fail_value("layup", "every ply angle must be a number in [-180, 180] degrees");
       s.layup_deg.push_back(*a);
     }
   }
   const bool ply_material = std::find(kPlyMaterials.begin(), kPlyMaterials.end(), s.material) != kPlyMaterials.end();
   if (ply_material) {
-    if (s.layup_deg.empty()) r.fail_table("missing key 'layup' in [[shell]] '" + s.name + "' (material '" + s.material + "' is a ply material)");
+    if (s.layup_deg.empty())
+      r.fail_table("missing key 'layup' in [[shell]] '" + s.name + "' (material '" + s.material +
+                   "' is a ply material)");
     if (r.has("thickness")) r.fail_at("thickness", "give ply_thickness and layup for a laminate, not thickness");
     if (!(s.ply_thickness > 0.0)) r.fail_value("ply_thickness", "must be > 0 m for a laminate");
   } else {
     if (r.has("layup") || r.has("ply_thickness"))
-      r.fail_at(r.has("layup") ? "layup" : "ply_thickness", "material '" + s.material + "' is a metal: give thickness, not a lay-up");
+      r.fail_at(r.has("layup") ? "layup" : "ply_thickness",
+                "material '" + s.material + "' is a metal: give thickness, not a lay-up");
     if (!(s.thickness > 0.0)) r.fail_value("thickness", "must be > 0 m for a metal section");
   }
   s.formulation = r.string("formulation");
@@ -901,8 +946,8 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
     if (b.name == c.slave) body = &b;
   }
   if (!body)
-    r.fail_at("slave", "contact '" + name + "' names slave '" + c.slave + "' which no [[body]] defines (defined: " +
-                           join(names) + ")");
+    r.fail_at("slave", "contact '" + name + "' names slave '" + c.slave +
+                           "' which no [[body]] defines (defined: " + join(names) + ")");
   names.clear();
   const WallSpec* wall = nullptr;
   for (const auto& w : walls) {
@@ -948,8 +993,8 @@ std::vector<std::pair<const toml::table*, std::string>> elements(const toml::tab
     const std::string name = element_name(kind, t);
     const std::string where = where_node(src, t.source());
     if (kind != "contact" && !t.contains("name"))
-      throw SceneError(where + ": missing key 'name' in [[" + kind + "]] (allowed: " +
-                       find_top(kind)->schema().key_list() + ")");
+      throw SceneError(where + ": missing key 'name' in [[" + kind +
+                       "]] (allowed: " + find_top(kind)->schema().key_list() + ")");
     if (auto it = seen.find(name); it != seen.end())
       throw SceneError(where + ": duplicate [[" + kind + "]] '" + name + "' (first defined at " + it->second +
                        "); names must be unique");
@@ -967,8 +1012,8 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
     const std::string key(k.str());
     const TopTable* top = find_top(key);
     if (!top)
-      throw SceneError(where_node(src, k.source()) + ": unknown table or key '" + key + "' at the top level (allowed: " +
-                       top_list() + ")");
+      throw SceneError(where_node(src, k.source()) + ": unknown table or key '" + key +
+                       "' at the top level (allowed: " + top_list() + ")");
     if (!top->array && !v.is_table())
       throw SceneError(where_node(src, v.source()) + ": '" + key + "' must be a table, written [" + key + "]");
   }
@@ -1001,9 +1046,10 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
   if (!scene.shells.empty() && scene.run.integrator == "leapfrog") {
     // Shells step kick-drift-kick; the coupled step needs velocity Verlet.
     if (run->contains("integrator"))
-      throw SceneError(ParameterReader(*run, run_schema(), src, "run", "[run]").where("integrator") +
-                       ": run.integrator = \"leapfrog\": a scene with [[shell]] parts needs \"velocity_verlet\" "
-                       "(shells step kick-drift-kick, and contact forces must act at the same time level on both sides)");
+      throw SceneError(
+          ParameterReader(*run, run_schema(), src, "run", "[run]").where("integrator") +
+          ": run.integrator = \"leapfrog\": a scene with [[shell]] parts needs \"velocity_verlet\" "
+          "(shells step kick-drift-kick, and contact forces must act at the same time level on both sides)");
     scene.run.integrator = "velocity_verlet";
   }
   for (const auto& [t, name] : elements(root, "contact", src)) {
@@ -1024,8 +1070,8 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
 
 std::string parse_error_message(const std::string& path, const toml::parse_error& e) {
   const auto& b = e.source().begin;
-  return path + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) + ": malformed TOML: " +
-         std::string(e.description());
+  return path + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
+         ": malformed TOML: " + std::string(e.description());
 }
 
 }  // namespace

@@ -7,9 +7,9 @@
 #include <Eigen/Geometry>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
-#include <cmath>
 #include <limits>
 #include <map>
 #include <optional>
@@ -36,8 +36,8 @@ std::string format_fixed(double v, int digits) {
   return b;
 }
 
-constexpr const char* kCellFields[] = {"von_mises", "plastic_strain", "damage_ft", "damage_fc", "damage_mt",
-                                       "damage_mc"};
+constexpr const char* kCellFields[] = {"von_mises", "plastic_strain", "damage_ft",
+                                       "damage_fc", "damage_mt",      "damage_mc"};
 
 /// Largest |twist of a spanwise row at positions x - the twist the blade spec asks for|, degrees.
 double max_twist_error(const shells::ShellPartSpec& spec, std::span<const Eigen::Vector3d> x) {
@@ -114,18 +114,19 @@ void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) cons
         const auto [nn, ne] = s.sizes[k];
         const std::string at = h5 + ":/" + s.group + "/" + names[k] + "/";
         out << "  <Grid Name=\"" << names[k] << "\" GridType=\"Uniform\">\n"
-            << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << ne
-            << "\"><DataItem Dimensions=\"" << ne << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at
+            << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << ne << "\"><DataItem Dimensions=\""
+            << ne << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at
             << "connectivity</DataItem></Topology>\n"
             << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << nn
             << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
         for (const char* field : {"active", "section"})
-          out << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\""
-              << ne << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << field
-              << "</DataItem></Attribute>\n";
+          out << "    <Attribute Name=\"" << field
+              << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
+              << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << field << "</DataItem></Attribute>\n";
         for (const char* field : kCellFields)
-          out << "    <Attribute Name=\"" << field << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\""
-              << ne << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << field
+          out << "    <Attribute Name=\"" << field
+              << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
+              << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << field
               << "</DataItem></Attribute>\n";
         out << "  </Grid>\n";
       }
@@ -163,8 +164,8 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
                                                  .axis = to_eigen(s.axis),
                                                  .omega = s.omega};
   }
-  p.formulation.kind = s.formulation == "full_2x2" ? shells::ElementFormulation::full_2x2
-                                                   : shells::ElementFormulation::reduced_bt;
+  p.formulation.kind =
+      s.formulation == "full_2x2" ? shells::ElementFormulation::full_2x2 : shells::ElementFormulation::reduced_bt;
   p.formulation.hourglass =
       s.hourglass == "stiffness" ? shells::HourglassControl::stiffness : shells::HourglassControl::viscous;
   p.formulation.hourglass_coefficient = s.hourglass_coefficient;
@@ -174,16 +175,16 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
       lay.plies.push_back(shells::PlySpec{.angle_deg = a, .thickness_m = s.ply_thickness, .material = s.material});
     p.section = lay;
   } else {
-    p.section = shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material,
-                                         .n_points = s.thickness_points};
+    p.section =
+        shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material, .n_points = s.thickness_points};
   }
   if (s.leading_edge_width > 0.0)
-    p.leading_edge = shells::LeadingEdgeStrip{
-        .width = s.leading_edge_width,
-        .section = shells::IsotropicSection{.thickness_m = s.leading_edge_thickness,
-                                            .material = s.leading_edge_material,
-                                            .n_points = s.leading_edge_thickness_points},
-        .strain_limit = s.leading_edge_strain_limit};
+    p.leading_edge =
+        shells::LeadingEdgeStrip{.width = s.leading_edge_width,
+                                 .section = shells::IsotropicSection{.thickness_m = s.leading_edge_thickness,
+                                                                     .material = s.leading_edge_material,
+                                                                     .n_points = s.leading_edge_thickness_points},
+                                 .strain_limit = s.leading_edge_strain_limit};
   for (const std::string& set : s.clamp)
     p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
   p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers,
@@ -222,9 +223,10 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
       twist_correction() = g->second.state.twist_correction_deg;
     parts_.push_back(build(s, spec));
     names_.push_back(s.name);
-    hubs_.push_back(s.generator == "blade" && s.omega != 0.0
-                        ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
-                        : Hub{});
+    hubs_.push_back(
+        s.generator == "blade" && s.omega != 0.0
+            ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
+            : Hub{});
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
     shells::ShellModel& m = parts_.back();
     if (s.generator == "blade" && s.omega != 0.0) {
@@ -258,7 +260,8 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
               search.on_relaxation = [&](int k, const std::vector<double>& error) {
                 double worst = 0.0;
                 for (double e : error) worst = std::max(worst, std::abs(e));
-                say("  relaxation " + std::to_string(k) + ": largest row twist error " + format_fixed(worst, 2) + " deg");
+                say("  relaxation " + std::to_string(k) + ": largest row twist error " + format_fixed(worst, 2) +
+                    " deg");
               };
               found = shells::preload_to_running_twist(spec, library, relax, search);
               cached = found.state;
@@ -273,20 +276,23 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
                                           std::to_string(cached->relaxation.ke_ratio) + ")");
             if (running_twist && !found.converged)
               throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': twist_shape = \"running\": after " +
-                                          std::to_string(found.iterations) + " relaxations the running twist is still " +
+                                          std::to_string(found.iterations) +
+                                          " relaxations the running twist is still " +
                                           format_fixed(found.max_error_deg, 2) + " deg off (" +
                                           format_fixed(search.tolerance_deg, 2) + " deg allowed)");
             if (!s.preload_file.empty()) write_preload(s.preload_file, fingerprint.str(), *cached);
           }
           if (running_twist) {
             if (cached->twist_correction_deg.empty())
-              throw std::runtime_error(s.preload_file + ": preload file holds no manufactured twist for a blade with "
+              throw std::runtime_error(s.preload_file +
+                                       ": preload file holds no manufactured twist for a blade with "
                                        "twist_shape = \"running\" (remove it to relax again)");
             twist_correction() = cached->twist_correction_deg;
             m = build(s, spec);
           }
-          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), to_eigen(s.radial), from_file})
-                      .first;
+          first =
+              group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), to_eigen(s.radial), from_file})
+                  .first;
         }
         shells::PreloadState pre = first->second.state;
         const Eigen::Vector3d axis = to_eigen(s.axis), radial = to_eigen(s.radial), r1 = first->second.radial;
@@ -328,12 +334,12 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     for (std::size_t b = 0; b < scene.bodies.size(); ++b)
       if (scene.bodies[b].name == c.slave) body = b;
     if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
-    contacts_.push_back({static_cast<std::size_t>(k),
-                         contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
-                                                        .penalty_scale = c.penalty_scale,
-                                                        .gap = c.offset_factor * scene.bodies[body].pitch,
-                                                        .friction = c.friction,
-                                                        .damping = c.damping})});
+    contacts_.push_back(
+        {static_cast<std::size_t>(k), contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
+                                                                     .penalty_scale = c.penalty_scale,
+                                                                     .gap = c.offset_factor * scene.bodies[body].pitch,
+                                                                     .friction = c.friction,
+                                                                     .damping = c.damping})});
     contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
   }
   loads_.resize(parts_.size());
@@ -479,30 +485,28 @@ nlohmann::json ShellStage::summary() const {
       vm = std::max(vm, p.element_von_mises(el));
       eps_p = std::max(eps_p, p.element_plastic_strain(el));
     }
-    parts.push_back({{"name", names_[k]},
-                     {"nodes", p.n_nodes()},
-                     {"elements", p.n_elements()},
-                     {"eroded_elements", eroded},
-                     {"preload_relaxation_steps", preload_steps_[k]},
-                     {"preload_from_file", static_cast<bool>(preload_from_file_[k])},
-                     {"eroded_mass_kg", p.eroded_mass()},
-                     {"mass_kg", p.total_mass()},
-                     {"impulse_Ns", R.normal_impulse},
-                     {"impulse_vector_Ns", {R.impulse.x(), R.impulse.y(), R.impulse.z()}},
-                     {"peak_force_N", R.peak_normal_force},
-                     {"contact_work_J", R.contact_work},
-                     {"max_penetration_m", R.max_penetration},
-                     {"max_penetration_time_s", R.max_penetration_time},
-                     {"max_penetration_point_m",
-                      {R.max_penetration_point.x(), R.max_penetration_point.y(), R.max_penetration_point.z()}},
-                     {"max_far_side_particles", R.max_far_side},
-                     {"max_von_mises_Pa", vm},
-                     {"max_plastic_strain", eps_p},
-                     {"energy_J",
-                      {{"kinetic", e.kinetic},
-                       {"internal", e.internal},
-                       {"hourglass", e.hourglass},
-                       {"eroded", e.eroded()}}}});
+    parts.push_back(
+        {{"name", names_[k]},
+         {"nodes", p.n_nodes()},
+         {"elements", p.n_elements()},
+         {"eroded_elements", eroded},
+         {"preload_relaxation_steps", preload_steps_[k]},
+         {"preload_from_file", static_cast<bool>(preload_from_file_[k])},
+         {"eroded_mass_kg", p.eroded_mass()},
+         {"mass_kg", p.total_mass()},
+         {"impulse_Ns", R.normal_impulse},
+         {"impulse_vector_Ns", {R.impulse.x(), R.impulse.y(), R.impulse.z()}},
+         {"peak_force_N", R.peak_normal_force},
+         {"contact_work_J", R.contact_work},
+         {"max_penetration_m", R.max_penetration},
+         {"max_penetration_time_s", R.max_penetration_time},
+         {"max_penetration_point_m",
+          {R.max_penetration_point.x(), R.max_penetration_point.y(), R.max_penetration_point.z()}},
+         {"max_far_side_particles", R.max_far_side},
+         {"max_von_mises_Pa", vm},
+         {"max_plastic_strain", eps_p},
+         {"energy_J",
+          {{"kinetic", e.kinetic}, {"internal", e.internal}, {"hourglass", e.hourglass}, {"eroded", e.eroded()}}}});
     // How far the turning blade's twist is from the twist keys: its untwist
     // for a manufactured shape, the residual for a running one.
     if (std::isfinite(running_twist_error_[k])) parts.back()["running_twist_error_deg"] = running_twist_error_[k];

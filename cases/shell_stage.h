@@ -24,16 +24,16 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& spec);
 
 /// Per master part: what contact did to it over the run.
 struct ShellPartRecord {
-  sph::Vec3 impulse = sph::Vec3::Zero();  ///< N s, integral of the contact force on the part
-  double normal_impulse = 0.0;    ///< N s, integral of the normal force
-  double contact_work = 0.0;      ///< J, work of the contact forces on the part's nodes
-  double peak_normal_force = 0.0; ///< N
-  double max_penetration = 0.0;   ///< m
-  double max_penetration_time = 0.0;  ///< s, end of the step where it occurred
+  sph::Vec3 impulse = sph::Vec3::Zero();                ///< N s, integral of the contact force on the part
+  double normal_impulse = 0.0;                          ///< N s, integral of the normal force
+  double contact_work = 0.0;                            ///< J, work of the contact forces on the part's nodes
+  double peak_normal_force = 0.0;                       ///< N
+  double max_penetration = 0.0;                         ///< m
+  double max_penetration_time = 0.0;                    ///< s, end of the step where it occurred
   sph::Vec3 max_penetration_point = sph::Vec3::Zero();  ///< m, where
-  std::size_t max_far_side = 0;   ///< most particles past a mid-surface at one evaluation
+  std::size_t max_far_side = 0;                         ///< most particles past a mid-surface at one evaluation
   // Spinning parts only (omega != 0):
-  double angular_impulse = 0.0;   ///< N m s, integral of the contact torque about the hub axis
+  double angular_impulse = 0.0;  ///< N m s, integral of the contact torque about the hub axis
   /// N s, the contact force integrated in the part's co-rotating basis
   /// (radial, tangential = axis x radial, axial): the impulse as the blade
   /// feels it, where the inertial `impulse` mixes directions the blade
@@ -139,8 +139,8 @@ class ShellStage {
   std::vector<Contact> contacts_;
   std::vector<contact::ShellLoad> loads_;
   std::vector<ShellPartRecord> records_;
-  std::vector<Hub> hubs_;          ///< by part
-  std::vector<double> torques_;    ///< N m, by part, last evaluation
+  std::vector<Hub> hubs_;                 ///< by part
+  std::vector<double> torques_;           ///< N m, by part, last evaluation
   std::vector<double> power_first_half_;  ///< W, last contact forces . half-step node velocities
   bool forces_initialised_ = false;
   mutable std::unique_ptr<ShellSnapshotWriter> writer_;  // output only, created on the first snapshot

@@ -82,8 +82,8 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     generated.push_back(sph::generate_body(g));
     const sph::GeneratedBody& b = generated.back();
     BodyInfo info{spec.name, b.count(), spec.pitch, b.particle_mass, b.diameter, b.length, b.volume};
-    info.cross_section = g.shape == sph::Shape::Box ? b.volume / b.length
-                                                    : std::numbers::pi * b.diameter * b.diameter / 4.0;
+    info.cross_section =
+        g.shape == sph::Shape::Box ? b.volume / b.length : std::numbers::pi * b.diameter * b.diameter / 4.0;
     bodies_.push_back(info);
     n_total += b.count();
   }
@@ -120,8 +120,9 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     walls_.push_back({w.name, to_vec(w.point), to_vec(w.normal).normalized(), w.pressure_disc_radius});
   if (!scene_.shells.empty()) {
     if (scene_.run.integrator != "velocity_verlet")
-      throw std::invalid_argument("a scene with [[shell]] parts needs run.integrator = \"velocity_verlet\" "
-                                  "(shells step kick-drift-kick)");
+      throw std::invalid_argument(
+          "a scene with [[shell]] parts needs run.integrator = \"velocity_verlet\" "
+          "(shells step kick-drift-kick)");
     shells_ = std::make_unique<ShellStage>(scene_, log);
     history_.shell_force.resize(shells_->n_parts());
     history_.shell_torque.resize(shells_->n_parts());
@@ -130,12 +131,13 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     if (shells_ && shells_->handles_contact(c)) continue;  // particle-shell: the shell stage's
     const std::size_t wi = index_of(walls_, c.master, "wall");
-    contacts_.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty_scale,
-                              c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
+    contacts_.push_back({wi,
+                         {static_cast<std::uint16_t>(bi), c.penalty_scale, c.offset_factor * scene_.bodies[bi].pitch,
+                          c.friction, c.damping}});
   }
   for (const ProbeSpec& p : scene_.probes)
-    probes_.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal),
-                                                         p.splitter_radius, p.outer_radius, p.voxel_size});
+    probes_.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal), p.splitter_radius,
+                                                         p.outer_radius, p.voxel_size});
   wall_loads_.resize(walls_.size());
   history_.wall_force.resize(walls_.size());
   history_.wall_disc_pressure.resize(walls_.size());
@@ -161,8 +163,7 @@ void Simulation::initialise_rates() {
   // A safe first step: a fraction of the CFL estimate on the initial state
   // (the source had to set it by hand, physics.md §2).
   state_.first_dt = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
-  if (shells_)
-    state_.first_dt = std::min(state_.first_dt, scene_.run.shell_dt_factor * shells_->stable_time_step());
+  if (shells_) state_.first_dt = std::min(state_.first_dt, scene_.run.shell_dt_factor * shells_->stable_time_step());
   state_.dt = state_.first_dt;
   evaluate_rates();
   double kinetic = 0.0, internal = 0.0;
@@ -395,14 +396,14 @@ void Simulation::record_history() {
   H.contact.push_back(contact_energy);
   H.total.push_back(total);
   if (state_.initial_energy > 0.0)
-    state_.max_energy_error = std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
+    state_.max_energy_error =
+        std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
 }
 
 void Simulation::update_probes() {
   if (probes_.empty()) return;
   auto t = timer_.time(Stage::Output);
-  for (ingestion::IngestionProbe& probe : probes_)
-    probe.update(state_.time, particles_.id, particles_.x, particles_.m);
+  for (ingestion::IngestionProbe& probe : probes_) probe.update(state_.time, particles_.id, particles_.x, particles_.m);
 }
 
 void Simulation::remove_escaped_particles() {
@@ -423,7 +424,8 @@ void Simulation::remove_escaped_particles() {
   }
   if (!keep.empty()) {
     P.compact(keep);
-    if (P.size() == 0) throw RunAborted("every particle has left the domain at t = " + std::to_string(state_.time) + " s");
+    if (P.size() == 0)
+      throw RunAborted("every particle has left the domain at t = " + std::to_string(state_.time) + " s");
   }
 }
 
@@ -445,11 +447,16 @@ void Simulation::check_state() const {
   const sph::ParticleSet& P = particles_;
   for (std::size_t i = 0; i < P.size(); ++i) {
     const char* field = nullptr;
-    if (!P.x[i].allFinite()) field = "position";
-    else if (!P.v[i].allFinite()) field = "velocity";
-    else if (!std::isfinite(P.rho[i]) || P.rho[i] <= 0.0) field = "density";
-    else if (!std::isfinite(P.e[i])) field = "energy";
-    else if (!std::isfinite(P.p[i])) field = "pressure";
+    if (!P.x[i].allFinite())
+      field = "position";
+    else if (!P.v[i].allFinite())
+      field = "velocity";
+    else if (!std::isfinite(P.rho[i]) || P.rho[i] <= 0.0)
+      field = "density";
+    else if (!std::isfinite(P.e[i]))
+      field = "energy";
+    else if (!std::isfinite(P.p[i]))
+      field = "pressure";
     if (field) {
       std::ostringstream msg;
       msg << "non-finite or invalid " << field << " at step " << state_.steps << ", t = " << state_.time
@@ -462,10 +469,10 @@ void Simulation::check_state() const {
       const shells::ShellModel& m = shells_->part(k);
       for (int n = 0; n < m.n_nodes(); ++n) {
         if (!m.node_active(n)) continue;
-        const char* field = !m.positions()[n].allFinite()             ? "position"
-                            : !m.velocities()[n].allFinite()          ? "velocity"
-                            : !m.angular_velocities()[n].allFinite()  ? "angular velocity"
-                                                                      : nullptr;
+        const char* field = !m.positions()[n].allFinite()            ? "position"
+                            : !m.velocities()[n].allFinite()         ? "velocity"
+                            : !m.angular_velocities()[n].allFinite() ? "angular velocity"
+                                                                     : nullptr;
         if (field) {
           std::ostringstream msg;
           msg << "non-finite " << field << " at step " << state_.steps << ", t = " << state_.time << " s, shell part '"
@@ -487,8 +494,8 @@ void Simulation::check_state() const {
   }
   if (state_.dt < scene_.run.min_dt_fraction * state_.first_dt) {
     std::ostringstream msg;
-    msg << "time step collapsed to " << state_.dt << " s (< " << scene_.run.min_dt_fraction
-        << " x first step " << state_.first_dt << " s) at step " << state_.steps << ", t = " << state_.time << " s";
+    msg << "time step collapsed to " << state_.dt << " s (< " << scene_.run.min_dt_fraction << " x first step "
+        << state_.first_dt << " s) at step " << state_.steps << ", t = " << state_.time << " s";
     throw RunAborted(msg.str());
   }
 }
@@ -593,8 +600,8 @@ nlohmann::json Simulation::summary() const {
     j["eroded_mass_kg"] = eroded_mass;
     j["shell_contact_work_J"] = shells_->contact_work();
     j["particle_contact_work_J"] = state_.external_work;
-    j["shell_energy_final_J"] = {{"kinetic", e.kinetic}, {"internal", e.internal},
-                                 {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
+    j["shell_energy_final_J"] = {
+        {"kinetic", e.kinetic}, {"internal", e.internal}, {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
   }
   if (!probes_.empty()) {
     double core = 0.0, bypass = 0.0;

@@ -7,8 +7,8 @@
 
 #include <nlohmann/json.hpp>
 
-#include "cases/scene.h"
 #include "cases/ingestion/ingestion_probe.h"
+#include "cases/scene.h"
 #include "cases/stage_timer.h"
 #include "contact/rigid_wall.h"
 #include "sph/eos_update.h"
@@ -26,9 +26,9 @@ class ShellStage;
 /// evaluates them), energies at the end of the step.
 struct History {
   std::vector<double> time, dt;
-  std::vector<double> force;                      ///< N, total normal force on all walls
-  std::vector<std::vector<double>> wall_force;    ///< N, per wall
-  std::vector<std::vector<double>> wall_disc_pressure;  ///< Pa, per wall (centre disc)
+  std::vector<double> force;                              ///< N, total normal force on all walls
+  std::vector<std::vector<double>> wall_force;            ///< N, per wall
+  std::vector<std::vector<double>> wall_disc_pressure;    ///< Pa, per wall (centre disc)
   std::vector<double> kinetic, internal, contact, total;  ///< J
   // Scenes with [[shell]] parts only:
   std::vector<std::vector<double>> shell_force;   ///< N, per shell part (normal contact force)
@@ -102,8 +102,7 @@ class Simulation {
   /// saved order, scalars, history and the neighbour list's reference
   /// positions, so the continued run repeats the uninterrupted one.
   void restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
-               const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max,
-               std::size_t neighbour_builds);
+               const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max, std::size_t neighbour_builds);
   /// Shell data allocated for this scene (0 for a scene without shells).
   std::size_t shell_bytes() const;
   /// The shell parts and their contacts; nullptr for a scene without shells.

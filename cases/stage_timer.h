@@ -17,8 +17,7 @@ class StageTimer {
   /// Adds the time until the returned guard is destroyed to `stage`.
   class Scope {
    public:
-    Scope(StageTimer& timer, Stage stage)
-        : timer_(timer), stage_(stage), start_(std::chrono::steady_clock::now()) {}
+    Scope(StageTimer& timer, Stage stage) : timer_(timer), stage_(stage), start_(std::chrono::steady_clock::now()) {}
     ~Scope() {
       timer_.seconds_[static_cast<int>(stage_)] +=
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();

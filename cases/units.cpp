@@ -52,9 +52,16 @@ struct Prefix {
 };
 
 constexpr Prefix kPrefixes[] = {
-    {"T", 1e12}, {"G", 1e9}, {"M", 1e6},  {"k", 1e3},
-    {"c", 1e-2}, {"m", 1e-3}, {"u", 1e-6}, {"\xC2\xB5", 1e-6} /* micro sign */,
-    {"\xCE\xBC", 1e-6} /* greek mu */, {"n", 1e-9},
+    {"T", 1e12},
+    {"G", 1e9},
+    {"M", 1e6},
+    {"k", 1e3},
+    {"c", 1e-2},
+    {"m", 1e-3},
+    {"u", 1e-6},
+    {"\xC2\xB5", 1e-6} /* micro sign */,
+    {"\xCE\xBC", 1e-6} /* greek mu */,
+    {"n", 1e-9},
 };
 
 const UnitDef* find_unit(std::string_view name) {
@@ -221,12 +228,13 @@ Quantity parse_unit(std::string_view unit) {
       if (i < unit.size() && (unit[i] == '-' || unit[i] == '+')) ++i;
       while (i < unit.size() && unit[i] >= '0' && unit[i] <= '9') ++i;
       const std::string_view ptext = unit.substr(ps, i - ps);
-      auto [ptr, ec] = std::from_chars(ptext.data() + (ptext.starts_with('+') ? 1 : 0),
-                                       ptext.data() + ptext.size(), power);
+      auto [ptr, ec] =
+          std::from_chars(ptext.data() + (ptext.starts_with('+') ? 1 : 0), ptext.data() + ptext.size(), power);
       if (ec != std::errc() || ptr != ptext.data() + ptext.size())
         throw UnitError("malformed power in unit '" + std::string(whole) + "'");
       if (power < -12 || power > 12)
-        throw UnitError("power " + std::string(ptext) + " in unit '" + std::string(whole) + "' is out of range [-12, 12]");
+        throw UnitError("power " + std::string(ptext) + " in unit '" + std::string(whole) +
+                        "' is out of range [-12, 12]");
     }
     if (name.empty()) throw UnitError("malformed unit '" + std::string(whole) + "'");
     Quantity t{1.0, kNone};
@@ -266,8 +274,7 @@ std::size_t split_number(std::string_view s, std::string_view text, double& numb
   }
   const std::size_t skip = (s[0] == '+') ? 1 : 0;
   auto [ptr, ec] = std::from_chars(s.data() + skip, s.data() + i, number);
-  if (ec != std::errc() || ptr != s.data() + i)
-    throw UnitError("'" + std::string(text) + "' is not a number");
+  if (ec != std::errc() || ptr != s.data() + i) throw UnitError("'" + std::string(text) + "' is not a number");
   return i;
 }
 
@@ -294,8 +301,8 @@ double parse_quantity_as(std::string_view text, Dimension expected) {
         break;
       }
     if (found == "dimensionless" && q.dims != kNone) found = "of no known dimension";
-    throw UnitError("unit '" + (unit.empty() ? std::string("(none)") : unit) + "' is " + found +
-                    ", expected " + dimension_name(expected) +
+    throw UnitError("unit '" + (unit.empty() ? std::string("(none)") : unit) + "' is " + found + ", expected " +
+                    dimension_name(expected) +
                     (expected == Dimension::dimensionless
                          ? std::string(" (write a bare number)")
                          : " (" + si_unit(expected) + ", e.g. \"" + unit_example(expected) + "\")"));

@@ -64,9 +64,10 @@ double ParticleShellContact::reach(const shells::ShellModel& shell) const {
 }
 
 std::size_t ParticleShellContact::bytes() const {
-  return centroid_.capacity() * sizeof(Vec3) + node_force_.capacity() * sizeof(Vec3) + segment_element_.capacity() * sizeof(int) +
-         side_.capacity() * sizeof(std::int8_t) + hits_.capacity() * sizeof(Hit) +
-         cells_.n_cells() * sizeof(std::uint32_t) + centroid_.capacity() * sizeof(std::uint32_t);
+  return centroid_.capacity() * sizeof(Vec3) + node_force_.capacity() * sizeof(Vec3) +
+         segment_element_.capacity() * sizeof(int) + side_.capacity() * sizeof(std::int8_t) +
+         hits_.capacity() * sizeof(Hit) + cells_.n_cells() * sizeof(std::uint32_t) +
+         centroid_.capacity() * sizeof(std::uint32_t);
 }
 
 ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& shell, double dt) {
@@ -103,8 +104,8 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
   if (side_.size() <= max_id) side_.resize(static_cast<std::size_t>(max_id) + 1, 0);
   if (hits_.size() < n) hits_.resize(n);
 
-  const double kpm = params_.penalty_scale / (dt * dt);                     // k / m
-  const double cpm = 2.0 * params_.damping * std::sqrt(kpm);                 // c / m
+  const double kpm = params_.penalty_scale / (dt * dt);       // k / m
+  const double cpm = 2.0 * params_.damping * std::sqrt(kpm);  // c / m
   const std::uint16_t body = params_.body;
   const auto ms = shell.masses();
   const bool any_fixed = !fixed_.empty();

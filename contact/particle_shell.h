@@ -26,11 +26,11 @@ struct ShellContactParams {
 
 /// What one shell part felt in one evaluation.
 struct ShellLoad {
-  Vec3 force = Vec3::Zero();     ///< total force on the part's nodes, N
-  double normal_force = 0.0;     ///< N, sum of the compressive normal forces (>= 0)
-  double max_penetration = 0.0;  ///< m, deepest penetration past the contact surface (offset)
+  Vec3 force = Vec3::Zero();          ///< total force on the part's nodes, N
+  double normal_force = 0.0;          ///< N, sum of the compressive normal forces (>= 0)
+  double max_penetration = 0.0;       ///< m, deepest penetration past the contact surface (offset)
   Vec3 deepest_point = Vec3::Zero();  ///< position of the particle with the deepest penetration
-  double power = 0.0;            ///< W, sum over nodes of contact force . node velocity
+  double power = 0.0;                 ///< W, sum over nodes of contact force . node velocity
   std::size_t n_contacts = 0;
   /// Particles past the mid-surface of an intact segment, on the side
   /// opposite the one they approached from (leakage in progress).
@@ -85,9 +85,7 @@ class ParticleShellContact {
   /// count as infinitely heavy in the reduced mass. Empty: none.
   void set_fixed_nodes(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
   /// Contact-surface offset from the mid-surface of element e: t_e/2 + gap.
-  double offset(const shells::ShellModel& shell, int e) const {
-    return 0.5 * shell.element_thickness(e) + params_.gap;
-  }
+  double offset(const shells::ShellModel& shell, int e) const { return 0.5 * shell.element_thickness(e) + params_.gap; }
   /// The largest offset over the part's sections.
   double max_offset(const shells::ShellModel& shell) const { return 0.5 * shell.max_thickness() + params_.gap; }
   /// Distance from the mid-surface within which a particle's side is held.
@@ -102,7 +100,7 @@ class ParticleShellContact {
  private:
   struct Hit {
     int element = -1;
-    double s = 0.0, t = 0.0;  ///< parametric coordinates of the projection
+    double s = 0.0, t = 0.0;    ///< parametric coordinates of the projection
     Vec3 force = Vec3::Zero();  ///< on the particle
     double normal_force = 0.0, penetration = 0.0;
     bool far_side = false;
@@ -112,8 +110,8 @@ class ParticleShellContact {
   std::vector<Vec3> centroid_;
   std::vector<int> segment_element_;
   sph::CellList cells_;
-  std::vector<std::int8_t> side_;  ///< by particle id
-  std::vector<Hit> hits_;          ///< by particle slot
+  std::vector<std::int8_t> side_;    ///< by particle id
+  std::vector<Hit> hits_;            ///< by particle slot
   std::vector<std::uint8_t> fixed_;  ///< by node
   std::vector<Vec3> node_force_;     ///< by node, last evaluation
 };

@@ -14,8 +14,7 @@ WallLoad& WallLoad::operator+=(const WallLoad& o) {
   return *this;
 }
 
-WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const WallContact& contact,
-                            double dt) {
+WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const WallContact& contact, double dt) {
   WallLoad load;
   const Vec3 n = wall.normal;
   const double disc_r2 = wall.pressure_disc_radius * wall.pressure_disc_radius;
@@ -28,8 +27,7 @@ WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const Wa
     // Damping removes the elastic rebound of the contact layer: fluid
     // arriving at a rigid wall stops there, it does not bounce.
     const double damping_per_mass = 2.0 * contact.damping * std::sqrt(stiffness_per_mass);
-    const double fn = std::max(0.0, P.m[i] * (stiffness_per_mass * penetration -
-                                              damping_per_mass * P.v[i].dot(n)));
+    const double fn = std::max(0.0, P.m[i] * (stiffness_per_mass * penetration - damping_per_mass * P.v[i].dot(n)));
     if (fn == 0.0) continue;
     Vec3 f = fn * n;
     if (contact.friction > 0.0) {

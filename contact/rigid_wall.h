@@ -12,17 +12,17 @@ using sph::Vec3;
 struct RigidWall {
   std::string name;
   Vec3 point = Vec3::Zero();
-  Vec3 normal = Vec3::UnitZ();     ///< unit, towards the side particles come from
+  Vec3 normal = Vec3::UnitZ();        ///< unit, towards the side particles come from
   double pressure_disc_radius = 0.0;  ///< m; centre-pressure probe around `point` (0 = none)
 };
 
 /// Penalty parameters of one particle body against one wall.
 struct WallContact {
-  std::uint16_t body = 0;        ///< slave body index
-  double penalty_scale = 0.1;    ///< SF in k = SF m / dt^2 (physics.md §7)
-  double gap = 0.0;              ///< m; contact starts at this distance from the plane
-  double friction = 0.0;         ///< Coulomb coefficient
-  double damping = 0.0;          ///< fraction of critical damping of the normal spring, [0, 1]
+  std::uint16_t body = 0;      ///< slave body index
+  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
+  double gap = 0.0;            ///< m; contact starts at this distance from the plane
+  double friction = 0.0;       ///< Coulomb coefficient
+  double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
 };
 
 /// What one wall felt in one evaluation.
@@ -43,7 +43,6 @@ struct WallLoad {
 /// tangential motion in one step. Adds the force to particles.f_ext and
 /// returns the equal and opposite load on the wall. The sums run in
 /// particle order, so the result does not depend on the thread count.
-WallLoad apply_wall_contact(sph::ParticleSet& particles, const RigidWall& wall,
-                            const WallContact& contact, double dt);
+WallLoad apply_wall_contact(sph::ParticleSet& particles, const RigidWall& wall, const WallContact& contact, double dt);
 
 }  // namespace foisph::contact

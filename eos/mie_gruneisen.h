@@ -10,8 +10,8 @@ namespace foisph::eos {
 ///            D = 1 - (S1-1) mu - S2 mu^2/(mu+1) - S3 mu^3/(mu+1)^2
 ///   mu <= 0: p = rho0 C^2 mu + (g0 + a mu) E
 struct MieGruneisen {
-  double rho0;        ///< reference density, kg/m^3
-  double C;           ///< bulk sound speed (intercept of Us-up), m/s
+  double rho0;  ///< reference density, kg/m^3
+  double C;     ///< bulk sound speed (intercept of Us-up), m/s
   double S1 = 0.0;
   double S2 = 0.0;
   double S3 = 0.0;
@@ -49,7 +49,6 @@ struct MieGruneisen {
     const double c2 = dp_dmu / rho0 + p / (rho * rho) * g * rho0;
     return {p, c2};
   }
-
 };
 
 }  // namespace foisph::eos

@@ -30,7 +30,6 @@ struct Polynomial {
     const double c2 = dp_dmu / rho0 + p / (rho * rho) * thermal * rho0;
     return {p, c2};
   }
-
 };
 
 }  // namespace foisph::eos

@@ -9,13 +9,11 @@ namespace foisph::eos {
 Tabulated::Tabulated(double rho0, std::vector<TableRow> rows, double gamma)
     : rho0_(rho0), rows_(std::move(rows)), gamma_(gamma) {
   if (rows_.size() < 2) throw std::invalid_argument("tabulated EOS needs at least two rows");
-  std::sort(rows_.begin(), rows_.end(),
-            [](const TableRow& a, const TableRow& b) { return a.eps_v > b.eps_v; });
+  std::sort(rows_.begin(), rows_.end(), [](const TableRow& a, const TableRow& b) { return a.eps_v > b.eps_v; });
   for (std::size_t i = 0; i < rows_.size(); ++i) {
     if (rows_[i].eps_v > 0.0)
       throw std::invalid_argument("tabulated EOS: volumetric strain must be <= 0 (compression)");
-    if (!(rows_[i].K > 0.0))
-      throw std::invalid_argument("tabulated EOS: bulk unloading modulus must be > 0");
+    if (!(rows_[i].K > 0.0)) throw std::invalid_argument("tabulated EOS: bulk unloading modulus must be > 0");
     if (i > 0 && rows_[i].eps_v == rows_[i - 1].eps_v)
       throw std::invalid_argument("tabulated EOS: repeated volumetric strain");
   }
@@ -48,11 +46,13 @@ double interpolate(const std::vector<TableRow>& rows, double eps, Field field, b
 }  // namespace
 
 double Tabulated::loading_pressure(double eps_v) const {
-  return interpolate(rows_, eps_v, [](const TableRow& r) { return r.p; }, true);
+  return interpolate(
+      rows_, eps_v, [](const TableRow& r) { return r.p; }, true);
 }
 
 double Tabulated::unloading_modulus(double eps_v) const {
-  return interpolate(rows_, eps_v, [](const TableRow& r) { return r.K; }, false);
+  return interpolate(
+      rows_, eps_v, [](const TableRow& r) { return r.K; }, false);
 }
 
 EosResult Tabulated::evaluate(double rho, double e, double& eps_min) const {

@@ -22,7 +22,7 @@ JohnsonCook ti6al4v_johnson_cook() {
   jc.D4 = 0.014;
   jc.D5 = 3.87;
   jc.rho = 4430.0;  // cases.md C4
-  jc.E = 113.8e9;  // MMPDS annealed Ti-6Al-4V
+  jc.E = 113.8e9;   // MMPDS annealed Ti-6Al-4V
   jc.nu = 0.342;
   jc.cp = 0.0;  // isothermal by default; 580 J/(kg K) for adiabatic runs
   return jc;
@@ -45,7 +45,7 @@ JohnsonCook al6061_t6_johnson_cook() {
   jc.D4 = 0.0;
   jc.D5 = 1.6;
   jc.rho = 2703.0;  // Johnson & Cook 1983
-  jc.E = 68.9e9;  // MMPDS 6061-T6
+  jc.E = 68.9e9;    // MMPDS 6061-T6
   jc.nu = 0.33;
   jc.cp = 0.0;  // 885 J/(kg K) for adiabatic runs
   return jc;

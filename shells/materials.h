@@ -34,11 +34,11 @@ struct OrthotropicPly {
 /// hardening modulus Etan_p = E Etan / (E - Etan) from the tangent modulus
 /// Etan of the sigma-eps curve. The point fails when eps_p >= eps_fail.
 struct ElasticLinearHardening {
-  double E = 0.0;       ///< Pa
+  double E = 0.0;  ///< Pa
   double nu = 0.0;
-  double rho = 0.0;     ///< kg/m^3
-  double sigma0 = std::numeric_limits<double>::infinity();  ///< initial yield, Pa
-  double Etan = 0.0;    ///< tangent modulus of the elastic-plastic branch, Pa
+  double rho = 0.0;                                           ///< kg/m^3
+  double sigma0 = std::numeric_limits<double>::infinity();    ///< initial yield, Pa
+  double Etan = 0.0;                                          ///< tangent modulus of the elastic-plastic branch, Pa
   double eps_fail = std::numeric_limits<double>::infinity();  ///< effective plastic strain at failure
 
   double hardening_modulus() const { return Etan >= E ? 0.0 : E * Etan / (E - Etan); }

@@ -59,7 +59,8 @@ QuadMesh generate_mesh(const Geometry& geometry) {
         const double r = bl.r_root + v * span;
         const double chord = bl.chord_root + v * (bl.chord_tip - bl.chord_root);
         double phi = bl.twist_root_deg + v * (bl.twist_tip_deg - bl.twist_root_deg);
-        if (!bl.twist_correction_deg.empty()) phi += bl.twist_correction_deg[static_cast<std::size_t>(std::lround(v * n2))];
+        if (!bl.twist_correction_deg.empty())
+          phi += bl.twist_correction_deg[static_cast<std::size_t>(std::lround(v * n2))];
         return bl.hub_centre + r * er + (u - 0.5) * chord * (std::cos(deg * phi) * ea + std::sin(deg * phi) * et);
       },
       "leading_edge", "trailing_edge", "root", "tip");

@@ -43,8 +43,7 @@ inline std::uint8_t chang_chang_modes(const OrthotropicPly& p, const PlyStress& 
     if (e2 >= 1.0) modes |= matrix_tension;
   } else {
     const double r = p.Yc / (2.0 * p.Sc);
-    const double e2 = (s.s22 / (2.0 * p.Sc)) * (s.s22 / (2.0 * p.Sc)) +
-                      (r * r - 1.0) * s.s22 / p.Yc + t12 * t12;
+    const double e2 = (s.s22 / (2.0 * p.Sc)) * (s.s22 / (2.0 * p.Sc)) + (r * r - 1.0) * s.s22 / p.Yc + t12 * t12;
     if (e2 >= 1.0) modes |= matrix_compression;
   }
   return modes;
@@ -56,8 +55,8 @@ inline double tsai_wu_index(const OrthotropicPly& p, const PlyStress& s) {
   const double F1 = 1.0 / p.Xt - 1.0 / p.Xc, F11 = 1.0 / (p.Xt * p.Xc);
   const double F2 = 1.0 / p.Yt - 1.0 / p.Yc, F22 = 1.0 / (p.Yt * p.Yc);
   const double F66 = 1.0 / (p.Sc * p.Sc);
-  return F1 * s.s11 + F2 * s.s22 + F11 * s.s11 * s.s11 + F22 * s.s22 * s.s22 +
-         F66 * s.s12 * s.s12 - std::sqrt(F11 * F22) * s.s11 * s.s22;
+  return F1 * s.s11 + F2 * s.s22 + F11 * s.s11 * s.s11 + F22 * s.s22 * s.s22 + F66 * s.s12 * s.s12 -
+         std::sqrt(F11 * F22) * s.s11 * s.s22;
 }
 
 /// Tsai-Wu failure with the mode named by the larger normalised stress: the

@@ -64,8 +64,7 @@ inline double von_mises_plane(double sxx, double syy, double sxy) {
 inline double equivalent_strain_rate(const double de[5], double dt) {
   if (dt <= 0.0) return 0.0;
   const double e = (2.0 / std::sqrt(3.0)) *
-                   std::sqrt(std::max(0.0, de[0] * de[0] + de[1] * de[1] + de[0] * de[1] +
-                                               0.25 * de[2] * de[2]));
+                   std::sqrt(std::max(0.0, de[0] * de[0] + de[1] * de[1] + de[0] * de[1] + 0.25 * de[2] * de[2]));
   return e / dt;
 }
 
@@ -159,8 +158,7 @@ inline double work_density(const double s_old[5], const double s_new[5], const d
 }
 
 /// Linear hardening point (Eq. 23); fails (stress released) at eps_p >= eps_fail.
-inline double update_metal_point(const ElasticLinearHardening& m, PointState& st, const double de[5],
-                                 double /*dt*/) {
+inline double update_metal_point(const ElasticLinearHardening& m, PointState& st, const double de[5], double /*dt*/) {
   if (st.flags & point_failed) return 0.0;
   double s_old[5];
   std::copy(st.s, st.s + 5, s_old);
@@ -179,11 +177,10 @@ inline double update_metal_point(const ElasticLinearHardening& m, PointState& st
 }
 
 /// Johnson-Cook failure strain (Eq. 65) at triaxiality s* = sigma_m / sigma_vm.
-inline double johnson_cook_failure_strain(const JohnsonCook& jc, double triaxiality, double rate,
-                                          double T) {
+inline double johnson_cook_failure_strain(const JohnsonCook& jc, double triaxiality, double rate, double T) {
   const double r = std::max(rate / jc.eps_dot0, 1.0);
-  const double ef = (jc.D1 + jc.D2 * std::exp(jc.D3 * triaxiality)) * (1.0 + jc.D4 * std::log(r)) *
-                    (1.0 + jc.D5 * jc.homologous(T));
+  const double ef =
+      (jc.D1 + jc.D2 * std::exp(jc.D3 * triaxiality)) * (1.0 + jc.D4 * std::log(r)) * (1.0 + jc.D5 * jc.homologous(T));
   // A negative fit value (high triaxiality with D1 < 0) would mean failure
   // without strain; the floor keeps the damage increment finite.
   return std::max(ef, 1e-3);
@@ -191,8 +188,7 @@ inline double johnson_cook_failure_strain(const JohnsonCook& jc, double triaxial
 
 /// Johnson-Cook point (Eq. 64-65): rate from the equivalent total strain
 /// rate, damage D += d eps_p / eps_f, stress released at D >= 1.
-inline double update_metal_point(const JohnsonCook& jc, PointState& st, const double de[5],
-                                 double dt) {
+inline double update_metal_point(const JohnsonCook& jc, PointState& st, const double de[5], double dt) {
   if (st.flags & point_failed) return 0.0;
   if (st.T <= 0.0) st.T = jc.T_room;
   double s_old[5];

@@ -18,7 +18,7 @@
 namespace foisph::shells {
 
 struct RunningTwistSettings {
-  double tolerance_deg = 1.0;   ///< largest row twist error accepted (relaxations scatter by tenths of a degree)
+  double tolerance_deg = 1.0;  ///< largest row twist error accepted (relaxations scatter by tenths of a degree)
   int max_iterations = 10;
   /// Called after each relaxation with its number and each row's error
   /// (requested - running twist, degrees, root to tip).
@@ -30,9 +30,9 @@ struct RunningTwist {
   /// the manufactured twist minus the requested one per spanwise row, its
   /// relaxation.steps the steps of all relaxations together.
   PreloadState state;
-  int iterations = 0;           ///< relaxations run
-  double max_error_deg = 0.0;   ///< largest |running - requested| row twist of `state`
-  bool converged = false;       ///< max_error_deg <= tolerance_deg
+  int iterations = 0;          ///< relaxations run
+  double max_error_deg = 0.0;  ///< largest |running - requested| row twist of `state`
+  bool converged = false;      ///< max_error_deg <= tolerance_deg
 };
 
 /// Find the manufactured twist of the blade `spec` (a FanBlade with a

@@ -10,11 +10,11 @@
 namespace foisph::shells {
 
 struct ShellFields {
-  std::vector<std::uint8_t> active;               ///< 0 once eroded
-  std::vector<std::array<double, 6>> stress;      ///< thickness-averaged, global: xx yy zz xy yz xz (Pa)
-  std::vector<double> von_mises;                  ///< largest over points (Pa)
-  std::vector<double> plastic_strain;             ///< largest over points
-  std::vector<double> surface_strain;             ///< effective strain, more strained surface
+  std::vector<std::uint8_t> active;           ///< 0 once eroded
+  std::vector<std::array<double, 6>> stress;  ///< thickness-averaged, global: xx yy zz xy yz xz (Pa)
+  std::vector<double> von_mises;              ///< largest over points (Pa)
+  std::vector<double> plastic_strain;         ///< largest over points
+  std::vector<double> surface_strain;         ///< effective strain, more strained surface
   /// Damage per mode averaged over plies and in-plane points (0..1):
   /// fibre tension, fibre compression, matrix tension, matrix compression.
   std::array<std::vector<double>, 4> damage;

@@ -21,8 +21,14 @@ constexpr double kHg[4] = {1.0, -1.0, 1.0, -1.0};
 void lobatto(int n, std::vector<double>& z, std::vector<double>& w) {
   const double s7 = std::sqrt(7.0), s15 = std::sqrt(15.0);
   switch (n) {
-    case 2: z = {-1, 1}; w = {1, 1}; break;
-    case 3: z = {-1, 0, 1}; w = {1.0 / 3, 4.0 / 3, 1.0 / 3}; break;
+    case 2:
+      z = {-1, 1};
+      w = {1, 1};
+      break;
+    case 3:
+      z = {-1, 0, 1};
+      w = {1.0 / 3, 4.0 / 3, 1.0 / 3};
+      break;
     case 4: {
       const double a = std::sqrt(0.2);
       z = {-1, -a, a, 1};
@@ -510,15 +516,17 @@ bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailu
   if (S.strain_limit > 0.0) {
     const double es = element_surface_strain(e);
     if (es >= S.strain_limit) {
-      if (reason) *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(S.strain_limit);
+      if (reason)
+        *reason = "surface effective strain " + std::to_string(es) + " >= limit " + std::to_string(S.strain_limit);
       return true;
     }
   }
   if (erosion_.time_step_ratio > 0.0) {
     const double ratio = element_length(e) / length0_[e];  // the wave speed is fixed: dt / dt0
     if (ratio < erosion_.time_step_ratio) {
-      if (reason) *reason = "stable step " + std::to_string(ratio) + " of its initial value < " +
-                            std::to_string(erosion_.time_step_ratio);
+      if (reason)
+        *reason = "stable step " + std::to_string(ratio) + " of its initial value < " +
+                  std::to_string(erosion_.time_step_ratio);
       return true;
     }
   }
@@ -583,7 +591,8 @@ void ShellModel::apply_boundary_conditions(double dt_half) {
     const double dt = 2.0 * dt_half;
     if (dt > 0.0)
       chord = (Eigen::AngleAxisd(rotation_->omega * dt, rotation_->axis.normalized()).toRotationMatrix() -
-               Eigen::Matrix3d::Identity()) / dt;
+               Eigen::Matrix3d::Identity()) /
+              dt;
     else
       chord << 0, -Omega.z(), Omega.y(), Omega.z(), 0, -Omega.x(), -Omega.y(), Omega.x(), 0;
   }
@@ -741,7 +750,8 @@ double ShellModel::element_von_mises(int e) const {
 
 double ShellModel::element_plastic_strain(int e) const {
   double ep = 0.0;
-  for (int q = 0; q < n_gp_ * n_z_; ++q) ep = std::max(ep, points_[static_cast<std::size_t>(e) * n_gp_ * n_z_ + q].eps_p);
+  for (int q = 0; q < n_gp_ * n_z_; ++q)
+    ep = std::max(ep, points_[static_cast<std::size_t>(e) * n_gp_ * n_z_ + q].eps_p);
   return ep;
 }
 
@@ -805,7 +815,8 @@ std::vector<int> select_nodes(const NodeSelection& s, const QuadMesh& mesh, cons
   std::vector<std::uint8_t> in(mesh.x.size(), 0);
   if (!s.set.empty()) {
     const auto it = mesh.node_sets.find(s.set);
-    if (it == mesh.node_sets.end()) throw std::invalid_argument("shell part '" + part + "': no node set '" + s.set + "'");
+    if (it == mesh.node_sets.end())
+      throw std::invalid_argument("shell part '" + part + "': no node set '" + s.set + "'");
     for (int i : it->second) in[i] = 1;
   }
   if (s.box) {

@@ -137,8 +137,7 @@ class ShellModel {
 
   // ---- state setters used by preload and initial conditions ---------------
   /// v = Omega x (x - axis_point), omega = Omega for every node.
-  void set_rigid_rotation_velocity(const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis,
-                                   double omega);
+  void set_rigid_rotation_velocity(const Eigen::Vector3d& axis_point, const Eigen::Vector3d& axis, double omega);
   /// Restart the hub rotation from the current positions at the current time.
   void reset_rotation_reference();
   /// Treat the rotating-hub nodes as fixed (the rotating frame of a preload).
@@ -168,7 +167,7 @@ class ShellModel {
     std::vector<Layer> layers;  ///< bottom to top
     MetalLaw metal = ElasticLinearHardening{};
     double thickness = 0.0, areal_density = 0.0;
-    double E_wave = 0.0, nu_wave = 0.0;  ///< wave speed of Eq. 55: sqrt(E / (rho (1 - nu^2)))
+    double E_wave = 0.0, nu_wave = 0.0;   ///< wave speed of Eq. 55: sqrt(E / (rho (1 - nu^2)))
     double E_hg = 0.0, E_hg_twist = 0.0;  ///< hourglass moduli (membrane, twist-like modes)
     double strain_limit = 0.0;            ///< erosion at this surface strain (0: off)
     std::vector<int> elements;            ///< elements of this section, ascending
@@ -204,7 +203,7 @@ class ShellModel {
   std::vector<std::array<double, 5>> hg_;      ///< stiffness hourglass resultants (local)
   std::vector<std::array<double, 6>> strain_;  ///< membrane strain, curvature (local)
   std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;
-  std::vector<double> length0_;  ///< initial characteristic length area / longest edge (Eq. 55)
+  std::vector<double> length0_;                     ///< initial characteristic length area / longest edge (Eq. 55)
   std::vector<std::array<Eigen::Vector3d, 8>> fe_;  ///< 4 forces then 4 moments, global
 
   // section and formulation

@@ -29,8 +29,8 @@ class Checker {
   void range(const std::string& field, double v, double lo, double hi, bool lo_open) const {
     const bool ok = std::isfinite(v) && (lo_open ? v > lo : v >= lo) && v <= hi;
     if (!ok)
-      fail(field, "= " + num(v) + " is out of range (allowed " + (lo_open ? "(" : "[") + num(lo) + ", " +
-                      num(hi) + "])");
+      fail(field,
+           "= " + num(v) + " is out of range (allowed " + (lo_open ? "(" : "[") + num(lo) + ", " + num(hi) + "])");
   }
   void direction(const std::string& field, const Eigen::Vector3d& v) const {
     if (!v.allFinite() || v.norm() == 0.0) fail(field, "must be a non-zero finite vector");
@@ -72,9 +72,12 @@ void check_metal(const Checker& c, const std::string& f, const Material& m) {
     c.positive(f + ".E", e->E);
     c.range(f + ".nu", e->nu, 0.0, 0.499, false);
     c.positive(f + ".rho", e->rho);
-    if (!(e->sigma0 > 0.0)) c.fail(f + ".sigma0", "= " + Checker::num(e->sigma0) + " is out of range (must be > 0; inf: elastic)");
-    if (!(e->Etan >= 0.0 && e->Etan < e->E)) c.fail(f + ".Etan", "= " + Checker::num(e->Etan) + " is out of range (allowed [0, E))");
-    if (!(e->eps_fail > 0.0)) c.fail(f + ".eps_fail", "= " + Checker::num(e->eps_fail) + " is out of range (must be > 0; inf: no failure)");
+    if (!(e->sigma0 > 0.0))
+      c.fail(f + ".sigma0", "= " + Checker::num(e->sigma0) + " is out of range (must be > 0; inf: elastic)");
+    if (!(e->Etan >= 0.0 && e->Etan < e->E))
+      c.fail(f + ".Etan", "= " + Checker::num(e->Etan) + " is out of range (allowed [0, E))");
+    if (!(e->eps_fail > 0.0))
+      c.fail(f + ".eps_fail", "= " + Checker::num(e->eps_fail) + " is out of range (must be > 0; inf: no failure)");
   } else if (const auto* j = std::get_if<JohnsonCook>(&m)) {
     c.positive(f + ".E", j->E);
     c.range(f + ".nu", j->nu, 0.0, 0.499, false);
@@ -119,8 +122,8 @@ int check_section(const Checker& c, const std::string& f, const SectionSpec& sec
       c.fail(f + ".material", "'" + iso->material + "' is not defined (known: " + known_names(lib) + ")");
     if (std::holds_alternative<OrthotropicPly>(it->second))
       c.fail(f + ".material", "'" + iso->material +
-                                     "' is an orthotropic ply; an isotropic section needs a metal "
-                                     "(elastic-linear-hardening or Johnson-Cook)");
+                                  "' is an orthotropic ply; an isotropic section needs a metal "
+                                  "(elastic-linear-hardening or Johnson-Cook)");
     check_metal(c, "material '" + iso->material + "'", it->second);
   } else {
     const auto& lay = std::get<LayupSection>(section);
@@ -160,8 +163,8 @@ void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
     const auto& b = std::get<FanBlade>(spec.geometry);
     c.non_negative("blade.r_root", b.r_root);
     if (!(std::isfinite(b.r_tip) && b.r_tip > b.r_root))
-      c.fail("blade.r_tip", "= " + Checker::num(b.r_tip) + " is out of range (must be > blade.r_root = " +
-                                Checker::num(b.r_root) + ")");
+      c.fail("blade.r_tip", "= " + Checker::num(b.r_tip) +
+                                " is out of range (must be > blade.r_root = " + Checker::num(b.r_root) + ")");
     c.positive("blade.chord_root", b.chord_root);
     c.positive("blade.chord_tip", b.chord_tip);
     c.range("blade.twist_root_deg", b.twist_root_deg, -180.0, 180.0, false);

@@ -22,8 +22,7 @@ void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size) {
   const Eigen::Vector3d extent = hi - lo;
   double size = cell_size;
   auto count = [&](double s) {
-    return (std::floor(extent.x() / s) + 1) * (std::floor(extent.y() / s) + 1) *
-           (std::floor(extent.z() / s) + 1);
+    return (std::floor(extent.x() / s) + 1) * (std::floor(extent.y() / s) + 1) * (std::floor(extent.z() / s) + 1);
   };
   while (count(size) > max_cells) size *= 1.25;
   cell_size_ = size;

@@ -19,8 +19,10 @@ void update_pressure(ParticleSet& P, const std::vector<Material>& materials, Eos
           for (std::size_t i = 0; i < n; ++i) {
             if (P.material[i] != mi) continue;
             eos::EosResult r;
-            if constexpr (std::is_same_v<E, eos::Tabulated>) r = eos.evaluate(P.rho[i], P.e[i], P.eps_min[i]);
-            else r = eos.evaluate(P.rho[i], P.e[i]);
+            if constexpr (std::is_same_v<E, eos::Tabulated>)
+              r = eos.evaluate(P.rho[i], P.e[i], P.eps_min[i]);
+            else
+              r = eos.evaluate(P.rho[i], P.e[i]);
             if (r.p < p_min) {
               r.p = p_min;
               ++clips;

@@ -50,15 +50,13 @@ bool inside(const BodyGeometry& g, const GeneratedBody& body, double a, double b
   const double R = 0.5 * body.diameter;
   const double r2 = a * a + b * b;
   switch (g.shape) {
-    case Shape::Cylinder:
-      return z >= 0.0 && z <= body.length && r2 <= R * R;
+    case Shape::Cylinder: return z >= 0.0 && z <= body.length && r2 <= R * R;
     case Shape::HemiCylinder: {
       if (z < 0.0 || z > body.length) return false;
       const double zc = std::clamp(z, R, body.length - R);  // nearest point on the core axis
       return r2 + (z - zc) * (z - zc) <= R * R;
     }
-    case Shape::Sphere:
-      return r2 + (z - R) * (z - R) <= R * R;
+    case Shape::Sphere: return r2 + (z - R) * (z - R) <= R * R;
     case Shape::Box:  // filled on the world-axis lattice in generate_body
       return false;
   }

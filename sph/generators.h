@@ -20,8 +20,8 @@ struct BodyGeometry {
   double length = 0.0;        ///< m (cylinders: total length including end caps)
   double aspect_ratio = 2.0;  ///< L/D
   Vec3 box_size = Vec3::Zero();
-  Vec3 nose = Vec3::Zero();          ///< leading point of the body
-  Vec3 direction{0.0, 0.0, -1.0};    ///< unit vector the nose points along
+  Vec3 nose = Vec3::Zero();        ///< leading point of the body
+  Vec3 direction{0.0, 0.0, -1.0};  ///< unit vector the nose points along
 };
 
 struct GeneratedBody {

@@ -15,9 +15,12 @@ struct CubicSpline {
                                              : 1.0 / std::numbers::pi;
 
   static constexpr double h_power(double h) {
-    if constexpr (Dim == 1) return h;
-    else if constexpr (Dim == 2) return h * h;
-    else return h * h * h;
+    if constexpr (Dim == 1)
+      return h;
+    else if constexpr (Dim == 2)
+      return h * h;
+    else
+      return h * h * h;
   }
 
   static double value(double r, double h) {

@@ -21,8 +21,8 @@ class NeighbourList {
   /// Lists the pairs for the particles in their current order (no
   /// reordering) and takes the given reference state, so a restarted run
   /// rebuilds exactly when the uninterrupted one did.
-  void restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build,
-               double h_max_at_build, std::size_t n_builds);
+  void restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build, double h_max_at_build,
+               std::size_t n_builds);
 
   const std::vector<Vec3>& reference_positions() const { return x_at_build_; }
   double reference_h_max() const { return h_max_at_build_; }

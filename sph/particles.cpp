@@ -7,8 +7,10 @@ namespace foisph::sph {
 namespace {
 template <class T>
 T zero() {
-  if constexpr (std::is_arithmetic_v<T>) return T{0};
-  else return T::Zero();
+  if constexpr (std::is_arithmetic_v<T>)
+    return T{0};
+  else
+    return T::Zero();
 }
 }  // namespace
 

@@ -26,13 +26,13 @@ struct ParticleSet {
   std::vector<double> drho, de;  ///< density and specific-energy rates
 
   // integrator, contact and output
-  std::vector<Vec3> f_ext;         ///< external (contact) force, N
-  std::vector<double> e;           ///< specific internal energy, J/kg
-  std::vector<double> h0;          ///< initial smoothing length (bounds for h)
-  std::vector<double> eps_min;     ///< tabulated-EOS peak volumetric strain; only with a tabulated EOS
-  std::vector<std::uint32_t> id;   ///< original particle id (stable across reordering)
-  std::vector<std::uint16_t> body; ///< body index
-  std::vector<Vec3> v_old;         ///< integrator: state at the start of the step
+  std::vector<Vec3> f_ext;          ///< external (contact) force, N
+  std::vector<double> e;            ///< specific internal energy, J/kg
+  std::vector<double> h0;           ///< initial smoothing length (bounds for h)
+  std::vector<double> eps_min;      ///< tabulated-EOS peak volumetric strain; only with a tabulated EOS
+  std::vector<std::uint32_t> id;    ///< original particle id (stable across reordering)
+  std::vector<std::uint16_t> body;  ///< body index
+  std::vector<Vec3> v_old;          ///< integrator: state at the start of the step
   std::vector<double> rho_old, e_old;
 
   std::size_t size() const { return x.size(); }
@@ -52,9 +52,27 @@ struct ParticleSet {
   /// Calls f on every array, so reorder/compact/append/IO cannot forget one.
   template <class F>
   void for_each_array(F&& f) {
-    f(x); f(v); f(m); f(rho); f(h); f(p); f(c); f(material); f(S);
-    f(a); f(drho); f(de); f(f_ext); f(e); f(h0); f(eps_min); f(id); f(body);
-    f(v_old); f(rho_old); f(e_old);
+    f(x);
+    f(v);
+    f(m);
+    f(rho);
+    f(h);
+    f(p);
+    f(c);
+    f(material);
+    f(S);
+    f(a);
+    f(drho);
+    f(de);
+    f(f_ext);
+    f(e);
+    f(h0);
+    f(eps_min);
+    f(id);
+    f(body);
+    f(v_old);
+    f(rho_old);
+    f(e_old);
   }
 };
 

@@ -45,8 +45,8 @@ inline double gradient_factor(double r2, double h) {
 
 /// Monaghan artificial viscosity Pi_ij (Eq. 54; 0.01 h^2 regulariser, the
 /// standard value the spec adopts), active only for approaching pairs.
-inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K, std::size_t i,
-                                   std::size_t j, const Vec3& dx, const Vec3& dv, double h) {
+inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K, std::size_t i, std::size_t j,
+                                   const Vec3& dx, const Vec3& dv, double h) {
   const double vr = dv.dot(dx);
   if (vr >= 0.0) return 0.0;
   const double mu = h * vr / (dx.squaredNorm() + 0.01 * h * h);
@@ -172,8 +172,8 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
 }
 
 template <class Neighbours>
-void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWorkspace& W,
-                 RateCounters& counters, const Neighbours& neighbours) {
+void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWorkspace& W, RateCounters& counters,
+                 const Neighbours& neighbours) {
   const PairConstants K(materials);
   const std::size_t n = P.size();
   W.p_over_rho2.resize(n);
@@ -182,8 +182,7 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
     W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
     W.volume[i] = P.m[i] / P.rho[i];
   }
-  const bool viscous = std::any_of(materials.begin(), materials.end(),
-                                   [](const Material& m) { return m.viscous(); });
+  const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
   if (viscous) {
     W.S_over_rho2.resize(n);
     W.S_next.resize(n);
@@ -199,9 +198,8 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
 
 }  // namespace
 
-void compute_rates(ParticleSet& particles, const NeighbourList& neighbours,
-                   const std::vector<Material>& materials, RateWorkspace& workspace,
-                   RateCounters& counters) {
+void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
+                   RateWorkspace& workspace, RateCounters& counters) {
   run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours});
 }
 

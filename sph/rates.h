@@ -29,11 +29,10 @@ struct RateWorkspace {
 /// interface form instead (rates.cpp), which balances uniform pressure
 /// across a density jump and conserves energy pair by pair. With a viscous
 /// material S is used from the particle set and replaced by the one from
-/// this evaluation's velocity gradient (one-step lag, one pair pass). Chooses the viscous kernel at compile time, once for
-/// the whole loop, when any material is viscous.
-void compute_rates(ParticleSet& particles, const NeighbourList& neighbours,
-                   const std::vector<Material>& materials, RateWorkspace& workspace,
-                   RateCounters& counters);
+/// this evaluation's velocity gradient (one-step lag, one pair pass). Chooses the viscous kernel at compile time, once
+/// for the whole loop, when any material is viscous.
+void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
+                   RateWorkspace& workspace, RateCounters& counters);
 
 /// Same rates by brute force over all pairs, O(N^2): the reference for
 /// testing the neighbour-list loop.

@@ -13,8 +13,8 @@
 #include <optional>
 #include <stdexcept>
 
-#include "cases/run_guard.h"
 #include "cases/restart_file.h"
+#include "cases/run_guard.h"
 #include "cases/run_output.h"
 #include "cases/scene_loader.h"
 #include "cases/simulation.h"
@@ -44,10 +44,14 @@ RunOptions parse_options(const std::vector<std::string>& args) {
       if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
       return args[++i];
     };
-    if (a == "--set") o.overrides.push_back(value());
-    else if (a.rfind("--set=", 0) == 0) o.overrides.push_back(a.substr(6));
-    else if (a == "--out") o.out = value();
-    else if (a == "--restart") o.restart = value();
+    if (a == "--set")
+      o.overrides.push_back(value());
+    else if (a.rfind("--set=", 0) == 0)
+      o.overrides.push_back(a.substr(6));
+    else if (a == "--out")
+      o.out = value();
+    else if (a == "--restart")
+      o.restart = value();
     else if (a == "--threads") {
       const std::string& v = value();
       try {
@@ -57,10 +61,14 @@ RunOptions parse_options(const std::vector<std::string>& args) {
       }
       if (o.threads < 1 || o.threads > 1024)
         throw std::invalid_argument("--threads " + v + ": must be a whole number in [1, 1024]");
-    } else if (a == "--quiet") o.quiet = true;
-    else if (!a.empty() && a[0] == '-') throw std::invalid_argument("unknown option " + a);
-    else if (o.scene.empty()) o.scene = a;
-    else throw std::invalid_argument("more than one scene given ('" + o.scene + "', '" + a + "')");
+    } else if (a == "--quiet")
+      o.quiet = true;
+    else if (!a.empty() && a[0] == '-')
+      throw std::invalid_argument("unknown option " + a);
+    else if (o.scene.empty())
+      o.scene = a;
+    else
+      throw std::invalid_argument("more than one scene given ('" + o.scene + "', '" + a + "')");
   }
   if (o.scene.empty() && o.restart.empty()) throw std::invalid_argument("no scene file given");
   if (!o.scene.empty() && !o.restart.empty())
@@ -86,10 +94,9 @@ class ProgressBar {
     next_fraction_ = std::floor(fraction * 10.0 + 1.0) / 10.0;
     const double eta = fraction > 0.0 ? elapsed * (1.0 - fraction) / fraction : 0.0;
     const int width = 30, filled = static_cast<int>(fraction * width);
-    std::fprintf(stderr, "%s[%.*s%*s] %5.1f%%  step %llu  t = %.4g s  dt = %.3g s  ETA %.0f s%s",
-                 tty_ ? "\r" : "", filled, "##############################", width - filled, "",
-                 100.0 * fraction, static_cast<unsigned long long>(sim.steps()), sim.time(), sim.dt(), eta,
-                 tty_ ? "   " : "\n");
+    std::fprintf(stderr, "%s[%.*s%*s] %5.1f%%  step %llu  t = %.4g s  dt = %.3g s  ETA %.0f s%s", tty_ ? "\r" : "",
+                 filled, "##############################", width - filled, "", 100.0 * fraction,
+                 static_cast<unsigned long long>(sim.steps()), sim.time(), sim.dt(), eta, tty_ ? "   " : "\n");
     shown_ = true;
   }
   void done() {
@@ -98,9 +105,7 @@ class ProgressBar {
 
  private:
   using clock = std::chrono::steady_clock;
-  static double seconds_since(clock::time_point t) {
-    return std::chrono::duration<double>(clock::now() - t).count();
-  }
+  static double seconds_since(clock::time_point t) { return std::chrono::duration<double>(clock::now() - t).count(); }
   double end_;
   clock::time_point start_, last_{};
   bool tty_;
@@ -120,8 +125,8 @@ void print_summary(const nlohmann::json& s) {
   // Walls and shell parts together (per-part impulses: summary.json "shells").
   std::printf("  target impulse    %.6g N s  (%.2f%% of momentum)\n", num("impulse_Ns"),
               num("momentum_Ns") > 0 ? 100.0 * num("impulse_Ns") / num("momentum_Ns") : 0.0);
-  std::printf("  peak force        %.4g N raw, %.4g N over %.3g us", num("peak_force_N"),
-              num("peak_force_windowed_N"), 1e6 * num("peak_force_window_s"));
+  std::printf("  peak force        %.4g N raw, %.4g N over %.3g us", num("peak_force_N"), num("peak_force_windowed_N"),
+              1e6 * num("peak_force_window_s"));
   if (s.contains("peak_force_filtered_N"))
     std::printf(", %.4g N filtered at %.4g Hz", num("peak_force_filtered_N"), num("filter_cutoff_Hz"));
   std::printf("\n");

@@ -29,9 +29,7 @@ IngestionProbe::IngestionProbe(const IngestionProbeParams& params)
       unit_normal_(params.normal.normalized()),
       grid_(params.voxel_size, Deposit::nearest, params.name + "_crossing_mass") {}
 
-double IngestionProbe::signed_distance(const Eigen::Vector3d& x) const {
-  return (x - params_.point).dot(unit_normal_);
-}
+double IngestionProbe::signed_distance(const Eigen::Vector3d& x) const { return (x - params_.point).dot(unit_normal_); }
 
 Region IngestionProbe::region(const Eigen::Vector3d& x) const {
   const Eigen::Vector3d d = x - params_.point;
@@ -41,19 +39,16 @@ Region IngestionProbe::region(const Eigen::Vector3d& x) const {
   return Region::outside;
 }
 
-IngestionProbe::Track& IngestionProbe::track(std::uint32_t id) {
-  return id < dense_.size() ? dense_[id] : sparse_[id];
-}
+IngestionProbe::Track& IngestionProbe::track(std::uint32_t id) { return id < dense_.size() ? dense_[id] : sparse_[id]; }
 
-void IngestionProbe::update(double time, std::span<const std::uint32_t> ids,
-                            std::span<const Eigen::Vector3d> positions, std::span<const double> masses) {
+void IngestionProbe::update(double time, std::span<const std::uint32_t> ids, std::span<const Eigen::Vector3d> positions,
+                            std::span<const double> masses) {
   if (ids.size() != positions.size() || ids.size() != masses.size())
     throw std::invalid_argument("IngestionProbe::update: ids, positions and masses differ in length");
   if (dense_limit_ == 0) dense_limit_ = std::max<std::size_t>(std::size_t{1} << 20, 16 * ids.size());
   if (!ids.empty()) {
     const std::size_t max_id = *std::max_element(ids.begin(), ids.end());
-    if (max_id >= dense_.size() && dense_.size() < dense_limit_)
-      dense_.resize(std::min(dense_limit_, max_id + 1));
+    if (max_id >= dense_.size() && dense_.size() < dense_limit_) dense_.resize(std::min(dense_limit_, max_id + 1));
   }
   for (std::size_t i = 0; i < ids.size(); ++i) {
     Track& t = track(ids[i]);
@@ -65,9 +60,18 @@ void IngestionProbe::update(double time, std::span<const std::uint32_t> ids,
       const Eigen::Vector3d xc = t.x + s * (x - t.x);
       const double m = masses[i];
       switch (region(xc)) {
-        case Region::core: core_kg_ += m; ++n_core_; break;
-        case Region::bypass: bypass_kg_ += m; ++n_bypass_; break;
-        case Region::outside: outside_kg_ += m; ++n_outside_; break;
+        case Region::core:
+          core_kg_ += m;
+          ++n_core_;
+          break;
+        case Region::bypass:
+          bypass_kg_ += m;
+          ++n_bypass_;
+          break;
+        case Region::outside:
+          outside_kg_ += m;
+          ++n_outside_;
+          break;
       }
       grid_.add(xc, m);
       t.counted = true;

@@ -21,11 +21,11 @@ enum class Region : std::uint8_t {
 
 struct IngestionProbeParams {
   std::string name = "ingestion";
-  Eigen::Vector3d point = Eigen::Vector3d::Zero();   ///< on the plane, on the axis [m]
-  Eigen::Vector3d normal = Eigen::Vector3d::UnitX(); ///< crossing direction (normalised on use)
-  double splitter_radius = 0.0;                      ///< core/bypass boundary [m], >= 0
-  double outer_radius = 0.0;                         ///< bypass outer edge [m], >= splitter_radius
-  double voxel_size = 1.0e-3;                        ///< crossing-mass grid voxel [m], > 0
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();    ///< on the plane, on the axis [m]
+  Eigen::Vector3d normal = Eigen::Vector3d::UnitX();  ///< crossing direction (normalised on use)
+  double splitter_radius = 0.0;                       ///< core/bypass boundary [m], >= 0
+  double outer_radius = 0.0;                          ///< bypass outer edge [m], >= splitter_radius
+  double voxel_size = 1.0e-3;                         ///< crossing-mass grid voxel [m], > 0
 };
 
 /// Counts the mass that crosses a plane in the direction of its normal,

@@ -28,8 +28,7 @@ int to_index(double u) {
 }  // namespace
 
 struct MassGrid::Impl {
-  explicit Impl(double voxel_size)
-      : grid(openvdb::FloatGrid::create(0.0f)), accessor(grid->getAccessor()) {
+  explicit Impl(double voxel_size) : grid(openvdb::FloatGrid::create(0.0f)), accessor(grid->getAccessor()) {
     grid->setTransform(openvdb::math::Transform::createLinearTransform(voxel_size));
   }
   void deposit(const openvdb::Coord& ijk, double mass) {
@@ -108,8 +107,7 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> MassGrid::bounds() const {
   const openvdb::CoordBBox box = impl_->grid->evalActiveVoxelBoundingBox();
   if (box.empty() || active_voxels() == 0) return {Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   const auto lo = box.min(), hi = box.max();
-  return {Eigen::Vector3d(lo.x(), lo.y(), lo.z()) * voxel_size_,
-          Eigen::Vector3d(hi.x(), hi.y(), hi.z()) * voxel_size_};
+  return {Eigen::Vector3d(lo.x(), lo.y(), lo.z()) * voxel_size_, Eigen::Vector3d(hi.x(), hi.y(), hi.z()) * voxel_size_};
 }
 
 void MassGrid::write(const std::string& path, const std::map<std::string, std::string>& metadata,

@@ -51,16 +51,15 @@ TEST(BadScenes, EachThrowsTheDocumentedMessage) {
     } catch (const SceneError& e) {
       const std::string what = e.what();
       EXPECT_EQ(what.rfind(b.path.string(), 0), 0u) << "message must start with the file name: " << what;
-      for (const auto& frag : b.expect) EXPECT_NE(what.find(frag), std::string::npos) << "missing '" << frag << "' in: " << what;
+      for (const auto& frag : b.expect)
+        EXPECT_NE(what.find(frag), std::string::npos) << "missing '" << frag << "' in: " << what;
     } catch (const std::exception& e) {
       ADD_FAILURE() << "threw something other than SceneError: " << e.what();
     }
   }
 }
 
-TEST(BadScenes, MissingFile) {
-  EXPECT_THROW(load_scene("no/such/scene.toml"), SceneError);
-}
+TEST(BadScenes, MissingFile) { EXPECT_THROW(load_scene("no/such/scene.toml"), SceneError); }
 
 }  // namespace
 }  // namespace foisph::cases

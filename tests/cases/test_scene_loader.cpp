@@ -135,7 +135,7 @@ TEST(SceneLoader, MinimalSceneRoundTrips) {
   expect_rel(s.run.end_time, 1.5e-3);
   expect_rel(s.run.cfl, 0.25);
   EXPECT_EQ(s.run.integrator, "leapfrog");  // default
-  expect_rel(s.run.h_factor, 1.2);           // default
+  expect_rel(s.run.h_factor, 1.2);          // default
   expect_rel(s.output.snapshot_interval, 50e-6);
   expect_rel(s.output.filter_cutoff, 1e4);
   EXPECT_EQ(s.output.fields, (std::vector<std::string>{"velocity", "pressure", "energy"}));

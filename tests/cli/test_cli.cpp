@@ -58,8 +58,10 @@ std::string read_file(const fs::path& path) {
 std::string shell_quote(const std::string& s) {
   std::string out = "'";
   for (char c : s) {
-    if (c == '\'') out += "'\\''";
-    else out += c;
+    if (c == '\'')
+      out += "'\\''";
+    else
+      out += c;
   }
   return out + "'";
 }
@@ -74,8 +76,7 @@ class Cli : public ::testing::Test {
  protected:
   void SetUp() override {
     const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-    tmp_ = fs::temp_directory_path() /
-           ("foisph_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
+    tmp_ = fs::temp_directory_path() / ("foisph_cli_" + std::string(info->name()) + "_" + std::to_string(::getpid()));
     fs::remove_all(tmp_);
     fs::create_directories(tmp_);
     // Idle OpenMP threads sleep instead of spinning: on a machine shared
@@ -109,8 +110,8 @@ class Cli : public ::testing::Test {
   /// `foisph run SCENE --out DIR --threads N --quiet` with overrides; plots off
   /// (force.png depends on matplotlib being installed).
   Result run(const std::string& scene, const fs::path& out, std::vector<std::string> overrides, int threads = 1) {
-    std::vector<std::string> args{"run", scene, "--out", out.string(), "--threads", std::to_string(threads),
-                                  "--set", "output.plots=false"};
+    std::vector<std::string> args{
+        "run", scene, "--out", out.string(), "--threads", std::to_string(threads), "--set", "output.plots=false"};
     for (auto& o : overrides) {
       args.push_back("--set");
       args.push_back(std::move(o));
@@ -168,7 +169,10 @@ int write_edited_scene(const BadEdit& edit, const fs::path& path) {
 
 TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
   const std::vector<BadEdit> edits{
-      {"unknown_key", "shape = \"cylinder\"", {"shape = \"cylinder\"", "colour = \"red\""}, 1,
+      {"unknown_key",
+       "shape = \"cylinder\"",
+       {"shape = \"cylinder\"", "colour = \"red\""},
+       1,
        {"unknown key 'colour'", "[[body]]"}},
       {"negative_density", "density = \"900 kg/m^3\"", {"density = \"-900 kg/m^3\""}, 0, {"density", "-900"}},
       {"pitch_zero", "pitch = \"8 mm\"", {"pitch = \"0 mm\""}, 0, {"body.bird.pitch", "[1e-06, 1] m"}},
@@ -177,7 +181,10 @@ TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
       {"cfl_above_one", "cfl = 0.3", {"cfl = 1.5"}, 0, {"run.cfl", "(0, 1)"}},
       // Missing material, three ways: the body names one that does not
       // exist, the body names none, the scene defines none.
-      {"unknown_material", "material = \"bird\"", {"material = \"pigeon\""}, 0,
+      {"unknown_material",
+       "material = \"bird\"",
+       {"material = \"pigeon\""},
+       0,
        {"material", "'pigeon'", "no [[material]]"}},
       {"body_without_material", "material = \"bird\"", {}, -1, {"missing key 'material'", "[[body]]"}, "", "[[body]]"},
       {"no_material_table", "[[material]]", {}, -1, {"material", "no [[material]]"}, "[[body]]", "material = "},
@@ -193,7 +200,8 @@ TEST_F(Cli, BadScenesExitWithCode2AndWriteNothing) {
     EXPECT_EQ(r.code, 2) << r.err;
     const std::string where = scene.string() + ":" + std::to_string(line) + ":";
     EXPECT_NE(r.err.find(where), std::string::npos) << "stderr must name '" << where << "': " << r.err;
-    for (const auto& e : edit.expect) EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
+    for (const auto& e : edit.expect)
+      EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << "a refused scene must leave no output folder";
   }
   // Nothing else appeared either (no default runs/ folder, no partial files).
@@ -229,16 +237,16 @@ TEST_F(Cli, BadCommandLineExitsWithCode2AndWritesNothing) {
     for (const auto& e : c.expect) EXPECT_NE(r.err.find(e), std::string::npos) << "missing '" << e << "' in: " << r.err;
     EXPECT_FALSE(fs::exists(out)) << "refused input must leave no output folder";
   }
-  EXPECT_EQ(foisph({}).code, 2);                  // no command
-  EXPECT_EQ(foisph({"frobnicate"}).code, 2);      // unknown command
+  EXPECT_EQ(foisph({}).code, 2);              // no command
+  EXPECT_EQ(foisph({"frobnicate"}).code, 2);  // unknown command
 }
 
 // ---------------------------------------------------------------------------
 // A short run and its files.
 
 const std::vector<std::string> kSummaryKeys{
-    "scene",     "particles",  "steps",        "wall_s",       "ns_per_particle_step", "sim_time_s",
-    "mass_kg",   "momentum_Ns", "impulse_Ns",  "peak_force_N", "max_wall_pressure_Pa", "energy_error",
+    "scene",        "particles",   "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
+    "mass_kg",      "momentum_Ns", "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
     "stage_seconds"};
 const std::vector<std::string> kStages{"neighbour_search", "eos", "sph_rates", "contact", "integration", "output"};
 
@@ -259,9 +267,12 @@ Csv read_csv(const fs::path& path) {
   std::ifstream in(path);
   for (std::string line; std::getline(in, line);) {
     if (line.empty()) continue;
-    if (line[0] == '#') csv.comments.push_back(line);
-    else if (csv.header.empty()) csv.header = line;
-    else csv.rows.push_back(line);
+    if (line[0] == '#')
+      csv.comments.push_back(line);
+    else if (csv.header.empty())
+      csv.header = line;
+    else
+      csv.rows.push_back(line);
   }
   return csv;
 }

@@ -25,9 +25,12 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::string kScene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
-const std::vector<std::string> kShort = {"--set", "body.bird.pitch=0.012", "--set", "run.end_time=0.0006",
-                                         "--set", "output.snapshot_interval=0.0001", "--set", "output.plots=false",
-                                         "--threads", "2", "--quiet"};
+const std::vector<std::string> kShort = {"--set",     "body.bird.pitch=0.012",
+                                         "--set",     "run.end_time=0.0006",
+                                         "--set",     "output.snapshot_interval=0.0001",
+                                         "--set",     "output.plots=false",
+                                         "--threads", "2",
+                                         "--quiet"};
 
 /// Starts `foisph run ARGS` and returns its pid (stdout/stderr to /dev/null).
 pid_t spawn(std::vector<std::string> args) {
@@ -99,7 +102,8 @@ TEST(Restart, SigintLeavesARestartableRun) {
   ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
   const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
   // Interrupt once the first restart point (0.1 ms) exists.
-  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
   kill(pid, SIGINT);
   const int code = wait_exit(pid);
   if (code == 0) GTEST_SKIP() << "the run finished before the interrupt arrived";

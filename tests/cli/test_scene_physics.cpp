@@ -32,16 +32,14 @@ class OneThread : public ::testing::Environment {
 };
 [[maybe_unused]] ::testing::Environment* const kOneThread = ::testing::AddGlobalTestEnvironment(new OneThread);
 
-std::string scene_path(const std::string& name) {
-  return std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/" + name;
-}
+std::string scene_path(const std::string& name) { return std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/" + name; }
 
 TEST(SceneDrivenPhysics, InviscidIceRunsNoViscousKernel) {
   // C2 ice at 213 m/s, 2 mm pitch, 30 us: the first layer (1 mm behind the
   // nose, 2 mm above the plate; contact gap half a pitch) reaches contact
   // after about 5 us.
-  Simulation sim(load_scene(scene_path("ice_plate_gruneisen_213.toml"),
-                            {"body.ice.pitch=\"2 mm\"", "run.end_time=\"30 us\""}));
+  Simulation sim(
+      load_scene(scene_path("ice_plate_gruneisen_213.toml"), {"body.ice.pitch=\"2 mm\"", "run.end_time=\"30 us\""}));
   ASSERT_FALSE(sim.materials().empty());
   for (const auto& m : sim.materials()) EXPECT_FALSE(m.viscous()) << m.name;
   EXPECT_TRUE(sim.particles().S.empty()) << "an inviscid scene must carry no deviatoric stress";
@@ -79,8 +77,8 @@ TEST(SceneDrivenPhysics, ViscousBirdRunsTheViscousKernelAndCarriesStress) {
 }
 
 TEST(SceneDrivenPhysics, TabulatedIceCarriesEosHistory) {
-  Simulation sim(load_scene(scene_path("ice_plate_tabulated_213.toml"),
-                            {"body.ice.pitch=\"2 mm\"", "run.end_time=\"30 us\""}));
+  Simulation sim(
+      load_scene(scene_path("ice_plate_tabulated_213.toml"), {"body.ice.pitch=\"2 mm\"", "run.end_time=\"30 us\""}));
   EXPECT_EQ(sim.particles().eps_min.size(), sim.particles().size());
   EXPECT_TRUE(sim.particles().S.empty());
   sim.run();
@@ -97,12 +95,16 @@ TEST(SceneDrivenPhysics, TabulatedIceCarriesEosHistory) {
 TEST(SceneDrivenPhysics, EveryShippedSceneIsShellLessAndBuilds) {
   // Build (without running) every scene at a coarse pitch: allocations
   // follow the materials, and none allocates shell data.
-  const std::vector<std::pair<std::string, std::string>> scenes{
-      {"bird_plate.toml", "bird"},           {"bird_plate_hemi.toml", "bird"},
-      {"bird_plate_pc0.toml", "bird"},       {"bird_plate_pc10.toml", "bird"},
-      {"ice_plate_gruneisen_091.toml", "ice"}, {"ice_plate_gruneisen_152.toml", "ice"},
-      {"ice_plate_gruneisen_213.toml", "ice"}, {"ice_plate_tabulated_091.toml", "ice"},
-      {"ice_plate_tabulated_152.toml", "ice"}, {"ice_plate_tabulated_213.toml", "ice"}};
+  const std::vector<std::pair<std::string, std::string>> scenes{{"bird_plate.toml", "bird"},
+                                                                {"bird_plate_hemi.toml", "bird"},
+                                                                {"bird_plate_pc0.toml", "bird"},
+                                                                {"bird_plate_pc10.toml", "bird"},
+                                                                {"ice_plate_gruneisen_091.toml", "ice"},
+                                                                {"ice_plate_gruneisen_152.toml", "ice"},
+                                                                {"ice_plate_gruneisen_213.toml", "ice"},
+                                                                {"ice_plate_tabulated_091.toml", "ice"},
+                                                                {"ice_plate_tabulated_152.toml", "ice"},
+                                                                {"ice_plate_tabulated_213.toml", "ice"}};
   for (const auto& [file, body] : scenes) {
     SCOPED_TRACE(file);
     const std::string pitch = body == "bird" ? "\"16 mm\"" : "\"2 mm\"";

@@ -25,7 +25,7 @@ struct PlateRun {
   Vec3 particle_momentum_change = Vec3::Zero();
   Vec3 shell_impulse = Vec3::Zero();  // on the plate
   double normal_impulse = 0.0;
-  std::size_t far_side_at_end = 0;   // particles behind an intact element at the end
+  std::size_t far_side_at_end = 0;  // particles behind an intact element at the end
   double energy_error = 0.0;
 };
 
@@ -68,14 +68,15 @@ PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overr
     r.far_side_at_end = count_far_side(sim.particles(), s->part(0), scene.bodies.at(0).pitch);
   }
   r.energy_error = r.summary["energy_error"].get<double>();
-  std::printf("%s: %zu particles, %llu steps, %.1f s; impulse %.2f N s (shell normal %.2f), max penetration %.3g m, "
-              "far side %zu (max in run %s), energy error %.4f, dp %.2f %.2f %.2f, shell impulse %.2f %.2f %.2f\n",
-              scene_file.c_str(), sim.particles().size(), static_cast<unsigned long long>(sim.steps()),
-              sim.state().wall_seconds, r.summary["impulse_Ns"].get<double>(), r.normal_impulse,
-              r.summary["max_penetration_m"].get<double>(), r.far_side_at_end,
-              r.summary.value("max_far_side_particles", nlohmann::json(0)).dump().c_str(), r.energy_error,
-              r.particle_momentum_change.x(), r.particle_momentum_change.y(), r.particle_momentum_change.z(),
-              r.shell_impulse.x(), r.shell_impulse.y(), r.shell_impulse.z());
+  std::printf(
+      "%s: %zu particles, %llu steps, %.1f s; impulse %.2f N s (shell normal %.2f), max penetration %.3g m, "
+      "far side %zu (max in run %s), energy error %.4f, dp %.2f %.2f %.2f, shell impulse %.2f %.2f %.2f\n",
+      scene_file.c_str(), sim.particles().size(), static_cast<unsigned long long>(sim.steps()),
+      sim.state().wall_seconds, r.summary["impulse_Ns"].get<double>(), r.normal_impulse,
+      r.summary["max_penetration_m"].get<double>(), r.far_side_at_end,
+      r.summary.value("max_far_side_particles", nlohmann::json(0)).dump().c_str(), r.energy_error,
+      r.particle_momentum_change.x(), r.particle_momentum_change.y(), r.particle_momentum_change.z(),
+      r.shell_impulse.x(), r.shell_impulse.y(), r.shell_impulse.z());
   if (r.summary.contains("shells")) std::printf("  shells: %s\n", r.summary["shells"].dump().c_str());
   if (r.summary.contains("shell_energy_final_J"))
     std::printf("  energy: particles %s, shells %s\n", r.summary["energy_final_J"].dump().c_str(),
@@ -131,7 +132,9 @@ void check_aluminium_plate(const PlateRun& r, double pitch) {
   EXPECT_LT(e["hourglass"].get<double>(), 0.1 * e["internal"].get<double>());
 }
 
-TEST(BirdShellPlate, AluminiumPlate) { check_aluminium_plate(run_scene("cases/scenes/bird_plate_al.toml", {}), kPitch); }
+TEST(BirdShellPlate, AluminiumPlate) {
+  check_aluminium_plate(run_scene("cases/scenes/bird_plate_al.toml", {}), kPitch);
+}
 
 TEST(BirdShellPlate, AluminiumPlateAtTheIssuePitch4mm) {
   check_aluminium_plate(run_scene("cases/scenes/bird_plate_al.toml", {"body.bird.pitch=4e-3"}), 4e-3);

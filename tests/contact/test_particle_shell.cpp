@@ -214,11 +214,13 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
 TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
   shells::ShellPartSpec s;
   s.name = "blade";  // untwisted: the blade is the x-z plane (radial x, chord z), normal y
-  s.geometry = shells::FanBlade{.r_root = 0.4, .r_tip = 0.6, .chord_root = 0.2, .chord_tip = 0.2, .element_size = 0.025};
+  s.geometry =
+      shells::FanBlade{.r_root = 0.4, .r_tip = 0.6, .chord_root = 0.2, .chord_tip = 0.2, .element_size = 0.025};
   const double t_body = 0.01, t_strip = 0.004;
   s.section = shells::IsotropicSection{.thickness_m = t_body, .material = "Al-6061-T6", .n_points = 3};
   s.leading_edge = shells::LeadingEdgeStrip{
-      .width = 0.02, .section = shells::IsotropicSection{.thickness_m = t_strip, .material = "Ti-6Al-4V", .n_points = 3}};
+      .width = 0.02,
+      .section = shells::IsotropicSection{.thickness_m = t_strip, .material = "Ti-6Al-4V", .n_points = 3}};
   shells::ShellModel m = shells::build_shell_model(s, shells::builtin_materials());
   m.compute_forces(0.0);
   const double dt = 1e-6, mass = 1e-3, y = 0.5 * t_strip + kGap - 2e-4;
@@ -324,7 +326,8 @@ TEST(ParticleShellContact, ThreadCountIndependent) {
     for (int i = 0; i < 12; ++i)
       for (int j = 0; j < 12; ++j) x.push_back(Vec3(0.02 + 0.005 * i + 0.0011, 0.02 + 0.005 * j + 0.0023, 0.0035));
     sph::ParticleSet P = particles(x, Vec3(3.0, 0, -60), 1e-3);
-    ParticleShellContact c(ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.3, .damping = 0.25});
+    ParticleShellContact c(
+        ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.3, .damping = 0.25});
     const double dt = 0.5 * m.stable_time_step();
     for (int step = 0; step < 300; ++step) {
       for (std::size_t i = 0; i < P.size(); ++i) {

@@ -126,8 +126,7 @@ TEST(ShellScene, UnknownMasterListsWallsAndShells) {
 }
 
 TEST(ShellScene, OverrideReachesShellKeys) {
-  const cases::Scene s =
-      cases::load_scene_from_string(kBase + kShell, "test.toml", {"shell.plate.thickness=\"3 mm\""});
+  const cases::Scene s = cases::load_scene_from_string(kBase + kShell, "test.toml", {"shell.plate.thickness=\"3 mm\""});
   EXPECT_DOUBLE_EQ(s.shells.at(0).thickness, 3e-3);
 }
 
@@ -412,10 +411,12 @@ TEST(ShellScene, RunningTwistBladeRowTurnsAtTheRequestedTwist) {
   cases::ShellStage first(scene);
   cases::ShellStage second(scene);
   for (std::size_t k = 0; k < 3; ++k) {
-    EXPECT_LE(first.summary()[k]["running_twist_error_deg"].get<double>(), tolerance) << "blade " << k << ", untwist " << untwist;
+    EXPECT_LE(first.summary()[k]["running_twist_error_deg"].get<double>(), tolerance)
+        << "blade " << k << ", untwist " << untwist;
     EXPECT_TRUE(second.summary()[k]["preload_from_file"].get<bool>());
     const shells::ShellModel &a = first.part(k), &b = second.part(k);
-    for (int i = 0; i < a.n_nodes(); ++i) ASSERT_EQ(a.positions()[i], b.positions()[i]) << "part " << k << " node " << i;
+    for (int i = 0; i < a.n_nodes(); ++i)
+      ASSERT_EQ(a.positions()[i], b.positions()[i]) << "part " << k << " node " << i;
   }
   std::filesystem::remove_all(dir);
 
@@ -466,7 +467,9 @@ TEST(ShellScene, SpinningBladeRecordsTorqueAndTheImpulseInItsOwnFrame) {
   // kBase's material; its body becomes a 6 cm cube at rest in the blade's
   // path (15 degrees ahead at r = 0.52 m).
   std::string text = kBase;
-  const auto replace = [&](const std::string& from, const std::string& to) { text.replace(text.find(from), from.size(), to); };
+  const auto replace = [&](const std::string& from, const std::string& to) {
+    text.replace(text.find(from), from.size(), to);
+  };
   replace("end_time = \"20 us\"", "end_time = \"3 ms\"");
   replace("cfl = 0.3", "cfl = 0.3\n\n[output]\nsnapshot_interval = \"0 s\"\nplots = false");
   replace("mass = \"0.9 kg\"", "mass = \"0.194 kg\"");
@@ -526,7 +529,7 @@ penalty_scale = 0.2
   EXPECT_NEAR(torque_impulse, R.angular_impulse, 1e-9 * std::abs(R.angular_impulse));
 
   const Eigen::Vector3d& I = R.spinning_frame_impulse;  // radial, tangential, axial
-  EXPECT_LT(I.y(), 0.0);  // the body holds the blade back
+  EXPECT_LT(I.y(), 0.0);                                // the body holds the blade back
   EXPECT_NEAR(-I.y() / R.normal_impulse, 1.0, 0.05) << I.transpose() << ", normal " << R.normal_impulse;
   EXPECT_LT(std::abs(I.x()), 0.1 * R.normal_impulse);
   EXPECT_LT(std::abs(I.z()), 0.1 * R.normal_impulse);

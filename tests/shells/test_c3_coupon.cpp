@@ -102,11 +102,12 @@ TEST(C3Coupon, ModulusFirstPlyAndFinalStrength) {
   const double E_fit = (n * sxy - sx * sy) / (n * sxx - sx * sx);
   const double E_clt = clt_modulus(ply);
   const double eps_fpf_ref = ply.Yt / ply.E2;
-  std::printf("C3: E = %.2f GPa (CLT %.2f GPa, source shell 81.40), first-ply failure at %.4e (Yt/E2 %.4e), "
-              "strength %.1f MPa at strain %.4e (source shell 765.8), max KE/IE %.2e, max HG/IE %.2e, "
-              "%zu erosions, %zu samples\n",
-              E_fit / 1e9, E_clt / 1e9, eps_fpf, eps_fpf_ref, sig_max / 1e6, eps_at_max, max_ke_ratio, max_hg_ratio,
-              m.erosion_log().size(), eps_hist.size());
+  std::printf(
+      "C3: E = %.2f GPa (CLT %.2f GPa, source shell 81.40), first-ply failure at %.4e (Yt/E2 %.4e), "
+      "strength %.1f MPa at strain %.4e (source shell 765.8), max KE/IE %.2e, max HG/IE %.2e, "
+      "%zu erosions, %zu samples\n",
+      E_fit / 1e9, E_clt / 1e9, eps_fpf, eps_fpf_ref, sig_max / 1e6, eps_at_max, max_ke_ratio, max_hg_ratio,
+      m.erosion_log().size(), eps_hist.size());
   if (!m.erosion_log().empty()) {
     const auto& ev = m.erosion_log().front();
     std::printf("first erosion: element %d at t = %.4e s: %s\n", ev.element, ev.time, ev.reason.c_str());

@@ -29,8 +29,8 @@ constexpr double kOmega = 226.8, kRoot = 0.42, kTip = 1.42, kChord = 0.2, kT = 0
 ShellPartSpec blade_spec() {
   ShellPartSpec s;
   s.name = "blade";
-  s.geometry = FanBlade{.r_root = kRoot, .r_tip = kTip, .chord_root = kChord, .chord_tip = kChord,
-                        .element_size = 0.025};
+  s.geometry =
+      FanBlade{.r_root = kRoot, .r_tip = kTip, .chord_root = kChord, .chord_tip = kChord, .element_size = 0.025};
   s.formulation.kind = ElementFormulation::reduced_bt;
   s.formulation.hourglass = HourglassControl::viscous;
   s.formulation.hourglass_coefficient = 0.1;
@@ -71,10 +71,11 @@ TEST(C4Blade, PreloadedRootStressAndTangentialVelocity) {
     if (i == m.node_set("root").front()) v_root = vt;
     if (i == m.node_set("tip").front()) v_tip = vt;
   }
-  std::printf("C4 preloaded: relaxation %d steps (KE ratio %.1e); root stress %.2f..%.2f MPa over 3 ms, Eq. 5 %.2f MPa, "
-              "worst deviation %.3f%%; v_t root %.2f m/s, tip %.2f m/s (Omega r_tip %.2f), worst |v_t/(Omega r)-1| %.2e\n",
-              relax.steps, relax.ke_ratio, smin / 1e6, smax / 1e6, eq5() / 1e6, 100 * worst,
-              v_root, v_tip, kOmega * kTip, worst_v);
+  std::printf(
+      "C4 preloaded: relaxation %d steps (KE ratio %.1e); root stress %.2f..%.2f MPa over 3 ms, Eq. 5 %.2f MPa, "
+      "worst deviation %.3f%%; v_t root %.2f m/s, tip %.2f m/s (Omega r_tip %.2f), worst |v_t/(Omega r)-1| %.2e\n",
+      relax.steps, relax.ke_ratio, smin / 1e6, smax / 1e6, eq5() / 1e6, 100 * worst, v_root, v_tip, kOmega * kTip,
+      worst_v);
   EXPECT_LT(worst, 0.02);
   EXPECT_LT(worst_v, 0.005);
   EXPECT_NEAR(v_tip / (kOmega * kTip), 1.0, 0.005);
@@ -104,9 +105,10 @@ TEST(C4Blade, WithoutPreloadRootStressOscillatesUndamped) {
   };
   const auto [lo1, hi1] = range_in(0.0, period);
   const auto [lo5, hi5] = range_in(4.0 * period, 5.0 * period);
-  std::printf("C4 no preload: root stress period 1: %.1f..%.1f MPa, period 5: %.1f..%.1f MPa (Eq. 5 %.1f MPa, "
-              "axial period %.3f ms)\n",
-              lo1 / 1e6, hi1 / 1e6, lo5 / 1e6, hi5 / 1e6, eq5() / 1e6, 1e3 * period);
+  std::printf(
+      "C4 no preload: root stress period 1: %.1f..%.1f MPa, period 5: %.1f..%.1f MPa (Eq. 5 %.1f MPa, "
+      "axial period %.3f ms)\n",
+      lo1 / 1e6, hi1 / 1e6, lo5 / 1e6, hi5 / 1e6, eq5() / 1e6, 1e3 * period);
   EXPECT_GT(hi5 - lo5, eq5());
   EXPECT_GT((hi5 - lo5) / (hi1 - lo1), 0.9);
   EXPECT_GT(hi5, 1.5 * eq5());

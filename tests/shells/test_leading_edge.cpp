@@ -30,8 +30,12 @@ constexpr double kOmega = 226.8, kRoot = 0.42, kTip = 1.42;
 ShellPartSpec blade(double chord_root, double chord_tip, double t, bool strip, double strip_t, bool twisted = true) {
   ShellPartSpec s;
   s.name = "blade";
-  s.geometry = FanBlade{.r_root = kRoot, .r_tip = kTip, .chord_root = chord_root, .chord_tip = chord_tip,
-                        .twist_root_deg = twisted ? 30.0 : 0.0, .twist_tip_deg = twisted ? 15.0 : 0.0,
+  s.geometry = FanBlade{.r_root = kRoot,
+                        .r_tip = kTip,
+                        .chord_root = chord_root,
+                        .chord_tip = chord_tip,
+                        .twist_root_deg = twisted ? 30.0 : 0.0,
+                        .twist_tip_deg = twisted ? 15.0 : 0.0,
                         .element_size = 0.025};
   s.formulation.kind = ElementFormulation::full_2x2;
   s.section = IsotropicSection{.thickness_m = t, .material = "Al-6061-T6", .n_points = 3};
@@ -115,8 +119,7 @@ TEST(LeadingEdgeStrip, PreloadedRootCarriesTheCentrifugalForceOfBothSections) {
   ASSERT_TRUE(start_preloaded(m, 1e-6).converged);
   const double dt = 0.9 * m.stable_time_step();
   double worst = 0.0;
-  run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr, [&](const ShellModel& mm) {
-    worst = std::max(worst, std::abs(hub_radial_force(mm) / F_expected - 1.0));
-  });
+  run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr,
+            [&](const ShellModel& mm) { worst = std::max(worst, std::abs(hub_radial_force(mm) / F_expected - 1.0)); });
   EXPECT_LT(worst, 0.02) << "expected " << F_expected << " N";
 }

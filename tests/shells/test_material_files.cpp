@@ -2,8 +2,8 @@
 // tests use must hold the same constants (exact match of the literals).
 #include <gtest/gtest.h>
 
-#include <string>
 #include <toml++/toml.h>
+#include <string>
 
 #include "shells/materials.h"
 
@@ -16,11 +16,15 @@ void compare(const std::string& file, const JohnsonCook& jc, const char* name) {
   ASSERT_TRUE(mat.is_table()) << file;
   EXPECT_EQ(mat["name"].value_or(std::string()), name);
   EXPECT_EQ(mat["model"].value_or(std::string()), "johnson_cook");
-  const std::pair<const char*, double> fields[] = {
-      {"rho", jc.rho}, {"E", jc.E},           {"nu", jc.nu},         {"cp", jc.cp}, {"A", jc.A},
-      {"B", jc.B},     {"n", jc.n},           {"C", jc.C},           {"m", jc.m},   {"eps_dot0", jc.eps_dot0},
-      {"T_room", jc.T_room}, {"T_melt", jc.T_melt}, {"D1", jc.D1},   {"D2", jc.D2}, {"D3", jc.D3},
-      {"D4", jc.D4},   {"D5", jc.D5},         {"taylor_quinney", jc.taylor_quinney}};
+  const std::pair<const char*, double> fields[] = {{"rho", jc.rho},       {"E", jc.E},
+                                                   {"nu", jc.nu},         {"cp", jc.cp},
+                                                   {"A", jc.A},           {"B", jc.B},
+                                                   {"n", jc.n},           {"C", jc.C},
+                                                   {"m", jc.m},           {"eps_dot0", jc.eps_dot0},
+                                                   {"T_room", jc.T_room}, {"T_melt", jc.T_melt},
+                                                   {"D1", jc.D1},         {"D2", jc.D2},
+                                                   {"D3", jc.D3},         {"D4", jc.D4},
+                                                   {"D5", jc.D5},         {"taylor_quinney", jc.taylor_quinney}};
   for (const auto& [key, value] : fields) {
     const auto v = mat[key].value<double>();
     ASSERT_TRUE(v.has_value()) << file << ": missing " << key;
@@ -35,8 +39,8 @@ void compare(const std::string& file, const OrthotropicPly& ply, const char* nam
   EXPECT_EQ(mat["name"].value_or(std::string()), name);
   EXPECT_EQ(mat["model"].value_or(std::string()), "orthotropic_ply");
   const std::pair<const char*, double> fields[] = {
-      {"rho", ply.rho}, {"E1", ply.E1}, {"E2", ply.E2}, {"G12", ply.G12}, {"nu12", ply.nu12},
-      {"G23", ply.G23}, {"G13", ply.G13}, {"Xt", ply.Xt}, {"Xc", ply.Xc}, {"Yt", ply.Yt},
+      {"rho", ply.rho}, {"E1", ply.E1},   {"E2", ply.E2},    {"G12", ply.G12}, {"nu12", ply.nu12},
+      {"G23", ply.G23}, {"G13", ply.G13}, {"Xt", ply.Xt},    {"Xc", ply.Xc},   {"Yt", ply.Yt},
       {"Yc", ply.Yc},   {"Sc", ply.Sc},   {"beta", ply.beta}};
   for (const auto& [key, value] : fields) {
     const auto v = mat[key].value<double>();

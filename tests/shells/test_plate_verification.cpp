@@ -63,8 +63,8 @@ TEST(CantileverPlate, TipDeflectionBothFormulations) {
     const double w = cantilever_tip_deflection(f, res);
     const double secs = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const char* name = f == ElementFormulation::reduced_bt ? "reduced_bt" : "full_2x2";
-    std::printf("cantilever %s: tip %.6e m, beam theory %.6e m, ratio %.4f, %d steps, KE ratio %.2e, %.2f s\n", name,
-                w, delta, w / delta, res.steps, res.ke_ratio, secs);
+    std::printf("cantilever %s: tip %.6e m, beam theory %.6e m, ratio %.4f, %d steps, KE ratio %.2e, %.2f s\n", name, w,
+                delta, w / delta, res.steps, res.ke_ratio, secs);
     EXPECT_TRUE(res.converged) << name;
     EXPECT_NEAR(w / delta, 1.0, 0.03) << name;
   }
@@ -123,9 +123,10 @@ TEST(SimplySupportedPlate, FirstNaturalFrequency) {
     ASSERT_GE(crossings.size(), 4u);
     const double half_period = (crossings.back() - crossings.front()) / (crossings.size() - 1);
     const double f = 0.5 / half_period;
-    std::printf("SS plate %s: f = %.4f Hz, Kirchhoff %.4f Hz, ratio %.4f (%zu crossings); energy balance %.2e, "
-                "hourglass/peak internal %.2e\n",
-                name, f, f_exact, f / f_exact, crossings.size(), worst_balance, hg / ie_peak);
+    std::printf(
+        "SS plate %s: f = %.4f Hz, Kirchhoff %.4f Hz, ratio %.4f (%zu crossings); energy balance %.2e, "
+        "hourglass/peak internal %.2e\n",
+        name, f, f_exact, f / f_exact, crossings.size(), worst_balance, hg / ie_peak);
     EXPECT_NEAR(f / f_exact, 1.0, 0.03) << name;
     EXPECT_LT(worst_balance, 0.01) << name;
     EXPECT_LT(std::abs(hg) / ie_peak, 0.10) << name;
@@ -205,10 +206,11 @@ TEST(PlateImpact, EnergyHealthBothFormulations) {
     for (int e = 0; e < m.n_elements(); ++e) ep = std::max(ep, m.element_plastic_strain(e));
     const int k = f == ElementFormulation::reduced_bt ? 0 : 1;
     ie[k] = en.internal;
-    std::printf("plate impact %s: KE0 %.3f J, KE %.3f IE %.3f HG %.3f eroded %.3f J, balance %.4f, HG/IE %.3f, "
-                "max eps_p %.3f\n",
-                k ? "full_2x2" : "reduced_bt", e0, en.kinetic, en.internal, en.hourglass, en.eroded(), sum / e0,
-                en.hourglass / en.internal, ep);
+    std::printf(
+        "plate impact %s: KE0 %.3f J, KE %.3f IE %.3f HG %.3f eroded %.3f J, balance %.4f, HG/IE %.3f, "
+        "max eps_p %.3f\n",
+        k ? "full_2x2" : "reduced_bt", e0, en.kinetic, en.internal, en.hourglass, en.eroded(), sum / e0,
+        en.hourglass / en.internal, ep);
     EXPECT_NEAR(sum / e0, 1.0, 0.03);
     EXPECT_LT(en.hourglass / en.internal, 0.10);
     EXPECT_GT(ep, 0.01);

@@ -18,8 +18,8 @@ OrthotropicPly ply(PlyCriterion c) {
 
 struct Boundary {
   const char* name;
-  int component;     // 0: s11, 1: s22
-  double strength;   // signed
+  int component;    // 0: s11, 1: s22
+  double strength;  // signed
   std::uint8_t mode;
 };
 
@@ -127,7 +127,6 @@ TEST(ChangChang, LinearCompressionTermAndShear) {
   b.s22 = 20e6;
   const double F1 = 1 / 1500e6 - 1 / 1250e6, F11 = 1 / (1500e6 * 1250e6), F2 = 1 / 50e6 - 1 / 200e6,
                F22 = 1 / (50e6 * 200e6);
-  const double hand = F1 * 500e6 + F2 * 20e6 + F11 * 500e6 * 500e6 + F22 * 400e12 -
-                      std::sqrt(F11 * F22) * 500e6 * 20e6;
+  const double hand = F1 * 500e6 + F2 * 20e6 + F11 * 500e6 * 500e6 + F22 * 400e12 - std::sqrt(F11 * F22) * 500e6 * 20e6;
   EXPECT_NEAR(tsai_wu_index(p, b), hand, 1e-12);
 }

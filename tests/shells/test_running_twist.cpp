@@ -14,7 +14,7 @@ namespace {
 
 using testing::run_steps;
 
-constexpr double kOmega = 226.8;                  // rad/s, the C5 fan (cases.md C5)
+constexpr double kOmega = 226.8;                       // rad/s, the C5 fan (cases.md C5)
 constexpr double kTwistRoot = 35.8, kTwistTip = 13.1;  // degrees, the C5 scene's blade
 
 // The C5 blade's planform and twist, in 10 mm aluminium at 100 mm elements
@@ -23,8 +23,13 @@ constexpr double kTwistRoot = 35.8, kTwistTip = 13.1;  // degrees, the C5 scene'
 ShellPartSpec blade() {
   ShellPartSpec s;
   s.name = "blade";
-  s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3,
-                        .twist_root_deg = kTwistRoot, .twist_tip_deg = kTwistTip, .element_size = 0.1};
+  s.geometry = FanBlade{.r_root = 0.42,
+                        .r_tip = 1.42,
+                        .chord_root = 0.2,
+                        .chord_tip = 0.3,
+                        .twist_root_deg = kTwistRoot,
+                        .twist_tip_deg = kTwistTip,
+                        .element_size = 0.1};
   s.formulation.kind = ElementFormulation::full_2x2;
   s.section = IsotropicSection{.thickness_m = 0.01, .material = "Al-6061-T6", .n_points = 3};
   s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "root", .box = {}, .ids = {}},
@@ -95,7 +100,8 @@ TEST(RunningTwist, TheManufacturedTwistTurnsIntoTheRequestedOne) {
   const double dt = 0.9 * m.stable_time_step();
   run_steps(m, static_cast<int>(1e-3 / dt), dt, nullptr, nullptr);
   twist = blade_row_twist_deg(g, m.positions());
-  for (std::size_t j = 0; j < twist.size(); ++j) EXPECT_NEAR(twist[j], requested(j, twist.size()), tolerance + 0.1) << j;
+  for (std::size_t j = 0; j < twist.size(); ++j)
+    EXPECT_NEAR(twist[j], requested(j, twist.size()), tolerance + 0.1) << j;
 }
 
 }  // namespace

@@ -62,14 +62,13 @@ TEST(ShellModel, StableTimeStepEq55) {
 // eroded internal at the erosion steps; 1% allows the step's own work).
 TEST(ShellModel, ErosionBookkeeping) {
   MaterialLibrary lib = steel_library();
-  lib["steel-plastic"] = ElasticLinearHardening{.E = 200e9, .nu = 0.3, .rho = 7850.0, .sigma0 = 300e6,
-                                                .Etan = 1e9, .eps_fail = 0.05};
+  lib["steel-plastic"] =
+      ElasticLinearHardening{.E = 200e9, .nu = 0.3, .rho = 7850.0, .sigma0 = 300e6, .Etan = 1e9, .eps_fail = 0.05};
   ShellPartSpec s = strip(ElementFormulation::reduced_bt);
   s.section = IsotropicSection{.thickness_m = 0.004, .material = "steel-plastic", .n_points = 3};
   s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = "x_min", .box = {}, .ids = {}}});
-  s.prescribed.push_back(PrescribedVelocityBoundary{.nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}},
-                                                    .velocity = {5.0, 0.0, 0.0},
-                                                    .ramp_time = 2e-4});
+  s.prescribed.push_back(PrescribedVelocityBoundary{
+      .nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}}, .velocity = {5.0, 0.0, 0.0}, .ramp_time = 2e-4});
   ShellModel m = build_shell_model(s, lib);
   const double m0 = m.total_mass();
   m.compute_forces(0.0);
@@ -106,9 +105,8 @@ TEST(ShellModel, StrainLimitErosion) {
   MaterialLibrary lib = steel_library();
   ShellPartSpec s = strip(ElementFormulation::reduced_bt);
   s.fixed.push_back(FixedBoundary{.nodes = NodeSelection{.set = "x_min", .box = {}, .ids = {}}});
-  s.prescribed.push_back(PrescribedVelocityBoundary{.nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}},
-                                                    .velocity = {2.0, 0.0, 0.0},
-                                                    .ramp_time = 1e-4});
+  s.prescribed.push_back(PrescribedVelocityBoundary{
+      .nodes = NodeSelection{.set = "x_max", .box = {}, .ids = {}}, .velocity = {2.0, 0.0, 0.0}, .ramp_time = 1e-4});
   s.erosion.strain_limit = 2e-3;
   ShellModel m = build_shell_model(s, lib);
   m.compute_forces(0.0);
@@ -140,7 +138,8 @@ TEST(ShellModel, TimeStepRatioErosion) {
     if (ratio > 0.0) {
       ASSERT_FALSE(m.erosion_log().empty());
       EXPECT_FALSE(m.element_active(0));
-      EXPECT_NE(m.erosion_log().front().reason.find("stable step"), std::string::npos) << m.erosion_log().front().reason;
+      EXPECT_NE(m.erosion_log().front().reason.find("stable step"), std::string::npos)
+          << m.erosion_log().front().reason;
       for (int e = 0; e < m.n_elements(); ++e) {
         if (m.element_active(e)) {
           EXPECT_GE(m.element_length(e), 0.5 * l0) << "element " << e;
@@ -158,8 +157,13 @@ TEST(ShellModel, TimeStepRatioErosion) {
 static ShellModel spin_twisted_blade(const FormulationSpec& formulation) {
   ShellPartSpec s;
   s.name = "twisted";
-  s.geometry = FanBlade{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.2, .chord_tip = 0.3, .twist_root_deg = 44.0,
-                        .twist_tip_deg = 15.7, .element_size = 0.05};
+  s.geometry = FanBlade{.r_root = 0.42,
+                        .r_tip = 1.42,
+                        .chord_root = 0.2,
+                        .chord_tip = 0.3,
+                        .twist_root_deg = 44.0,
+                        .twist_tip_deg = 15.7,
+                        .element_size = 0.05};
   s.formulation = formulation;
   s.section = IsotropicSection{.thickness_m = 0.01, .material = "steel-elastic", .n_points = 3};
   s.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "all", .box = {}, .ids = {}},
@@ -214,8 +218,13 @@ TEST(ShellModel, TwistedBladeInRigidRotationIsStressFree) {
 // tension, and a spinning run from the preload keeps the steady state
 // (root stress from the hub force within 2% over 1 ms).
 TEST(FanBlade, TwistedTaperedCompositeBladePreloads) {
-  FanBlade g{.r_root = 0.42, .r_tip = 1.42, .chord_root = 0.30, .chord_tip = 0.15, .twist_root_deg = 0.0,
-             .twist_tip_deg = 30.0, .element_size = 0.05};
+  FanBlade g{.r_root = 0.42,
+             .r_tip = 1.42,
+             .chord_root = 0.30,
+             .chord_tip = 0.15,
+             .twist_root_deg = 0.0,
+             .twist_tip_deg = 30.0,
+             .element_size = 0.05};
   ShellPartSpec s;
   s.name = "composite-blade";
   s.geometry = g;

@@ -85,8 +85,7 @@ TEST(ShellSpec, OtherRanges) {
   EXPECT_NE(error_of(s).find("fixed[0].nodes.set 'root' is not a node set"), std::string::npos);
   s = coupon();
   s.geometry = FanBlade{.r_root = 0.42, .r_tip = 0.4, .chord_root = 0.1, .chord_tip = 0.1, .element_size = 0.02};
-  EXPECT_NE(error_of(s).find("blade.r_tip = 0.4 is out of range (must be > blade.r_root = 0.42)"),
-            std::string::npos);
+  EXPECT_NE(error_of(s).find("blade.r_tip = 0.4 is out of range (must be > blade.r_root = 0.42)"), std::string::npos);
   // build_shell_model validates too
   s = coupon();
   s.section = LayupSection{};

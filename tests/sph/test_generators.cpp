@@ -57,18 +57,15 @@ bool inside_shape(const BodyGeometry& g, const GeneratedBody& b, const Vec3& x, 
   const Local l = local(g, x);
   const double R = 0.5 * b.diameter, L = b.length;
   switch (g.shape) {
-    case Shape::Cylinder:
-      return l.depth >= -tol && l.depth <= L + tol && l.radial <= R + tol;
+    case Shape::Cylinder: return l.depth >= -tol && l.depth <= L + tol && l.radial <= R + tol;
     case Shape::HemiCylinder: {
       // Union of the core cylinder and the two end spheres.
       if (l.depth >= R && l.depth <= L - R) return l.radial <= R + tol;
       const double zc = l.depth < R ? R : L - R;
       return std::hypot(l.radial, l.depth - zc) <= R + tol;
     }
-    case Shape::Sphere:
-      return std::hypot(l.radial, l.depth - R) <= R + tol;
-    case Shape::Box:
-      return false;  // checked in world axes below
+    case Shape::Sphere: return std::hypot(l.radial, l.depth - R) <= R + tol;
+    case Shape::Box: return false;  // checked in world axes below
   }
   return false;
 }

@@ -44,8 +44,10 @@ class CompensatedSum {
  public:
   void add(double x) {
     const double t = sum_ + x;
-    if (std::abs(sum_) >= std::abs(x)) c_ += (sum_ - t) + x;
-    else c_ += (x - t) + sum_;
+    if (std::abs(sum_) >= std::abs(x))
+      c_ += (sum_ - t) + x;
+    else
+      c_ += (x - t) + sum_;
     sum_ = t;
   }
   double value() const { return sum_ + c_; }
@@ -73,9 +75,12 @@ template <int Dim>
 double radial_integral(double h) {
   auto integrand = [h](double r) {
     const double w = CubicSpline<Dim>::value(r, h);
-    if constexpr (Dim == 1) return 2.0 * w;
-    else if constexpr (Dim == 2) return 2.0 * std::numbers::pi * r * w;
-    else return 4.0 * std::numbers::pi * r * r * w;
+    if constexpr (Dim == 1)
+      return 2.0 * w;
+    else if constexpr (Dim == 2)
+      return 2.0 * std::numbers::pi * r * w;
+    else
+      return 4.0 * std::numbers::pi * r * r * w;
   };
   return gauss_legendre(integrand, 0.0, h) + gauss_legendre(integrand, h, 2.0 * h);
 }
@@ -117,8 +122,7 @@ TEST(Kernel, LatticeSumIsOne3D) {
     for (int j = -2 * n; j <= 2 * n; ++j) {
       const double r2_ij = double(i) * i + double(j) * j;
       if (r2_ij > 4.0 * n * n) continue;  // the whole column lies outside the support
-      for (int k = -2 * n; k <= 2 * n; ++k)
-        s.add(CubicSpline<3>::value(dx * std::sqrt(r2_ij + double(k) * k), h) * dv);
+      for (int k = -2 * n; k <= 2 * n; ++k) s.add(CubicSpline<3>::value(dx * std::sqrt(r2_ij + double(k) * k), h) * dv);
     }
   EXPECT_NEAR(s.value(), 1.0, 1e-10);
 }

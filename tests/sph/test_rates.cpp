@@ -152,11 +152,13 @@ RateCounters compare_with_brute_force(const std::vector<Material>& materials, st
   const double tol_drho = 1e-12 * max_abs(reference.drho);
   const double tol_de = 1e-12 * max_abs(reference.de);
   const double tol_a = 1e-12 * max_norm(reference.a);
-  const double tol_S = reference.has_stress() ? 1e-12 * [&] {
-    double m = 0.0;
-    for (const Mat3& s : reference.S) m = std::max(m, s.norm());
-    return m;
-  }() : 0.0;
+  const double tol_S = reference.has_stress() ? 1e-12 *
+                                                    [&] {
+                                                      double m = 0.0;
+                                                      for (const Mat3& s : reference.S) m = std::max(m, s.norm());
+                                                      return m;
+                                                    }()
+                                              : 0.0;
   EXPECT_GT(tol_drho, 0.0);
   EXPECT_GT(tol_de, 0.0);
   EXPECT_GT(tol_a, 0.0);
@@ -319,8 +321,8 @@ TEST(Rates, InterfaceFormBalancesUniformPressureAcrossA1000To1DensityJump) {
     worst_eq53 = std::max(worst_eq53, eq53.a[i].norm() / scale);
     beside_interface += std::abs(P.x[i].z()) < 2.4 * kPitch;
   }
-  std::printf("uniform pressure, 1000:1: interior |a| up to %.3g p0/(rho pitch) (Eq. 53: %.3g), %zu particles\n",
-              worst, worst_eq53, checked);
+  std::printf("uniform pressure, 1000:1: interior |a| up to %.3g p0/(rho pitch) (Eq. 53: %.3g), %zu particles\n", worst,
+              worst_eq53, checked);
   EXPECT_GT(beside_interface, 100u);
   EXPECT_LT(worst, 1e-12);
   EXPECT_GT(worst_eq53, 1.0);  // Eq. 53 pushes the gas beside the water
@@ -377,7 +379,7 @@ TEST(Rates, InterfacePairSharesItsVolumeChangeByImpedance) {
   compute_rates_brute_force(P, materials);
   const double r = 1.3 * kPitch, V = kPitch * kPitch * kPitch;
   const double vg = P.v[0].z() * (-r) * Kernel3D::derivative(r, 1.2 * kPitch) / r;  // v_wg . grad_w W
-  ASSERT_GT(vg, 0.0);  // approaching: both compress
+  ASSERT_GT(vg, 0.0);                                                               // approaching: both compress
   const double z_w = rho[0] * c[0], z_g = rho[1] * c[1], s_w = z_g / (z_w + z_g);
   const double dvol_w = P.drho[0] / P.rho[0], dvol_g = P.drho[1] / P.rho[1];  // -div v of each
   EXPECT_NEAR(dvol_w, 2.0 * s_w * V * vg, 1e-12 * dvol_g);
@@ -387,7 +389,8 @@ TEST(Rates, InterfacePairSharesItsVolumeChangeByImpedance) {
     EXPECT_NEAR(P.de[k], P.p[k] / (P.rho[k] * P.rho[k]) * P.drho[k], 1e-12 * std::abs(P.de[k])) << k;
   // Interface pressure p* = (Z_g p_w + Z_w p_g)/(Z_w + Z_g), about the gas's.
   const double p_star = (z_g * p[0] + z_w * p[1]) / (z_w + z_g);
-  const double force = 2.0 * p_star / (rho[0] * rho[1]) * P.m[0] * P.m[1] * std::abs(Kernel3D::derivative(r, 1.2 * kPitch));
+  const double force =
+      2.0 * p_star / (rho[0] * rho[1]) * P.m[0] * P.m[1] * std::abs(Kernel3D::derivative(r, 1.2 * kPitch));
   EXPECT_NEAR(P.m[1] * P.a[1].z(), force, 1e-12 * force);
   EXPECT_NEAR(P.m[0] * P.a[0].z(), -force, 1e-12 * force);
 }

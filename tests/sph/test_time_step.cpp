@@ -24,8 +24,8 @@ TEST(TimeStep, CflMinimumOverParticles) {
   Material m;
   m.viscosity = 0.0;
   const double dt = cfl_time_step(P, {m}, 0.3);
-  const double expected = std::min({0.3 * 1e-3 / (1480.0 + 228.0), 0.3 * 2e-3 / (1480.0 + 500.0),
-                                    0.3 * 0.5e-3 / (3000.0 + 5.0)});
+  const double expected =
+      std::min({0.3 * 1e-3 / (1480.0 + 228.0), 0.3 * 2e-3 / (1480.0 + 500.0), 0.3 * 0.5e-3 / (3000.0 + 5.0)});
   EXPECT_NEAR(dt, expected, 1e-15 * expected);
 }
 

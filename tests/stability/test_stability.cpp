@@ -47,24 +47,28 @@ class TwoThreads : public ::testing::Environment {
 std::string stability_scene(const std::string& name) {
   return std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/stability/" + name;
 }
-std::string shipped_scene(const std::string& name) {
-  return std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/" + name;
-}
+std::string shipped_scene(const std::string& name) { return std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/" + name; }
 
 /// Every particle's position, velocity, density (> 0), energy, pressure,
 /// sound speed and smoothing length finite; names the first that is not.
 ::testing::AssertionResult state_is_finite(const sph::ParticleSet& P) {
   for (std::size_t i = 0; i < P.size(); ++i) {
     const char* field = nullptr;
-    if (!P.x[i].allFinite()) field = "position";
-    else if (!P.v[i].allFinite()) field = "velocity";
-    else if (!(std::isfinite(P.rho[i]) && P.rho[i] > 0.0)) field = "density";
-    else if (!std::isfinite(P.e[i])) field = "energy";
-    else if (!std::isfinite(P.p[i])) field = "pressure";
-    else if (!(std::isfinite(P.c[i]) && P.c[i] > 0.0)) field = "sound speed";
-    else if (!(std::isfinite(P.h[i]) && P.h[i] > 0.0)) field = "smoothing length";
-    if (field)
-      return ::testing::AssertionFailure() << "particle id " << P.id[i] << ": non-finite or invalid " << field;
+    if (!P.x[i].allFinite())
+      field = "position";
+    else if (!P.v[i].allFinite())
+      field = "velocity";
+    else if (!(std::isfinite(P.rho[i]) && P.rho[i] > 0.0))
+      field = "density";
+    else if (!std::isfinite(P.e[i]))
+      field = "energy";
+    else if (!std::isfinite(P.p[i]))
+      field = "pressure";
+    else if (!(std::isfinite(P.c[i]) && P.c[i] > 0.0))
+      field = "sound speed";
+    else if (!(std::isfinite(P.h[i]) && P.h[i] > 0.0))
+      field = "smoothing length";
+    if (field) return ::testing::AssertionFailure() << "particle id " << P.id[i] << ": non-finite or invalid " << field;
   }
   return ::testing::AssertionSuccess();
 }
@@ -327,9 +331,8 @@ void density_ratio(const std::vector<std::string>& overrides) {
   ASSERT_NEAR(sim.materials().at(0).rho0 / sim.materials().at(1).rho0, 1000.0, 1e-9);
   const Momentum before = momentum(sim.particles());
   double drift = 0.0;
-  ASSERT_TRUE(step_to_end(sim, [&] {
-    drift = std::max(drift, (momentum(sim.particles()).total - before.total).norm() / before.scale);
-  }));
+  ASSERT_TRUE(step_to_end(
+      sim, [&] { drift = std::max(drift, (momentum(sim.particles()).total - before.total).norm() / before.scale); }));
   report("density_ratio.toml", sim);
   EXPECT_TRUE(state_is_finite(sim.particles()));
   EXPECT_LT(drift, 1e-10) << "largest relative momentum drift";
@@ -412,8 +415,7 @@ TEST(Stability, PolynomialWithTinyStiffnessPulledApart) {
   // fly apart at +-20 m/s for 10 ms, so dt is set by the flow speed. Also:
   // total momentum zero to 1e-10 of sum m |v| (no external force).
   const LowSoundSpeedResult r = low_sound_speed(
-      stability_scene("tension.toml"),
-      {"material.water.eos={type=\"polynomial\", C1=1e-4}", "run.end_time=\"10 ms\""});
+      stability_scene("tension.toml"), {"material.water.eos={type=\"polynomial\", C1=1e-4}", "run.end_time=\"10 ms\""});
   EXPECT_LT(r.momentum.total.norm(), 1e-10 * r.momentum.scale);
 }
 

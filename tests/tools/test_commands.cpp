@@ -48,16 +48,16 @@ TEST(GciCommand, CountsAndDimension) {
 
 TEST(GciCommand, BadArgumentsReturn2) {
   const std::vector<std::vector<std::string>> bad{
-      {},                                                         // nothing to compute
-      {"--phi", "1,2"},                                           // two values
-      {"--phi", "1,2,x", "--r", "2,2"},                           // not a number
-      {"--phi", "572502,552574,784335"},                          // no ratios
+      {},                                 // nothing to compute
+      {"--phi", "1,2"},                   // two values
+      {"--phi", "1,2,x", "--r", "2,2"},   // not a number
+      {"--phi", "572502,552574,784335"},  // no ratios
       {"--phi", "572502,552574,784335", "--r", "2,2", "--n", "1,2,3"},
-      {"--phi", "572502,552574,784335", "--r", "0.5,2"},          // r ≤ 1
-      {"--phi", "572502,552574,784335", "--n", "10,100,1000"},    // counts in the wrong order
+      {"--phi", "572502,552574,784335", "--r", "0.5,2"},        // r ≤ 1
+      {"--phi", "572502,552574,784335", "--n", "10,100,1000"},  // counts in the wrong order
       {"--phi", "572502,552574,784335", "--n", "1000,100,10", "--dim", "4"},
-      {"--phi", "1,1,2", "--r", "2,2"},                           // ε21 = 0
-      {"--phi", "1,2,3", "--r", "2,2", "--bogus", "1"},           // unknown option
+      {"--phi", "1,1,2", "--r", "2,2"},                  // ε21 = 0
+      {"--phi", "1,2,3", "--r", "2,2", "--bogus", "1"},  // unknown option
       {"--csv", "/nonexistent/convergence.csv"},
   };
   for (const auto& args : bad) {
@@ -134,14 +134,14 @@ TEST(FilterCommand, BadArgumentsReturn2) {
   std::ofstream(dir / "h.csv") << "time_s,force_N\n0,0\n1e-6,1\n2e-6,2\n3e-6,1\n4e-6,0\n";
   const std::string h = (dir / "h.csv").string();
   const std::vector<std::vector<std::string>> bad{
-      {h},                                          // no cut-off
-      {h, "--cutoff", "-1"},                        // negative
-      {h, "--cutoff", "ten"},                       // not a number
-      {h, "--cutoff", "1e3", "--column", "nope"},   // no such column
-      {"/nonexistent.csv", "--cutoff", "1e3"},      // no such file
-      {"--cutoff", "1e3"},                          // no history
-      {h, h, "--cutoff", "1e3"},                    // two histories
-      {h, "--cutoff", "1e3", "--window", "hann"},   // unknown option
+      {h},                                         // no cut-off
+      {h, "--cutoff", "-1"},                       // negative
+      {h, "--cutoff", "ten"},                      // not a number
+      {h, "--cutoff", "1e3", "--column", "nope"},  // no such column
+      {"/nonexistent.csv", "--cutoff", "1e3"},     // no such file
+      {"--cutoff", "1e3"},                         // no history
+      {h, h, "--cutoff", "1e3"},                   // two histories
+      {h, "--cutoff", "1e3", "--window", "hann"},  // unknown option
   };
   for (const auto& args : bad) {
     testing::internal::CaptureStderr();

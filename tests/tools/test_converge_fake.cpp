@@ -75,9 +75,19 @@ double pitch_force(double h) { return 1e6 * (1.0 + 100.0 * h * h); }
 
 TEST(ConvergeCommand, SweepTablesResumeAndFailure) {
   const Fixture f = make_fixture();
-  const std::vector<std::string> args{f.scene.string(), "--set-sweep", "body.bird.pitch=16e-3,12e-3,9e-3",
-                                      "--set", "run.end_time=1.3e-3", "--out", f.out.string(),
-                                      "--cutoff", "10e3", "--threads", "2", "--production", "12e-3"};
+  const std::vector<std::string> args{f.scene.string(),
+                                      "--set-sweep",
+                                      "body.bird.pitch=16e-3,12e-3,9e-3",
+                                      "--set",
+                                      "run.end_time=1.3e-3",
+                                      "--out",
+                                      f.out.string(),
+                                      "--cutoff",
+                                      "10e3",
+                                      "--threads",
+                                      "2",
+                                      "--production",
+                                      "12e-3"};
   testing::internal::CaptureStdout();
   ASSERT_EQ(converge_command(args, f.exe.string()), 0);
   const std::string out = testing::internal::GetCapturedStdout();
@@ -136,10 +146,10 @@ TEST(ConvergeCommand, BadArgumentsReturn2) {
   const Fixture f = make_fixture();
   const std::string s = f.scene.string();
   const std::vector<std::vector<std::string>> bad{
-      {s},                                                          // no sweep
+      {s},  // no sweep
       {"/nonexistent.toml", "--set-sweep", "body.b.pitch=2e-3,1e-3"},
-      {s, "--set-sweep", "body.b.pitch=2e-3"},                       // one value
-      {s, "--set-sweep", "body.b.velocity=100,200"},                 // not a pitch
+      {s, "--set-sweep", "body.b.pitch=2e-3"},        // one value
+      {s, "--set-sweep", "body.b.velocity=100,200"},  // not a pitch
       {s, "--set-sweep", "body.b.pitch=2e-3,x"},
       {s, "--set-sweep", "body.b.pitch=2e-3,-1e-3"},
       {s, "--set-sweep", "body.b.pitch=2e-3,2e-3"},

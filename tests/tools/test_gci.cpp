@@ -109,9 +109,8 @@ TEST(Gci, CelikWorkedExample) {
 TEST(Gci, MonotoneSyntheticKnownOrder) {
   auto phi = [](double h) { return 10.0 + 3.0 * h * h; };
   for (auto [h1, h2, h3] : {std::array{0.25, 0.5, 1.0}, std::array{0.04, 0.07, 0.1}, std::array{2e-3, 3e-3, 5.5e-3}}) {
-    const GciResult g =
-        grid_convergence_index({phi(h1), phi(h2), phi(h3), refinement_ratio_from_pitches(h2, h1),
-                                refinement_ratio_from_pitches(h3, h2)});
+    const GciResult g = grid_convergence_index(
+        {phi(h1), phi(h2), phi(h3), refinement_ratio_from_pitches(h2, h1), refinement_ratio_from_pitches(h3, h2)});
     EXPECT_EQ(g.s, 1);
     EXPECT_NEAR(g.p, 2.0, 1e-9) << h1;
     EXPECT_NEAR(g.phi_ext21, 10.0, 1e-9) << h1;
@@ -128,8 +127,7 @@ TEST(Gci, OscillatorySyntheticKnownOrder) {
   const double pe = 5.0, C = 0.8;
   for (auto [h1, h2, h3] : {std::array{0.25, 0.5, 1.0}, std::array{0.05, 0.08, 0.1}}) {
     const double r21 = h2 / h1, r32 = h3 / h2;
-    const GciResult g =
-        grid_convergence_index({pe + C * h1 * h1, pe - C * h2 * h2, pe + C * h3 * h3, r21, r32});
+    const GciResult g = grid_convergence_index({pe + C * h1 * h1, pe - C * h2 * h2, pe + C * h3 * h3, r21, r32});
     EXPECT_EQ(g.s, -1);
     EXPECT_NEAR(g.p, 2.0, 1e-9) << h1;
     EXPECT_NEAR(g.phi_ext21, pe + 2.0 * C * h2 * h2 / (r21 * r21 - 1.0), 1e-9) << h1;

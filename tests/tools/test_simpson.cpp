@@ -49,8 +49,7 @@ TEST(Simpson, CubicsExactOnUnevenSteps) {
         scale = std::max(scale, std::abs(f[i]));
       }
       const double exact = antiderivative(b) - antiderivative(a);
-      EXPECT_NEAR(integrate_simpson(t, f), exact, 1e-12 * scale * (b - a))
-          << "n = " << n << ", degree " << degree;
+      EXPECT_NEAR(integrate_simpson(t, f), exact, 1e-12 * scale * (b - a)) << "n = " << n << ", degree " << degree;
     }
   }
 }

@@ -5,19 +5,19 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 #include <cstdint>
+#include <map>
 #include <numeric>
 #include <random>
 #include <vector>
 
 #include "tools/fragments/fragments.h"
 
+using Eigen::Vector3d;
 using foisph::fragments::find_fragments;
 using foisph::fragments::FragmentOptions;
 using foisph::fragments::FragmentSet;
 using foisph::fragments::ParticleView;
-using Eigen::Vector3d;
 
 namespace {
 
@@ -206,8 +206,10 @@ void check_against_brute_force(const Cloud& c, double link, std::size_t min_part
   std::size_t n_spray = 0;
   for (auto& [root, ids] : groups) {
     std::sort(ids.begin(), ids.end());
-    if (ids.size() >= min_particles) expected.push_back(ids);
-    else n_spray += ids.size();
+    if (ids.size() >= min_particles)
+      expected.push_back(ids);
+    else
+      n_spray += ids.size();
   }
   std::sort(expected.begin(), expected.end());
   ASSERT_EQ(s.fragments.size(), expected.size());

@@ -13,17 +13,17 @@
 
 #include <unistd.h>
 
-#include <nlohmann/json.hpp>
 #include <openvdb/io/File.h>
 #include <openvdb/openvdb.h>
+#include <nlohmann/json.hpp>
 
 #include "run_dir_writer.h"
 #include "tools/fragments/commands.h"
 
 namespace fs = std::filesystem;
+using Eigen::Vector3d;
 using foisph::fragments::fragments_command;
 using foisph::test::SyntheticSnapshot;
-using Eigen::Vector3d;
 
 namespace {
 

@@ -15,10 +15,10 @@
 
 #include "cases/ingestion/ingestion_probe.h"
 
+using Eigen::Vector3d;
 using foisph::ingestion::IngestionProbe;
 using foisph::ingestion::IngestionProbeParams;
 using foisph::ingestion::Region;
-using Eigen::Vector3d;
 
 namespace {
 
@@ -48,9 +48,11 @@ TEST(IngestionProbe, CountsEachCrossingOnceIntoCoreOrBypass) {
       {0, 1.0, {{X - 0.2, 0.05, 0}, {X - 0.1, 0.05, 0}, {X + 0.1, 0.05, 0}, {X + 0.2, 0.05, 0}}},  // core
       {1, 2.0, {{X - 0.2, 0, 0.2}, {X - 0.1, 0, 0.2}, {X + 0.1, 0, 0.2}, {X + 0.2, 0, 0.2}}},      // bypass
       {2, 4.0, {{X - 0.2, 0.5, 0}, {X - 0.1, 0.5, 0}, {X + 0.1, 0.5, 0}, {X + 0.2, 0.5, 0}}},      // outside
-      {3, 8.0, {{X - 0.3, 0, 0}, {X - 0.2, 0, 0}, {X - 0.1, 0, 0}, {X - 0.01, 0, 0}}},            // never crosses
-      {4, 16.0, {{X + 0.2, 0, 0}, {X + 0.1, 0, 0}, {X - 0.1, 0, 0}, {X - 0.2, 0, 0}}},            // crosses backwards
-      {5, 32.0, {{X - 0.1, 0, 0.05}, {X + 0.1, 0, 0.05}, {X - 0.1, 0, 0.05}, {X + 0.1, 0, 0.05}}},  // forth, back, forth
+      {3, 8.0, {{X - 0.3, 0, 0}, {X - 0.2, 0, 0}, {X - 0.1, 0, 0}, {X - 0.01, 0, 0}}},             // never crosses
+      {4, 16.0, {{X + 0.2, 0, 0}, {X + 0.1, 0, 0}, {X - 0.1, 0, 0}, {X - 0.2, 0, 0}}},             // crosses backwards
+      {5,
+       32.0,
+       {{X - 0.1, 0, 0.05}, {X + 0.1, 0, 0.05}, {X - 0.1, 0, 0.05}, {X + 0.1, 0, 0.05}}},  // forth, back, forth
       // Both end points outside the splitter radius (r = 0.12, 0.04 at x = X -/+ 0.1),
       // the crossing point inside it (r = 0.08): core.
       {6, 64.0, {{X - 0.2, 0, 0.12}, {X - 0.1, 0, 0.12}, {X + 0.1, 0, 0.04}, {X + 0.2, 0, 0.04}}},

@@ -16,9 +16,9 @@
 
 #include "cases/ingestion/mass_grid.h"
 
+using Eigen::Vector3d;
 using foisph::ingestion::Deposit;
 using foisph::ingestion::MassGrid;
-using Eigen::Vector3d;
 
 namespace {
 
@@ -80,8 +80,7 @@ TEST(MassGrid, NearestAndTrilinearDeposit) {
   tri.add(Vector3d(3.5 * h, -1.5 * h, 5.5 * h), 1.0);
   EXPECT_EQ(tri.active_voxels(), 8u);
   for (int c = 0; c < 8; ++c)
-    EXPECT_EQ(tri.voxel_mass(Vector3d((3 + (c & 1)) * h, (-2 + ((c >> 1) & 1)) * h, (5 + ((c >> 2) & 1)) * h)),
-              0.125);
+    EXPECT_EQ(tri.voxel_mass(Vector3d((3 + (c & 1)) * h, (-2 + ((c >> 1) & 1)) * h, (5 + ((c >> 2) & 1)) * h)), 0.125);
 }
 
 TEST(MassGrid, RejectsBadInput) {

@@ -27,8 +27,9 @@ TEST(C1BirdPlate, ImpulseEqualsMomentum) {
 // the first contact layer, while the Hugoniot state holds (until the
 // lateral release reaches the axis, t < (D/2)/C), is within 15% of P_H.
 TEST(C1BirdPlate, FirstLayerReachesHugoniotPressure) {
-  EXPECT_NEAR(flat().first_layer_p_max / P_H(), 1.0, 0.15) << "first layer p_max " << flat().first_layer_p_max << " Pa at "
-                                                       << flat().first_layer_p_max_time << " s after contact";
+  EXPECT_NEAR(flat().first_layer_p_max / P_H(), 1.0, 0.15)
+      << "first layer p_max " << flat().first_layer_p_max << " Pa at " << flat().first_layer_p_max_time
+      << " s after contact";
 }
 
 // The 10 µs-averaged wall force peaks between 0.6 and 1.1 P_H A (cases.md:

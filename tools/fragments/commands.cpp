@@ -85,8 +85,7 @@ ingestion::IngestionProbeParams parse_probe(const std::string& text) {
   p.normal = Eigen::Vector3d(v[3], v[4], v[5]);
   p.splitter_radius = v[6];
   p.outer_radius = v[7];
-  if (!(p.normal.norm() > 0.0) || p.splitter_radius < 0.0 || p.outer_radius < p.splitter_radius)
-    throw InputError(what);
+  if (!(p.normal.norm() > 0.0) || p.splitter_radius < 0.0 || p.outer_radius < p.splitter_radius) throw InputError(what);
   return p;
 }
 
@@ -107,19 +106,27 @@ Options parse(const std::vector<std::string>& args) {
       if (k + 1 >= args.size()) throw InputError(a + ": missing value");
       return args[++k];
     };
-    if (a == "--link-length") o.link_length = parse_length(a, next());
-    else if (a == "--pitch") o.pitch = parse_length(a, next());
-    else if (a == "--voxel") o.voxel = parse_length(a, next());
-    else if (a == "--min-particles") o.min_particles = parse_count(a, next());
-    else if (a == "--probe") o.probe = parse_probe(next());
+    if (a == "--link-length")
+      o.link_length = parse_length(a, next());
+    else if (a == "--pitch")
+      o.pitch = parse_length(a, next());
+    else if (a == "--voxel")
+      o.voxel = parse_length(a, next());
+    else if (a == "--min-particles")
+      o.min_particles = parse_count(a, next());
+    else if (a == "--probe")
+      o.probe = parse_probe(next());
     else if (a == "--vdb") {
       o.vdb = next();
       if (o.vdb != "last" && o.vdb != "all" &&
           (o.vdb.empty() || o.vdb.find_first_not_of("0123456789,") != std::string::npos))
         throw InputError("--vdb '" + o.vdb + "': expected last, all or comma-separated snapshot indices");
-    } else if (a == "--no-plot" && !has_inline) o.plot = false;
-    else if (is_option || (a.size() > 1 && a[0] == '-')) throw InputError("unknown option '" + args[k] + "'");
-    else if (have_dir) throw InputError("more than one RUNDIR given ('" + a + "')");
+    } else if (a == "--no-plot" && !has_inline)
+      o.plot = false;
+    else if (is_option || (a.size() > 1 && a[0] == '-'))
+      throw InputError("unknown option '" + args[k] + "'");
+    else if (have_dir)
+      throw InputError("more than one RUNDIR given ('" + a + "')");
     else {
       o.run_dir = a;
       have_dir = true;
@@ -354,8 +361,10 @@ int run(const Options& o) {
     const std::string cmd = python + " " + shell_quote(FOISPH_PLOT_FRAGMENTS_SCRIPT) + " " +
                             shell_quote(o.run_dir.string()) + " >/dev/null";
     plotted = std::system(cmd.c_str()) == 0;
-    if (plotted) written.push_back("fragments.png");
-    else std::cerr << "foisph fragments: plot failed (" << cmd << ")\n";
+    if (plotted)
+      written.push_back("fragments.png");
+    else
+      std::cerr << "foisph fragments: plot failed (" << cmd << ")\n";
   }
 
   std::cout << "foisph fragments " << o.run_dir.string() << "\n"
@@ -369,13 +378,13 @@ int run(const Options& o) {
   std::cout << ", spray " << fmt(last.set.spray_mass) << " kg (" << last.set.n_spray_particles << " particles)\n"
             << "  mass balance: fragments + spray = " << fmt(last.set.fragment_mass() + last.set.spray_mass)
             << " kg, total " << fmt(last.set.total_mass) << " kg (worst relative error over snapshots "
-            << fmt(worst_balance) << "); first snapshot " << fmt(first_total) << " kg, removed since "
-            << fmt(removed) << " kg\n"
+            << fmt(worst_balance) << "); first snapshot " << fmt(first_total) << " kg, removed since " << fmt(removed)
+            << " kg\n"
             << "  " << history.trajectories().size() << " trajectories\n";
   if (probe)
     std::cout << "  ingestion (crossings between snapshots): core " << fmt(probe->core_mass()) << " kg ("
-              << fmt(first_total > 0.0 ? 100.0 * probe->core_mass() / first_total : 0.0) << "% of "
-              << fmt(first_total) << " kg), bypass " << fmt(probe->bypass_mass()) << " kg, outside the outer radius "
+              << fmt(first_total > 0.0 ? 100.0 * probe->core_mass() / first_total : 0.0) << "% of " << fmt(first_total)
+              << " kg), bypass " << fmt(probe->bypass_mass()) << " kg, outside the outer radius "
               << fmt(probe->outside_mass()) << " kg\n";
   std::cout << "  wrote";
   for (const std::string& w : written) std::cout << ' ' << w;

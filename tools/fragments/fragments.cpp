@@ -30,8 +30,10 @@ class DisjointSets {
     a = find(a);
     b = find(b);
     if (a == b) return;
-    if (a < b) parent_[b] = a;
-    else parent_[a] = b;
+    if (a < b)
+      parent_[b] = a;
+    else
+      parent_[a] = b;
   }
 
  private:

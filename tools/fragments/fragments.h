@@ -25,24 +25,24 @@ struct FragmentOptions {
 
 /// A connected component of at least min_particles particles.
 struct Fragment {
-  std::uint32_t id = 0;  ///< smallest particle id it holds (deterministic numbering)
-  double mass = 0.0;     ///< [kg]
+  std::uint32_t id = 0;                                ///< smallest particle id it holds (deterministic numbering)
+  double mass = 0.0;                                   ///< [kg]
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();  ///< mass-weighted [m]
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();  ///< mass-weighted, momentum / mass [m/s]
   Eigen::Vector3d box_min = Eigen::Vector3d::Zero();   ///< particle-position bounds [m]
   Eigen::Vector3d box_max = Eigen::Vector3d::Zero();
-  std::size_t n_particles = 0;             ///< kept when particle_ids is released
-  std::int32_t material = 0;               ///< material holding most of its mass (smaller index on ties)
-  std::vector<std::uint32_t> particle_ids; ///< ascending
+  std::size_t n_particles = 0;              ///< kept when particle_ids is released
+  std::int32_t material = 0;                ///< material holding most of its mass (smaller index on ties)
+  std::vector<std::uint32_t> particle_ids;  ///< ascending
 };
 
 /// Fragments of one snapshot, ordered by id, plus the spray.
 struct FragmentSet {
   std::vector<Fragment> fragments;
-  double spray_mass = 0.0;                 ///< mass of components below min_particles [kg]
+  double spray_mass = 0.0;  ///< mass of components below min_particles [kg]
   std::size_t n_spray_particles = 0;
-  std::vector<std::uint32_t> spray_ids;    ///< ascending
-  double total_mass = 0.0;                 ///< of all particles [kg]
+  std::vector<std::uint32_t> spray_ids;  ///< ascending
+  double total_mass = 0.0;               ///< of all particles [kg]
 
   /// Sum of the fragments' masses [kg].
   double fragment_mass() const;

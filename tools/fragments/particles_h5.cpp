@@ -103,8 +103,8 @@ ParticleSnapshot ParticleFile::read(const std::string& name) const {
       throw std::runtime_error(where + ": dataset '" + field + "' has an unexpected rank");
     const std::size_t cols = rank == 2 ? dims[1] : 1;
     if (cols != columns)
-      throw std::runtime_error(where + ": dataset '" + field + "' has " + std::to_string(cols) +
-                               " columns, expected " + std::to_string(columns));
+      throw std::runtime_error(where + ": dataset '" + field + "' has " + std::to_string(cols) + " columns, expected " +
+                               std::to_string(columns));
     out.resize(dims[0]);
     if (dims[0] > 0 && H5Dread(d.id, type, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) < 0)
       throw std::runtime_error(where + ": cannot read dataset '" + field + "'");

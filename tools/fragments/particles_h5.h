@@ -22,7 +22,7 @@ struct ParticleSnapshot {
   std::vector<Eigen::Vector3d> velocity;  ///< [m/s]
   std::vector<double> mass;               ///< [kg]
   std::vector<std::int32_t> material;
-  std::vector<double> density;            ///< [kg/m^3]
+  std::vector<double> density;  ///< [kg/m^3]
 };
 
 /// Read access to particles.h5. Throws std::runtime_error naming the file

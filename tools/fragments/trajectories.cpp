@@ -141,10 +141,9 @@ void FragmentHistory::write_csv(const std::string& path) const {
         parents += std::to_string(l.id);
       }
       f << s.snapshot << ',' << num(s.time) << ',' << g.id << ',' << parents << ',' << num(g.mass) << ','
-        << num(g.centroid.x()) << ',' << num(g.centroid.y()) << ',' << num(g.centroid.z()) << ','
-        << num(g.velocity.x()) << ',' << num(g.velocity.y()) << ',' << num(g.velocity.z()) << ','
-        << g.n_particles << ',' << g.material << ',' << event_name(s.events[c]) << ',' << s.tracks[c]
-        << '\n';
+        << num(g.centroid.x()) << ',' << num(g.centroid.y()) << ',' << num(g.centroid.z()) << ',' << num(g.velocity.x())
+        << ',' << num(g.velocity.y()) << ',' << num(g.velocity.z()) << ',' << g.n_particles << ',' << g.material << ','
+        << event_name(s.events[c]) << ',' << s.tracks[c] << '\n';
     }
   }
   if (!f) throw std::runtime_error("cannot write " + path);
@@ -157,9 +156,9 @@ void FragmentHistory::write_snapshot_csv(const std::string& path) const {
   for (const SnapshotFragments& s : snapshots_) {
     double largest = 0.0;
     for (const Fragment& g : s.set.fragments) largest = std::max(largest, g.mass);
-    f << s.snapshot << ',' << num(s.time) << ',' << s.set.fragments.size() << ',' << num(s.set.fragment_mass())
-      << ',' << num(s.set.spray_mass) << ',' << s.set.n_spray_particles << ',' << num(s.set.total_mass) << ','
-      << num(largest) << '\n';
+    f << s.snapshot << ',' << num(s.time) << ',' << s.set.fragments.size() << ',' << num(s.set.fragment_mass()) << ','
+      << num(s.set.spray_mass) << ',' << s.set.n_spray_particles << ',' << num(s.set.total_mass) << ',' << num(largest)
+      << '\n';
   }
   if (!f) throw std::runtime_error("cannot write " + path);
 }
@@ -169,7 +168,8 @@ void FragmentHistory::write_vtk(const std::string& path) const {
   std::size_t n_points = 0, n_verts = 0, n_lines = 0, line_size = 0;
   for (const Trajectory& t : trajectories_) {
     n_points += t.points.size();
-    if (t.points.size() == 1) ++n_verts;
+    if (t.points.size() == 1)
+      ++n_verts;
     else {
       ++n_lines;
       line_size += t.points.size() + 1;

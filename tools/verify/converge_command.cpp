@@ -112,8 +112,14 @@ struct Options {
 
 Options parse_options(const std::vector<std::string>& args) {
   const cli::Args a = cli::parse_args(args, "converge",
-                                 {{"set-sweep"}, {"set", true, true}, {"out"}, {"threads"}, {"cutoff"},
-                                  {"column"}, {"production"}, {"help", false}});
+                                      {{"set-sweep"},
+                                       {"set", true, true},
+                                       {"out"},
+                                       {"threads"},
+                                       {"cutoff"},
+                                       {"column"},
+                                       {"production"},
+                                       {"help", false}});
   Options o;
   if (a.positional.size() != 1)
     throw cli::UsageError("need exactly one SCENE file (got " + std::to_string(a.positional.size()) + ")");
@@ -141,8 +147,8 @@ Options parse_options(const std::vector<std::string>& args) {
     if (!o.production) {
       std::string allowed;
       for (const auto& l : o.sweep.labels) allowed += (allowed.empty() ? "" : ", ") + l;
-      throw cli::UsageError("--production: '" + *a.get("production") + "' is not a sweep value (allowed: " +
-                            allowed + ")");
+      throw cli::UsageError("--production: '" + *a.get("production") + "' is not a sweep value (allowed: " + allowed +
+                            ")");
     }
   }
   return o;
@@ -171,7 +177,8 @@ SweepRun load_run(const Options& o, std::size_t i, const fs::path& dir) {
   if (!t.has(o.column)) {
     std::string names;
     for (const auto& n : t.names()) names += (names.empty() ? "" : ", ") + n;
-    throw cli::UsageError("--column: no column '" + o.column + "' in " + history.string() + " (columns: " + names + ")");
+    throw cli::UsageError("--column: no column '" + o.column + "' in " + history.string() + " (columns: " + names +
+                          ")");
   }
   const auto& time = t.has("time_s") ? t.column("time_s") : t.first();
   const auto& force = t.column(o.column);
@@ -189,9 +196,7 @@ SweepRun load_run(const Options& o, std::size_t i, const fs::path& dir) {
   return r;
 }
 
-bool have_matplotlib() {
-  return run_process({FOISPH_VERIFY_PYTHON, "-c", "import matplotlib"}, "/dev/null") == 0;
-}
+bool have_matplotlib() { return run_process({FOISPH_VERIFY_PYTHON, "-c", "import matplotlib"}, "/dev/null") == 0; }
 
 }  // namespace
 
@@ -216,7 +221,8 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
   // Coarse first: the cheap runs give a first table soonest.
   std::vector<std::size_t> order(o.sweep.values.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return o.sweep.values[a] > o.sweep.values[b]; });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return o.sweep.values[a] > o.sweep.values[b]; });
 
   std::vector<std::string> failed;
   std::vector<std::size_t> done;
@@ -246,8 +252,8 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
     std::fflush(stdout);
     const int rc = run_process(argv, log);
     if (rc != 0 || !summary_is_ok(dir / "summary.json")) {
-      std::fprintf(stderr, "foisph converge: run %s=%s failed (exit %d, see %s)\n", o.sweep.key.c_str(),
-                   label.c_str(), rc, log.string().c_str());
+      std::fprintf(stderr, "foisph converge: run %s=%s failed (exit %d, see %s)\n", o.sweep.key.c_str(), label.c_str(),
+                   rc, log.string().c_str());
       failed.push_back(label);
       continue;
     }
@@ -286,7 +292,8 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
       return 3;
     }
     if (have_matplotlib()) {
-      const int rc = run_process({FOISPH_VERIFY_PYTHON, FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out.string()}, o.out / "plot.log");
+      const int rc =
+          run_process({FOISPH_VERIFY_PYTHON, FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out.string()}, o.out / "plot.log");
       if (rc == 0)
         std::printf("wrote %s\n", (o.out / "convergence.png").string().c_str());
       else

@@ -13,14 +13,14 @@ namespace foisph::verify {
 
 /// One finished run of the sweep, as read from its summary and history.
 struct SweepRun {
-  std::string label;  ///< the sweep value as given, e.g. "8e-3"
+  std::string label;   ///< the sweep value as given, e.g. "8e-3"
   double pitch = 0.0;  ///< m
   double particles = 0.0;
   double steps = 0.0;
   double wall_s = 0.0;
   double ns_per_particle_step = 0.0;
-  double peak_force = 0.0;  ///< N (filtered)
-  double impulse = 0.0;     ///< N·s, Simpson over the history
+  double peak_force = 0.0;          ///< N (filtered)
+  double impulse = 0.0;             ///< N·s, Simpson over the history
   std::vector<double> time, force;  ///< history the L2 norm compares
 };
 

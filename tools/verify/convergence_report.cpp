@@ -30,8 +30,8 @@ std::string mm(double pitch_m) { return format("%.4g", pitch_m * 1e3); }
 
 void print_gci_table(std::ostream& out, const std::vector<GciRow>& rows) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-18s %8s %8s %8s %3s %14s %9s %9s %9s %9s %9s %9s\n", "triple", "r21", "r32",
-                "p", "s", "phi_ext21", "e_a21 %", "e_a32 %", "e_ext21 %", "GCI21 %", "GCI32 %", "ratio");
+  std::snprintf(line, sizeof line, "%-18s %8s %8s %8s %3s %14s %9s %9s %9s %9s %9s %9s\n", "triple", "r21", "r32", "p",
+                "s", "phi_ext21", "e_a21 %", "e_a32 %", "e_ext21 %", "GCI21 %", "GCI32 %", "ratio");
   out << line;
   for (const auto& r : rows) {
     if (!r.result) {
@@ -41,8 +41,8 @@ void print_gci_table(std::ostream& out, const std::vector<GciRow>& rows) {
     }
     const GciResult& g = *r.result;
     std::snprintf(line, sizeof line, "%-18s %8.4f %8.4f %8.4f %3d %14.6g %9.4f %9.4f %9.4f %9.4f %9.4f %9.4f\n",
-                  r.label.c_str(), r.r21, r.r32, g.p, g.s, g.phi_ext21, 100 * g.e_a21, 100 * g.e_a32,
-                  100 * g.e_ext21, 100 * g.gci21, 100 * g.gci32, g.asymptotic_ratio);
+                  r.label.c_str(), r.r21, r.r32, g.p, g.s, g.phi_ext21, 100 * g.e_a21, 100 * g.e_a32, 100 * g.e_ext21,
+                  100 * g.gci21, 100 * g.gci32, g.asymptotic_ratio);
     out << line;
   }
   bool oscillatory = false;
@@ -91,8 +91,8 @@ std::string convergence_markdown(const SweepTable& table, const ReportInfo& info
     const TripleGci* t = table.triple_ending_at(i);
     const GciResult* g = t && t->result ? &*t->result : nullptr;
     md << "| " << mm(r.pitch) << (info.production_row == i ? " (production)" : "") << " | "
-       << format("%.0f", r.particles) << " | " << format("%.0f", r.steps) << " | " << format("%.4g", r.wall_s)
-       << " | " << format("%.4g", r.ns_per_particle_step) << " | " << format("%.6g", r.peak_force) << " | "
+       << format("%.0f", r.particles) << " | " << format("%.0f", r.steps) << " | " << format("%.4g", r.wall_s) << " | "
+       << format("%.4g", r.ns_per_particle_step) << " | " << format("%.6g", r.peak_force) << " | "
        << format("%.6g", r.impulse) << " | " << format("%.4g", table.l2_to_finer[i]) << " | "
        << (g ? format("%.3f", g->p) : "–") << " | " << (g ? format("%.3f", 100 * g->gci21) : "–") << " | "
        << (g ? format("%.3f", 100 * g->gci32) : "–") << " |\n";
@@ -106,8 +106,7 @@ std::string convergence_markdown(const SweepTable& table, const ReportInfo& info
     md << "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
     for (const auto& t : table.triples) {
       md << "| " << mm(table.runs[t.coarse].pitch) << " / " << mm(table.runs[t.medium].pitch) << " / "
-         << mm(table.runs[t.fine].pitch) << " | " << format("%.4f", t.r32) << " | " << format("%.4f", t.r21)
-         << " | ";
+         << mm(table.runs[t.fine].pitch) << " | " << format("%.4f", t.r32) << " | " << format("%.4f", t.r21) << " | ";
       if (!t.result) {
         md << "n/a: " << t.error << " | | | | | | | | |\n";
         continue;
@@ -123,8 +122,8 @@ std::string convergence_markdown(const SweepTable& table, const ReportInfo& info
   md << "\nCost law: ";
   if (table.cost)
     md << "wall time ∝ N^k with **k = " << format("%.3f", table.cost->k) << "** (least squares in log-log over "
-       << table.runs.size() << " runs, R² = " << format("%.4f", table.cost->r_squared) << "; wall = "
-       << format("%.4g", table.cost->prefactor) << " s · N^k).\n";
+       << table.runs.size() << " runs, R² = " << format("%.4f", table.cost->r_squared)
+       << "; wall = " << format("%.4g", table.cost->prefactor) << " s · N^k).\n";
   else
     md << "not fitted (" << table.cost_error << ").\n";
   if (!info.production_row) md << "\nNo production pitch marked (`--production VALUE`).\n";

@@ -56,8 +56,7 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
     throw std::invalid_argument("low_pass_filter: cut-off must be a positive frequency in Hz, got " +
                                 std::to_string(cutoff_hz));
   if (!(options.taper >= 0.0 && options.taper < 1.0))
-    throw std::invalid_argument("low_pass_filter: taper must be in [0, 1), got " +
-                                std::to_string(options.taper));
+    throw std::invalid_argument("low_pass_filter: taper must be in [0, 1), got " + std::to_string(options.taper));
   UniformSeries u = resample_uniform(t, f, options.dt);
   const std::size_t n = u.size();
   if (n < 4) return u;
@@ -106,8 +105,7 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   return u;
 }
 
-Spectrum amplitude_spectrum(std::span<const double> t, std::span<const double> f,
-                            const SpectrumOptions& options) {
+Spectrum amplitude_spectrum(std::span<const double> t, std::span<const double> f, const SpectrumOptions& options) {
   check_history(t, f, 2, "amplitude_spectrum");
   const UniformSeries u = resample_uniform(t, f, options.dt);
   const std::size_t n = u.size();

@@ -38,8 +38,7 @@ struct SpectrumOptions {
 };
 
 /// One-sided amplitude spectrum |X_k|·2/N of the uniformly resampled history.
-Spectrum amplitude_spectrum(std::span<const double> t, std::span<const double> f,
-                            const SpectrumOptions& options = {});
+Spectrum amplitude_spectrum(std::span<const double> t, std::span<const double> f, const SpectrumOptions& options = {});
 
 struct SpectralPeak {
   double frequency_hz = 0.0;

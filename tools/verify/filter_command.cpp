@@ -29,14 +29,13 @@ void write_line(std::ofstream& out, double a, double b) {
 
 int filter_command(const std::vector<std::string>& args) {
   try {
-    const cli::Args a =
-        cli::parse_args(args, "filter", {{"column"}, {"cutoff"}, {"out"}, {"dt"}, {"help", false}});
+    const cli::Args a = cli::parse_args(args, "filter", {{"column"}, {"cutoff"}, {"out"}, {"dt"}, {"help", false}});
     if (a.has("help")) {
       std::cout << filter_usage;
       return 0;
     }
-    if (a.positional.size() != 1) throw cli::UsageError("need exactly one history file (got " +
-                                                         std::to_string(a.positional.size()) + ")");
+    if (a.positional.size() != 1)
+      throw cli::UsageError("need exactly one history file (got " + std::to_string(a.positional.size()) + ")");
     if (!a.has("cutoff")) throw cli::UsageError("--cutoff HZ is required (e.g. 10e3 for a bird, 25.6e3 for ice)");
     const double cutoff = cli::parse_number(*a.get("cutoff"), "--cutoff");
     if (!(cutoff > 0.0)) throw cli::UsageError("--cutoff: must be a positive frequency in Hz");
@@ -54,7 +53,8 @@ int filter_command(const std::vector<std::string>& args) {
     if (!t.has(column)) {
       std::string names;
       for (const auto& n : t.names()) names += (names.empty() ? "" : ", ") + n;
-      throw cli::UsageError("--column: no column '" + column + "' in " + history.string() + " (columns: " + names + ")");
+      throw cli::UsageError("--column: no column '" + column + "' in " + history.string() + " (columns: " + names +
+                            ")");
     }
     const auto& time = t.has("time_s") ? t.column("time_s") : t.first();
     const auto& raw = t.column(column);
@@ -69,8 +69,8 @@ int filter_command(const std::vector<std::string>& args) {
       throw cli::UsageError(history.string() + ": " + e.what());
     }
 
-    std::filesystem::path prefix = a.has("out") ? std::filesystem::path(*a.get("out"))
-                                                : history.parent_path() / history.stem();
+    std::filesystem::path prefix =
+        a.has("out") ? std::filesystem::path(*a.get("out")) : history.parent_path() / history.stem();
     const std::filesystem::path out_filtered = prefix.string() + "_filtered.csv";
     const std::filesystem::path out_spectrum = prefix.string() + "_spectrum.csv";
     {

@@ -94,9 +94,8 @@ std::vector<GciRow> from_csv(const cli::Args& a) {
   // Coarse → fine: decreasing pitch or increasing particle count.
   std::vector<std::size_t> order(t.rows());
   std::iota(order.begin(), order.end(), std::size_t{0});
-  std::sort(order.begin(), order.end(), [&](std::size_t i, std::size_t j) {
-    return by_pitch ? size[i] > size[j] : size[i] < size[j];
-  });
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t i, std::size_t j) { return by_pitch ? size[i] > size[j] : size[i] < size[j]; });
   if (order.size() < 3) throw cli::UsageError("--csv: " + path + " needs at least three rows");
   std::vector<GciRow> rows;
   for (std::size_t k = 0; k + 2 < order.size(); ++k) {
@@ -108,8 +107,10 @@ std::vector<GciRow> from_csv(const cli::Args& a) {
       std::snprintf(label, sizeof label, "N %.0f/%.0f/%.0f", size[c], size[m], size[f]);
     GciInput in{phi[f], phi[m], phi[c], 0.0, 0.0};
     try {
-      in.r21 = by_pitch ? refinement_ratio_from_pitches(size[m], size[f]) : refinement_ratio_from_counts(size[f], size[m], d);
-      in.r32 = by_pitch ? refinement_ratio_from_pitches(size[c], size[m]) : refinement_ratio_from_counts(size[m], size[c], d);
+      in.r21 = by_pitch ? refinement_ratio_from_pitches(size[m], size[f])
+                        : refinement_ratio_from_counts(size[f], size[m], d);
+      in.r32 = by_pitch ? refinement_ratio_from_pitches(size[c], size[m])
+                        : refinement_ratio_from_counts(size[m], size[c], d);
     } catch (const std::invalid_argument& e) {
       rows.push_back({label, 0.0, 0.0, std::nullopt, e.what()});
       continue;
@@ -123,8 +124,8 @@ std::vector<GciRow> from_csv(const cli::Args& a) {
 
 int gci_command(const std::vector<std::string>& args) {
   try {
-    const cli::Args a = cli::parse_args(args, "gci",
-                                   {{"phi"}, {"r"}, {"n"}, {"dim"}, {"csv"}, {"column"}, {"help", false}});
+    const cli::Args a =
+        cli::parse_args(args, "gci", {{"phi"}, {"r"}, {"n"}, {"dim"}, {"csv"}, {"column"}, {"help", false}});
     if (a.has("help")) {
       std::cout << gci_usage;
       return 0;

@@ -67,7 +67,8 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
     const auto fields = split_fields(line);
     if (!have_header) {
       for (auto f : fields) {
-        if (f.empty()) throw std::runtime_error(source + ":" + std::to_string(line_no) + ": empty column name in header");
+        if (f.empty())
+          throw std::runtime_error(source + ":" + std::to_string(line_no) + ": empty column name in header");
         table.names_.emplace_back(f);
       }
       table.columns_.resize(fields.size());
@@ -86,8 +87,8 @@ CsvTable read_csv(std::istream& in, const std::string& source) {
         v = std::strtod(text.c_str(), &end);
         // ERANGE on underflow is fine (a denormal or 0); only reject non-numbers.
         if (end == text.c_str() || *end != '\0')
-          throw std::runtime_error(source + ":" + std::to_string(line_no) + ": column '" + table.names_[i] +
-                                   "': '" + text + "' is not a number");
+          throw std::runtime_error(source + ":" + std::to_string(line_no) + ": column '" + table.names_[i] + "': '" +
+                                   text + "' is not a number");
       }
       table.columns_[i].push_back(v);
     }

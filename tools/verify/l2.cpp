@@ -16,8 +16,8 @@ std::size_t count_inside(std::span<const double> t, double lo, double hi) {
 
 }  // namespace
 
-double l2_norm(std::span<const double> t_coarse, std::span<const double> f_coarse,
-               std::span<const double> t_fine, std::span<const double> f_fine, std::size_t n_samples) {
+double l2_norm(std::span<const double> t_coarse, std::span<const double> f_coarse, std::span<const double> t_fine,
+               std::span<const double> f_fine, std::size_t n_samples) {
   check_history(t_coarse, f_coarse, 2, "l2_norm (coarse history)");
   check_history(t_fine, f_fine, 2, "l2_norm (fine history)");
   const double lo = std::max(t_coarse.front(), t_fine.front());

@@ -13,12 +13,11 @@ std::vector<double> UniformSeries::times() const {
   return t;
 }
 
-void check_history(std::span<const double> t, std::span<const double> f, std::size_t min_size,
-                   const char* what) {
+void check_history(std::span<const double> t, std::span<const double> f, std::size_t min_size, const char* what) {
   const std::string w(what);
   if (t.size() != f.size())
-    throw std::invalid_argument(w + ": time and value arrays differ in length (" +
-                                std::to_string(t.size()) + " vs " + std::to_string(f.size()) + ")");
+    throw std::invalid_argument(w + ": time and value arrays differ in length (" + std::to_string(t.size()) + " vs " +
+                                std::to_string(f.size()) + ")");
   if (t.size() < min_size)
     throw std::invalid_argument(w + ": need at least " + std::to_string(min_size) + " samples, got " +
                                 std::to_string(t.size()));
@@ -26,8 +25,7 @@ void check_history(std::span<const double> t, std::span<const double> f, std::si
     if (!std::isfinite(t[i]) || !std::isfinite(f[i]))
       throw std::invalid_argument(w + ": non-finite time or value at sample " + std::to_string(i));
     if (i > 0 && !(t[i] > t[i - 1]))
-      throw std::invalid_argument(w + ": time must be strictly increasing (sample " +
-                                  std::to_string(i) + ")");
+      throw std::invalid_argument(w + ": time must be strictly increasing (sample " + std::to_string(i) + ")");
   }
 }
 

@@ -19,8 +19,7 @@ struct UniformSeries {
 
 /// Throws std::invalid_argument unless t and f have equal length ≥ min_size
 /// and t is strictly increasing and finite. `what` names the caller.
-void check_history(std::span<const double> t, std::span<const double> f, std::size_t min_size,
-                   const char* what);
+void check_history(std::span<const double> t, std::span<const double> f, std::size_t min_size, const char* what);
 
 /// Median of the time steps: the default uniform step, robust to a few
 /// irregular output times.
@@ -28,8 +27,7 @@ double median_step(std::span<const double> t);
 
 /// Piecewise-linear interpolant of (t, f) at increasing times x (each inside
 /// [t.front(), t.back()]; values outside are clamped to the end values).
-std::vector<double> interpolate_linear(std::span<const double> t, std::span<const double> f,
-                                       std::span<const double> x);
+std::vector<double> interpolate_linear(std::span<const double> t, std::span<const double> f, std::span<const double> x);
 
 /// Linear resampling onto t0 = t.front(), step dt (dt ≤ 0: median step),
 /// covering [t.front(), t.back()].

@@ -25,8 +25,8 @@ double simpson_pair(double h0, double h1, double f0, double f1, double f2) {
 
 // ∫_{x1}^{x2} of the quadratic through (x0,x1,x2): the last-interval rule.
 double simpson_last_interval(double h0, double h1, double f0, double f1, double f2) {
-  return f2 * (2.0 * h1 * h1 + 3.0 * h0 * h1) / (6.0 * (h0 + h1)) +
-         f1 * (h1 * h1 + 3.0 * h0 * h1) / (6.0 * h0) - f0 * h1 * h1 * h1 / (6.0 * h0 * (h0 + h1));
+  return f2 * (2.0 * h1 * h1 + 3.0 * h0 * h1) / (6.0 * (h0 + h1)) + f1 * (h1 * h1 + 3.0 * h0 * h1) / (6.0 * h0) -
+         f0 * h1 * h1 * h1 / (6.0 * h0 * (h0 + h1));
 }
 
 }  // namespace
@@ -34,13 +34,13 @@ double simpson_last_interval(double h0, double h1, double f0, double f1, double 
 double integrate_simpson(std::span<const double> t, std::span<const double> f) {
   const std::size_t n = t.size();
   if (n != f.size())
-    throw std::invalid_argument("integrate_simpson: time and value arrays differ in length (" +
-                                std::to_string(n) + " vs " + std::to_string(f.size()) + ")");
+    throw std::invalid_argument("integrate_simpson: time and value arrays differ in length (" + std::to_string(n) +
+                                " vs " + std::to_string(f.size()) + ")");
   if (n < 2) throw std::invalid_argument("integrate_simpson: need at least 2 samples");
   for (std::size_t i = 1; i < n; ++i)
     if (!(t[i] > t[i - 1]))
-      throw std::invalid_argument("integrate_simpson: time must be strictly increasing (sample " +
-                                  std::to_string(i) + ")");
+      throw std::invalid_argument("integrate_simpson: time must be strictly increasing (sample " + std::to_string(i) +
+                                  ")");
   if (n == 2) return 0.5 * (t[1] - t[0]) * (f[0] + f[1]);
 
   double sum = 0.0;
