@@ -29,3 +29,22 @@ foreach(module eos sph shells contact cases cli tools tools_fragments verificati
     add_subdirectory(${module})
   endif()
 endforeach()
+
+# Every citation of docs/physics.md and docs/cases.md in the tracked files
+# resolves to a section, equation or case there (scripts/check_citations.py).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+set(FOISPH_CITATION_CHECKER ${PROJECT_SOURCE_DIR}/scripts/check_citations.py)
+add_test(NAME CitationsResolve COMMAND ${Python3_EXECUTABLE} ${FOISPH_CITATION_CHECKER}
+         WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+# The checker on its own good and bad samples, and on a file holding a
+# citation of a section that does not exist: it must list file:line.
+add_test(NAME CitationsCheckerSelfTest COMMAND ${Python3_EXECUTABLE} ${FOISPH_CITATION_CHECKER} --self-test)
+# (The section sign comes from a variable so that this file holds no such citation.)
+set(section_sign "§")
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/bad_citation.md "A step (docs/physics.md ${section_sign}99).\n")
+add_test(NAME CitationsCheckerRejectsMissingSection
+         COMMAND ${Python3_EXECUTABLE} ${FOISPH_CITATION_CHECKER} ${CMAKE_CURRENT_BINARY_DIR}/bad_citation.md)
+set_tests_properties(CitationsCheckerRejectsMissingSection PROPERTIES
+  PASS_REGULAR_EXPRESSION "bad_citation\\.md:1: .*no section .*99 in docs/physics\\.md.*1 unresolved citation")
+set_tests_properties(CitationsResolve CitationsCheckerSelfTest CitationsCheckerRejectsMissingSection
+  PROPERTIES LABELS unit TIMEOUT 60)
