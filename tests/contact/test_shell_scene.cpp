@@ -452,7 +452,7 @@ TEST(ShellScene, NonFiniteNodeStateTripsTheGuard) {
 // A spinning blade sweeping into a body at rest. The chord lies along the
 // axis (no twist), so the face the body meets faces the rotation and,
 // frictionless, the contact pushes the blade back along its own tangential
-// direction. Checks (physics.md §7, Eq. 62):
+// direction. Checks (physics.md §7; impulse, physics.md §1, Eq. 62):
 // - angular momentum: the contact torque about the hub axis integrated over
 //   the run is minus the particles' angular momentum change about that axis
 //   within 1% (the node forces sit at the projection points, so their
