@@ -194,11 +194,11 @@ def self_test() -> int:
         "[the reference](physics.md), [cases](cases.md)",
         f"{p} quotes three figures",
     ]
-    # The bad samples are split ("physics" ".md", "Eq" ". 99") so that this
-    # file itself holds no unresolved citation.
+    # Bad citations are written split ("physics" ".md", "Eq" ". 99") so that
+    # this file itself holds no unresolved citation.
     bad = {
         f"{p} §99": "no section §99",
-        f"{p} §2, Eq" ". 99": "no Eq. 99",
+        f"{p} §2, Eq" ". 99": "no Eq" ". 99",
         f"{p} §2, Eq. 5": "Eq. 5 is in §1",
         f"// ({p}\n// §2 (Eq. 58))": "no Eq. 58",
         "physics" ".md §2": "cite the file as docs/physics.md",
@@ -207,7 +207,7 @@ def self_test() -> int:
         "cases" ".md C1": "cite the file as docs/cases.md",
         f"{c} C9": "no case C9",
         "the energy (Eq. 53)": "Eq. 53 is not labelled",
-        "(Eq" ". 5-7)": "Eq. 6 is not labelled",
+        "(Eq" ". 5-7)": "Eq" ". 6 is not labelled",
     }
     failures = []
     for text in good:
