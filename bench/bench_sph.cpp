@@ -1,4 +1,4 @@
-// Micro-benchmark of one explicit step of the C1 bird (cases.md C1) at a
+// Micro-benchmark of one explicit step of the C1 bird (docs/cases.md C1) at a
 // given pitch: particle-steps per second and bytes per particle. The full
 // cost table of the README comes from bench/c1_cost.sh (whole runs).
 #include <benchmark/benchmark.h>

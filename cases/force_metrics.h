@@ -15,7 +15,7 @@ inline double impulse(const std::vector<double>& force, const std::vector<double
 }
 
 /// Largest mean of F over any window of the given length (the 10 µs peak of
-/// cases.md C1: raw peaks at coarse pitch are lattice artefacts).
+/// docs/cases.md C1: raw peaks at coarse pitch are lattice artefacts).
 inline double peak_windowed_mean(const std::vector<double>& force, const std::vector<double>& dt, double window) {
   double best = 0.0, sum = 0.0, span = 0.0;
   std::size_t start = 0;

@@ -13,7 +13,7 @@ namespace foisph::cases {
 struct RunSettings {
   std::string name;                     ///< run name (default: scene file stem)
   double end_time = 0.0;                ///< s, > 0
-  double cfl = 0.3;                     ///< Courant factor, (0, 1) (physics.md §2, Eq. 57)
+  double cfl = 0.3;                     ///< Courant factor, (0, 1) (docs/physics.md §2, Eq. 57)
   std::string integrator = "leapfrog";  ///< "leapfrog" (kick-drift-kick) | "velocity_verlet"
   double first_step_factor = 0.5;       ///< first dt = factor * CFL estimate, (0, 1]
   double max_dt_growth = 1.2;           ///< dt_{n+1} <= growth * dt_n, (1, 2]
@@ -22,7 +22,7 @@ struct RunSettings {
   double h_min_ratio = 0.2;             ///< h bounded to [h_min_ratio, h_max_ratio] * h0
   double h_max_ratio = 2.0;
   double neighbour_skin = 0.4;   ///< Verlet skin as a fraction of h0 (0, 1]
-  double shell_dt_factor = 0.9;  ///< TSSFAC on the shells' stable step (physics.md §2, Eq. 56), (0, 1]
+  double shell_dt_factor = 0.9;  ///< TSSFAC on the shells' stable step (docs/physics.md §2, Eq. 56), (0, 1]
   std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
   std::array<double, 3> domain_max{1e30, 1e30, 1e30};
 };
@@ -82,7 +82,7 @@ struct WallSpec {
 struct ContactSpec {
   std::string slave;           ///< body name
   std::string master;          ///< wall or [[shell]] part name
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7), (0, 1]
+  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (docs/physics.md §7), (0, 1]
   double offset_factor = 0.5;  ///< contact gap = offset_factor * pitch of the slave body, [0, 2]
   double friction = 0.0;       ///< Coulomb coefficient, >= 0
   double damping = 0.25;       ///< fraction of critical damping of the penalty spring, [0, 1]
@@ -102,7 +102,7 @@ struct ProbeSpec {
   double voxel_size = 0.0;                 ///< m, crossing-mass grid voxel, > 0
 };
 
-/// A Lagrangian shell part (physics.md §6) from a generator: a flat plate
+/// A Lagrangian shell part (docs/physics.md §6) from a generator: a flat plate
 /// or a twisted, tapered fan blade. Plain data; cases/shell_stage turns it
 /// into a shells::ShellPartSpec.
 struct ShellSpec {
@@ -123,7 +123,7 @@ struct ShellSpec {
   std::string twist_shape = "manufactured";
   std::array<double, 3> hub_centre{0, 0, 0}, axis{0, 0, 1}, radial{1, 0, 0};
   double omega = 0.0;               ///< rad/s, hub rotation of the blade root (0 = clamped root)
-  bool preload = true;              ///< rotating blade: centrifugal preload by dynamic relaxation (physics.md §6)
+  bool preload = true;              ///< rotating blade: centrifugal preload by dynamic relaxation (docs/physics.md §6)
   double preload_damping = 0.0;     ///< 1/s, mass damping of the relaxation (0: kinetic damping)
   double preload_tolerance = 1e-6;  ///< relaxation stops when kinetic energy / its peak < tolerance
   /// Preload state file (resolved against the scene file's folder; empty:

@@ -30,7 +30,7 @@ const ParameterSchema& run_schema() {
     ParameterSchema p("[run]");
     p.optional_string("name", {}, "run name, used for the output folder (default: the scene file's stem)")
         .required_real("end_time", D::time, Range::positive(), "simulated time")
-        .real("cfl", D::dimensionless, d.cfl, Range::open(0, 1), "Courant factor C_cfl (physics.md §2, Eq. 57)")
+        .real("cfl", D::dimensionless, d.cfl, Range::open(0, 1), "Courant factor C_cfl (docs/physics.md §2, Eq. 57)")
         .string("integrator", d.integrator, {"leapfrog", "velocity_verlet"},
                 "time integrator (leapfrog = drift-kick-drift; scenes with [[shell]] parts use velocity_verlet)")
         .real("first_step_factor", D::dimensionless, d.first_step_factor, Range::open_closed(0, 1),
@@ -46,7 +46,7 @@ const ParameterSchema& run_schema() {
         .real("neighbour_skin", D::dimensionless, d.neighbour_skin, Range::open_closed(0, 1),
               "Verlet skin as a fraction of h0")
         .real("shell_dt_factor", D::dimensionless, d.shell_dt_factor, Range::open_closed(0, 1),
-              "TSSFAC: dt <= factor * shells' stable step (physics.md §2, Eq. 55-56)")
+              "TSSFAC: dt <= factor * shells' stable step (docs/physics.md §2, Eq. 55-56)")
         .vector3("domain_min", D::length, d.domain_min, "lower corner of the domain; particles outside are removed")
         .vector3("domain_max", D::length, d.domain_max, "upper corner of the domain");
     return p;
@@ -207,7 +207,7 @@ const ParameterSchema& contact_schema() {
     p.required_string("slave", {}, "name of a [[body]]")
         .required_string("master", {}, "name of a [[wall]] or a [[shell]] part")
         .real("penalty_scale", D::dimensionless, d.penalty_scale, Range::open_closed(0, 1),
-              "SF in k = SF m / dt^2 (physics.md §7)")
+              "SF in k = SF m / dt^2 (docs/physics.md §7)")
         .real("offset_factor", D::dimensionless, d.offset_factor, Range::closed(0, 2),
               "contact gap = offset_factor * pitch of the slave body")
         .real("friction", D::dimensionless, d.friction, Range::non_negative(), "Coulomb coefficient")
@@ -266,7 +266,7 @@ const ParameterSchema& shell_schema() {
         .real("omega", D::dimensionless, d.omega, Range::any(),
               "blade: hub speed, rad/s (root nodes on the rotating hub)")
         .boolean("preload", d.preload,
-                 "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, physics.md §6); "
+                 "blade with omega != 0: start from the centrifugal preload (dynamic relaxation, docs/physics.md §6); "
                  "false: start in rigid rotation, unstressed")
         .real("preload_damping", D::dimensionless, d.preload_damping, Range::non_negative(),
               "blade: mass damping alpha (1/s) of the preload relaxation; 0 = kinetic damping. About twice the "
@@ -294,7 +294,7 @@ const ParameterSchema& shell_schema() {
         .real("leading_edge_strain_limit", D::dimensionless, d.leading_edge_strain_limit, Range::non_negative(),
               "blade: erode a leading-edge element at this effective surface strain (0 = off; the metal's own "
               "failure strain still applies)")
-        .string("formulation", d.formulation, {"reduced_bt", "full_2x2"}, "element formulation (physics.md §6)")
+        .string("formulation", d.formulation, {"reduced_bt", "full_2x2"}, "element formulation (docs/physics.md §6)")
         .string("hourglass", d.hourglass, {"viscous", "stiffness"}, "hourglass control of reduced_bt")
         .real("hourglass_coefficient", D::dimensionless, d.hourglass_coefficient, Range::open_closed(0, 0.5),
               "hourglass coefficient")
@@ -624,7 +624,7 @@ MaterialSpec read_material(const toml::table& t, const SceneSource& src, const s
   return m;
 }
 
-// Volume of the shape per D^3 for a cylinder of aspect ratio ar (physics.md §1).
+// Volume of the shape per D^3 for a cylinder of aspect ratio ar (docs/physics.md §1).
 double volume_per_d3(const std::string& shape, double ar) {
   constexpr double pi = std::numbers::pi;
   if (shape == "cylinder") return pi * ar / 4.0;

@@ -230,7 +230,7 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
     shells::ShellModel& m = parts_.back();
     if (s.generator == "blade" && s.omega != 0.0) {
-      // Rotating parts start from the steady centrifugal state (physics.md §6,
+      // Rotating parts start from the steady centrifugal state (docs/physics.md §6,
       // source §4.6); without it the stress oscillates and never damps.
       if (s.preload) {
         // The blades of a row are one blade turned about the axis: relax the

@@ -161,7 +161,7 @@ void Simulation::initialise_rates() {
     sph::update_pressure(particles_, materials_, eos_counters_);
   }
   // A safe first step: a fraction of the CFL estimate on the initial state
-  // (the source had to set it by hand, physics.md §2).
+  // (the source had to set it by hand, docs/physics.md §2).
   state_.first_dt = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
   if (shells_) state_.first_dt = std::min(state_.first_dt, scene_.run.shell_dt_factor * shells_->stable_time_step());
   state_.dt = state_.first_dt;
@@ -209,7 +209,7 @@ void Simulation::evaluate_rates() {
 
 void Simulation::update_smoothing_lengths() {
   // dh/dt = (1/3) h div v with div v = -(1/rho) drho/dt integrates exactly
-  // to h = h0 (rho0/rho)^(1/3); bounded to [h_min, h_max] x h0 (physics.md §2).
+  // to h = h0 (rho0/rho)^(1/3); bounded to [h_min, h_max] x h0 (docs/physics.md §2).
   // First the density floor m W(0, h_max h0): the kernel sum sum_j m_j W_ij
   // of a particle is never below its own term, and with h at its upper
   // bound that is this (rho0/43 at h0 = 1.2 pitch and h_max = 2). Where a

@@ -1,6 +1,6 @@
 #pragma once
 // Node-to-segment penalty contact of SPH particles (slave) against the
-// 4-node quads of a shell part (master), physics.md §7.
+// 4-node quads of a shell part (master), docs/physics.md §7.
 #include <array>
 #include <cstdint>
 #include <vector>
@@ -18,7 +18,7 @@ using sph::Vec3;
 /// Penalty parameters of one particle body against one shell part.
 struct ShellContactParams {
   std::uint16_t body = 0;      ///< slave body index
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
+  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (docs/physics.md §7)
   double gap = 0.0;            ///< m; particle gap added to half the shell thickness
   double friction = 0.0;       ///< Coulomb coefficient
   double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
@@ -42,12 +42,12 @@ struct ShellLoad {
 /// Penalty contact of one particle body against one shell part.
 ///
 /// Contact surface: both faces of the mid-surface, offset by half the
-/// thickness plus the particle gap. The spring k = SF m / dt^2 (physics.md
+/// thickness plus the particle gap. The spring k = SF m / dt^2 (docs/physics.md
 /// §7) acts only in compression along the segment normal. m is the reduced
 /// mass of the particle and the segment point, m = m_i m_s / (m_i + m_s),
 /// with m_s = 1 / sum_a N_a^2 / m_a the mass a point force at the projection
 /// moves (fixed nodes count as infinitely heavy): m = m_i for a soft
-/// projectile on a heavy or fixed structure, as physics.md §7 asks, and the
+/// projectile on a heavy or fixed structure, as docs/physics.md §7 asks, and the
 /// pair's oscillation stays at omega dt = sqrt(SF) when a node is light (a
 /// node left with part of its mass after erosion). Optional viscous damping
 /// c = 2 zeta sqrt(k m) acts on the normal relative velocity (the force never
@@ -126,7 +126,7 @@ struct QuadProjection {
 QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, const Vec3& x2, const Vec3& x3);
 
 /// Bilinear shape functions N_a = (1 +- s)(1 +- t)/4, nodes in the order
-/// (-1,-1), (1,-1), (1,1), (-1,1) (physics.md §6, Eq. 40-43).
+/// (-1,-1), (1,-1), (1,1), (-1,1) (docs/physics.md §6, Eq. 40-43).
 inline std::array<double, 4> quad_shape_functions(double s, double t) {
   return {0.25 * (1 - s) * (1 - t), 0.25 * (1 + s) * (1 - t), 0.25 * (1 + s) * (1 + t), 0.25 * (1 - s) * (1 + t)};
 }

@@ -19,7 +19,7 @@ struct RigidWall {
 /// Penalty parameters of one particle body against one wall.
 struct WallContact {
   std::uint16_t body = 0;      ///< slave body index
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
+  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (docs/physics.md §7)
   double gap = 0.0;            ///< m; contact starts at this distance from the plane
   double friction = 0.0;       ///< Coulomb coefficient
   double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
@@ -36,7 +36,7 @@ struct WallLoad {
   WallLoad& operator+=(const WallLoad& o);
 };
 
-/// Penalty contact of particles against a rigid plane (physics.md §7): a
+/// Penalty contact of particles against a rigid plane (docs/physics.md §7): a
 /// spring k = SF m_i / dt^2 along the wall normal, active only in
 /// compression, with optional viscous damping c = 2 zeta sqrt(k m) on the
 /// normal velocity (the force never pulls), plus optional Coulomb friction limited to what stops the

@@ -3,7 +3,7 @@
 
 namespace foisph::eos {
 
-/// Mie-Grüneisen EOS with a cubic shock-velocity fit (physics.md §3,
+/// Mie-Grüneisen EOS with a cubic shock-velocity fit (docs/physics.md §3,
 /// source Eq. 36-37, LS-DYNA *EOS_GRUNEISEN with the squared denominator):
 ///   mu = rho/rho0 - 1,  E = rho0 e (internal energy per initial volume)
 ///   mu > 0:  p = rho0 C^2 mu [1 + (1 - g0/2) mu - (a/2) mu^2] / D^2 + (g0 + a mu) E

@@ -5,7 +5,7 @@
 
 namespace foisph::eos {
 
-/// Linear polynomial EOS (physics.md §3, source Eq. 34, LS-DYNA
+/// Linear polynomial EOS (docs/physics.md §3, source Eq. 34, LS-DYNA
 /// *EOS_LINEAR_POLYNOMIAL): mu = rho/rho0 - 1, E = rho0 e,
 ///   p = C0 + C1 mu + C2 mu^2 + C3 mu^3 + (C4 + C5 mu + C6 mu^2) E.
 /// As in LS-DYNA, the C2 mu^2 term is dropped in expansion (mu < 0).

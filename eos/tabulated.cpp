@@ -73,7 +73,7 @@ EosResult Tabulated::evaluate(double rho, double e, double& eps_min) const {
 }
 
 Tabulated Tabulated::ice(double rho0) {
-  // Source Table A-2 (physics.md §3): eps_v, p (MPa), K (GPa).
+  // Source Table A-2 (docs/physics.md §3): eps_v, p (MPa), K (GPa).
   return Tabulated(rho0,
                    {{0.0, 0.0, 8.960e9},
                     {-0.0076920, 68.95e6, 8.960e9},

@@ -15,7 +15,7 @@ struct TableRow {
   double K;  ///< Pa
 };
 
-/// Tabulated EOS with compaction (physics.md §3, source Eq. 33, LS-DYNA
+/// Tabulated EOS with compaction (docs/physics.md §3, source Eq. 33, LS-DYNA
 /// *EOS_TABULATED_COMPACTION):  p = C(eps_v) + gamma T(eps_v) E.
 /// Loading follows the piecewise-linear C(eps_v); once a particle has
 /// reached a peak compression eps_min, unloading and reloading above it

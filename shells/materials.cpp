@@ -21,7 +21,7 @@ JohnsonCook ti6al4v_johnson_cook() {
   jc.D3 = -0.5;
   jc.D4 = 0.014;
   jc.D5 = 3.87;
-  jc.rho = 4430.0;  // cases.md C4
+  jc.rho = 4430.0;  // docs/cases.md C4
   jc.E = 113.8e9;   // MMPDS annealed Ti-6Al-4V
   jc.nu = 0.342;
   jc.cp = 0.0;  // isothermal by default; 580 J/(kg K) for adiabatic runs
@@ -52,7 +52,7 @@ JohnsonCook al6061_t6_johnson_cook() {
 }
 
 OrthotropicPly c3_graphite_epoxy() {
-  OrthotropicPly p;  // cases.md C3, textbook graphite/epoxy
+  OrthotropicPly p;  // docs/cases.md C3, textbook graphite/epoxy
   p.E1 = 155.0e9;
   p.E2 = 12.10e9;
   p.G12 = 4.40e9;

@@ -1,5 +1,5 @@
 #pragma once
-// Structural materials for shells (physics.md §5) as small value types,
+// Structural materials for shells (docs/physics.md §5) as small value types,
 // chosen once per part through a std::variant, never inside the element loop.
 #include <limits>
 #include <map>
@@ -73,9 +73,9 @@ using MaterialLibrary = std::map<std::string, Material, std::less<>>;
 JohnsonCook ti6al4v_johnson_cook();
 /// Al-6061-T6, Johnson-Cook: same constants as shells/materials/al6061.toml.
 JohnsonCook al6061_t6_johnson_cook();
-/// Graphite/epoxy ply of case C3 (cases.md C3; rho and beta chosen, see .cpp).
+/// Graphite/epoxy ply of case C3 (docs/cases.md C3; rho and beta chosen, see .cpp).
 OrthotropicPly c3_graphite_epoxy();
-/// IM7/8551-7 fan-blade ply (physics.md §5), constants in shells/materials/im7_8551_7.toml.
+/// IM7/8551-7 fan-blade ply (docs/physics.md §5), constants in shells/materials/im7_8551_7.toml.
 OrthotropicPly im7_8551_7_ply();
 
 /// The built-in materials under their names: "Ti-6Al-4V", "Al-6061-T6",

@@ -1,5 +1,5 @@
 #pragma once
-// Ply failure criteria and the stiffness a failed ply keeps (physics.md §5).
+// Ply failure criteria and the stiffness a failed ply keeps (docs/physics.md §5).
 #include <cmath>
 #include <cstdint>
 
@@ -77,7 +77,7 @@ inline std::uint8_t ply_failure_modes(const OrthotropicPly& p, const PlyStress& 
 
 /// Reduced plane-stress stiffness of a ply in its material frame
 /// (s11 = Q11 e11 + Q12 e22, s22 = Q12 e11 + Q22 e22, s12 = Q66 g12) and its
-/// transverse shear moduli. Physics.md §5: fibre failure sets E1, E2, G12,
+/// transverse shear moduli. docs/physics.md §5: fibre failure sets E1, E2, G12,
 /// nu to 0; matrix failure sets E2, G12, nu21 to 0. Transverse shear is lost
 /// with the fibres only.
 struct PlyStiffness {

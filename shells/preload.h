@@ -1,6 +1,6 @@
 #pragma once
 // Static states by dynamic relaxation, and the centrifugal preload of a
-// rotating part (physics.md §6, source §4.6): relax in the rotating frame
+// rotating part (docs/physics.md §6, source §4.6): relax in the rotating frame
 // under the centrifugal body force m Omega^2 r, store the state, start the
 // impact run from it with v = Omega x r.
 #include <Eigen/Core>

@@ -5,7 +5,7 @@
 // rotation), so a blade built to the running twist would run at another.
 // Blades are designed the other way round: the running ("hot") shape is
 // the design, the manufactured ("cold") shape is found from it. This does
-// that with the preload itself (physics.md §6): relax, measure each
+// that with the preload itself (docs/physics.md §6): relax, measure each
 // spanwise row's twist, correct the manufactured twist by the difference,
 // repeat.
 #include <functional>

@@ -13,7 +13,7 @@ struct EosCounters {
 };
 
 /// Stage 2 of the step: p and c of every particle from its EOS, with the
-/// pressure cutoff p >= -PC (physics.md §2) and the sound-speed floor.
+/// pressure cutoff p >= -PC (docs/physics.md §2) and the sound-speed floor.
 /// The EOS variant is visited once per material, outside the particle loop.
 void update_pressure(ParticleSet& particles, const std::vector<Material>& materials, EosCounters& counters);
 

@@ -9,7 +9,7 @@ namespace foisph::sph {
 enum class Shape { Cylinder, HemiCylinder, Sphere, Box };
 
 /// A body to fill on a cubic lattice. Dimensions left at 0 follow from
-/// mass, density and aspect ratio (physics.md §1: flat cylinder V = pi D^2 L/4,
+/// mass, density and aspect ratio (docs/physics.md §1: flat cylinder V = pi D^2 L/4,
 /// hemispherical-ended cylinder V = pi D^3/6 + pi D^2 (L - D)/4, sphere pi D^3/6).
 struct BodyGeometry {
   Shape shape = Shape::Cylinder;

@@ -3,7 +3,7 @@
 
 namespace foisph::sph {
 
-/// Cubic B-spline kernel (physics.md §2, source Eq. 51), q = r/h:
+/// Cubic B-spline kernel (docs/physics.md §2, source Eq. 51), q = r/h:
 ///   W = C/h^d { 1 - 1.5 q^2 + 0.75 q^3 (q < 1); 0.25 (2-q)^3 (q < 2); 0 }
 /// with C = 2/3, 10/(7 pi), 1/pi in 1, 2, 3 dimensions. Support radius 2h.
 template <int Dim>

@@ -5,7 +5,7 @@
 
 namespace foisph::sph {
 
-/// What the particle engine needs of a fluid material (physics.md §2-3).
+/// What the particle engine needs of a fluid material (docs/physics.md §2-3).
 struct Material {
   std::string name;
   eos::Eos eos;

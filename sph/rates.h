@@ -25,7 +25,7 @@ struct RateWorkspace {
 /// Fills drho, a and de of every particle: continuity density (Eq. 52),
 /// momentum (Eq. 53) with Monaghan artificial viscosity (Eq. 54) and the
 /// Newtonian viscous stress S (Eq. 38-39), and the energy equation
-/// (physics.md §2); pairs of two different materials take the multiphase
+/// (docs/physics.md §2); pairs of two different materials take the multiphase
 /// interface form instead (rates.cpp), which balances uniform pressure
 /// across a density jump and conserves energy pair by pair. With a viscous
 /// material S is used from the particle set and replaced by the one from

@@ -20,7 +20,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-OMEGA, V_P, R_ROOT, R_TIP, BLADES = 226.8, 92.0, 0.42, 1.42, 18  # cases.md C5
+OMEGA, V_P, R_ROOT, R_TIP, BLADES = 226.8, 92.0, 0.42, 1.42, 18  # docs/cases.md C5
 CHORD_ROOT, CHORD_TIP = 0.2, 0.3
 TIMES_MS = [0.5, 1.5, 2.5, 4.0, 6.0, 9.0]
 

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""C5 reduced fan (cases.md C5): per-blade impulse, force and damage figures
+"""C5 reduced fan (docs/cases.md C5): per-blade impulse, force and damage figures
 and the results table of docs/fan/README.md, from finished `foisph run`s.
 
 usage: plot_fan.py [--no-damage] [--twist ROOT TIP] OUTDIR HEIGHT=RUNDIR [HEIGHT=RUNDIR ...]
@@ -26,7 +26,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 from matplotlib.collections import PolyCollection  # noqa: E402
 
-# cases.md C5 and physics.md §1
+# docs/cases.md C5 and docs/physics.md §1
 BIRD_MASS = 2.5  # kg
 BIRD_SPEED = 92.0  # m/s, axial
 OMEGA = 226.8  # rad/s

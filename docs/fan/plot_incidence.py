@@ -28,7 +28,7 @@ import numpy as np  # noqa: E402
 
 from plot_twist import R_ROOT, R_TIP, row_twist  # noqa: E402
 
-BIRD_MASS, BIRD_SPEED, OMEGA = 2.5, 92.0, 226.8  # cases.md C5
+BIRD_MASS, BIRD_SPEED, OMEGA = 2.5, 92.0, 226.8  # docs/cases.md C5
 
 
 def measure(height, run):

@@ -22,7 +22,7 @@ import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
 R_ROOT, R_TIP = 0.42, 1.42  # m
-OMEGA, BIRD_SPEED = 226.8, 92.0  # rad/s, m/s (cases.md C5)
+OMEGA, BIRD_SPEED = 226.8, 92.0  # rad/s, m/s (docs/cases.md C5)
 
 
 def row_twist(x, rows):

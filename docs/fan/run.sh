@@ -1,5 +1,5 @@
 #!/bin/sh
-# C5 reduced fan at the three impact heights of cases.md C5, with the
+# C5 reduced fan at the three impact heights of docs/cases.md C5, with the
 # composite blades and with the titanium leading-edge option, then the
 # figures and tables of docs/fan/README.md (docs/fan and docs/fan/ti_le).
 # Run from the repository root after ./scripts/build.sh; RUNS (default

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""C6 hail on the fan (cases.md C6): core / bypass ingestion against impact
+"""C6 hail on the fan (docs/cases.md C6): core / bypass ingestion against impact
 height and the fragment trajectories, from finished runs of
 cases/scenes/fan_hail.toml that `foisph fragments` has post-processed.
 
@@ -22,7 +22,7 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-SOURCE_CORE = {0.2: 77.4, 0.3: 62.2, 0.4: 12.3}  # % of the hail mass, cases.md C6
+SOURCE_CORE = {0.2: 77.4, 0.3: 62.2, 0.4: 12.3}  # % of the hail mass, docs/cases.md C6
 R_ROOT = 0.42  # m
 MIN_TRACK_MASS = 2e-3  # kg: fragment tracks drawn
 

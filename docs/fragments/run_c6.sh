@@ -1,5 +1,5 @@
 #!/bin/sh
-# C6 hail on the reduced fan at the four impact heights of cases.md C6,
+# C6 hail on the reduced fan at the four impact heights of docs/cases.md C6,
 # then the fragments of each run and the table/figure of
 # docs/fragments/README.md. Run from the repository root after
 # ./scripts/build.sh; RUNS (default runs/c6) receives the run folders.

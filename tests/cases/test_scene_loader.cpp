@@ -75,7 +75,7 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
 }
 
 TEST(SceneLoader, DefaultSceneValues) {
-  // cases.md C1: 2.5 kg, 228 m/s, PC 50 MPa, pitch 8 mm, D/4 probe, 2 ms.
+  // docs/cases.md C1: 2.5 kg, 228 m/s, PC 50 MPa, pitch 8 mm, D/4 probe, 2 ms.
   const Scene s = load_scene(std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml");
   ASSERT_EQ(s.materials.size(), 1u);
   ASSERT_EQ(s.bodies.size(), 1u);
@@ -106,7 +106,7 @@ TEST(SceneLoader, DefaultSceneValues) {
 }
 
 TEST(SceneLoader, IceScenes) {
-  // cases.md C2, physics.md §3: Grüneisen Table A-3 and tabulated Table A-2.
+  // docs/cases.md C2, docs/physics.md §3: Grüneisen Table A-3 and tabulated Table A-2.
   const std::string dir = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/";
   const Scene g = load_scene(dir + "ice_plate_gruneisen_213.toml");
   const auto* mg = std::get_if<eos::MieGruneisen>(&g.materials[0].eos);

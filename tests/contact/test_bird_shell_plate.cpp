@@ -1,5 +1,5 @@
 // Bird on shell plates (issue 5, done-when list), run in-process to 1.6 ms
-// (the C1 force is back to zero by ~1.1 ms, cases.md C1): at the scenes'
+// (the C1 force is back to zero by ~1.1 ms, docs/cases.md C1): at the scenes'
 // 8 mm pitch, and the aluminium plate also at the issue's 4 mm
 // (--set body.bird.pitch=4e-3, about 2 minutes on 2 cores).
 #include <gtest/gtest.h>
@@ -110,9 +110,9 @@ TEST(BirdShellPlate, RigidClampedPlateImpulseMatchesRigidWall) {
 //   particles) is minus the recorded contact impulse on the plate within 1%
 //   (the plate's own momentum change also carries the clamp reactions; the
 //   free-plate balance of both sides is in test_particle_shell.cpp);
-// - energy (issue 5, physics.md §9): total (particles + shells incl.
+// - energy (issue 5, docs/physics.md §9): total (particles + shells incl.
 //   hourglass and eroded + contact) within 3% of the initial energy, and the
-//   hourglass energy below 10% of the plate's internal energy (physics.md §6).
+//   hourglass energy below 10% of the plate's internal energy (docs/physics.md §6).
 // At 228 m/s the 2 mm plate is perforated (Johnson-Cook damage erodes the
 // centre), so only part of the bird's momentum reaches it.
 void check_aluminium_plate(const PlateRun& r, double pitch) {

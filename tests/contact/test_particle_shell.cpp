@@ -1,4 +1,4 @@
-// Particle-shell penalty contact (physics.md §7): one particle against one
+// Particle-shell penalty contact (docs/physics.md §7): one particle against one
 // quad, and a particle cluster against a free plate for the momentum balance.
 #include <gtest/gtest.h>
 
@@ -61,7 +61,7 @@ void zero_forces(shells::ShellModel& m) {
 
 // One particle 0.1 mm inside the upper contact surface (offset t/2 + gap) of
 // a single flat quad, at rest: f = SF mu pen / dt^2 along +z (k = SF m / dt^2,
-// physics.md §7, m the reduced mass of particle and segment point,
+// docs/physics.md §7, m the reduced mass of particle and segment point,
 // 1/mu = 1/m_i + sum N_a^2/m_a); node forces are -N_a f (sum = -f), and the
 // moments of the pair about the origin cancel (force at the projection point).
 TEST(ParticleShellContact, SingleQuadNormalForceEqualOppositeMomentBalance) {
@@ -208,7 +208,7 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
 }
 
 // A blade with a thinner leading-edge strip: each segment's contact surface
-// is its own half-thickness plus the gap (physics.md §7), so a particle at
+// is its own half-thickness plus the gap (docs/physics.md §7), so a particle at
 // the same height over the strip and over the blade body sees the two
 // offsets; at a height between them only the body pushes.
 TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {

@@ -1,6 +1,6 @@
 // [[shell]] tables in scene files and the shell stage of the time loop:
 // declared keys, shell masters of contacts, the coupled integrator, the
-// time step (physics.md §2, Eq. 55-56) and the stage's allocation.
+// time step (docs/physics.md §2, Eq. 55-56) and the stage's allocation.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -184,7 +184,7 @@ TEST(ShellScene, OutputFiles) {
 }
 
 // A rotating blade part: the hub turns the root, and the part starts from
-// the centrifugal preload (physics.md §6): tangential velocity Omega r at the
+// the centrifugal preload (docs/physics.md §6): tangential velocity Omega r at the
 // tip, relaxation steps reported.
 TEST(ShellScene, RotatingBladeStartsPreloaded) {
   const std::string blade = R"(
@@ -310,7 +310,7 @@ TEST(ShellScene, LeadingEdgeStripKeysAndTheirChecks) {
 }
 
 TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
-  // physics.md §6: every blade starts from the steady centrifugal state. The
+  // docs/physics.md §6: every blade starts from the steady centrifugal state. The
   // row relaxes blade 1 only and turns that state about the axis; the state
   // of blade 2 must match an independent relaxation of a blade placed at
   // its angle. Tolerance: 1e-9 m, 5e-5 of the ~2e-5 m centrifugal stretch
@@ -452,7 +452,7 @@ TEST(ShellScene, NonFiniteNodeStateTripsTheGuard) {
 // A spinning blade sweeping into a body at rest. The chord lies along the
 // axis (no twist), so the face the body meets faces the rotation and,
 // frictionless, the contact pushes the blade back along its own tangential
-// direction. Checks (physics.md §7; impulse, physics.md §1, Eq. 62):
+// direction. Checks (docs/physics.md §7; impulse, docs/physics.md §1, Eq. 62):
 // - angular momentum: the contact torque about the hub axis integrated over
 //   the run is minus the particles' angular momentum change about that axis
 //   within 1% (the node forces sit at the projection points, so their

@@ -1,4 +1,4 @@
-// Equations of state against hand computations (physics.md §3).
+// Equations of state against hand computations (docs/physics.md §3).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,7 +11,7 @@ namespace {
 MieGruneisen bird_eos() { return MieGruneisen{.rho0 = 900.0, .C = 1480.0, .S1 = 1.92, .gamma0 = 0.28}; }
 }  // namespace
 
-// physics.md §3: for small mu the squared-denominator Grüneisen form
+// docs/physics.md §3: for small mu the squared-denominator Grüneisen form
 // reduces to p = rho0 C^2 mu (E = 0). Relative tolerance 1e-5 at mu = 1e-6
 // (the next term is O(mu)).
 TEST(MieGruneisen, SmallCompressionIsLinear) {

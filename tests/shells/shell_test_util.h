@@ -33,7 +33,7 @@ inline void run_steps(ShellModel& m, int n, double dt, const std::function<void(
   }
 }
 
-/// Relax a rotating blade to its centrifugal state (physics.md §6) and
+/// Relax a rotating blade to its centrifugal state (docs/physics.md §6) and
 /// start it from there (when the relaxation converged, which the result says).
 inline RelaxationResult start_preloaded(ShellModel& m, double tolerance) {
   RelaxationSettings rs;

@@ -1,4 +1,4 @@
-// Case C3 (cases.md): [0/90]s graphite/epoxy coupon, 0.308 m x 0.0254 m,
+// Case C3 (docs/cases.md): [0/90]s graphite/epoxy coupon, 0.308 m x 0.0254 m,
 // ply thickness 0.125 mm (chosen; laminate 0.5 mm), one end clamped, the
 // other pulled quasi-statically by a half-cosine velocity ramp.
 // References and tolerances:
@@ -6,7 +6,7 @@
 //   first-ply failure (90 deg plies, matrix tension): Yt / E2, 5%;
 //   final strength: source shell result 765.8 MPa, 10%;
 //   kinetic energy < 1% and hourglass energy < 10% of internal energy
-//   (physics.md §9, cases.md C3), checked from 0.05% strain until the
+//   (docs/physics.md §9, docs/cases.md C3), checked from 0.05% strain until the
 //   first erosion.
 // The uniform-strain strength is Xt x (0 deg share) = 750 MPa: after
 // first-ply failure the 90 deg plies carry no axial load. The abrupt

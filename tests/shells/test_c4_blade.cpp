@@ -1,4 +1,4 @@
-// Case C4 (cases.md): rectangular Ti-6Al-4V blade (rho 4430), r_root 0.42 m,
+// Case C4 (docs/cases.md): rectangular Ti-6Al-4V blade (rho 4430), r_root 0.42 m,
 // r_tip 1.42 m, Omega = 226.8 rad/s, root on a rigid rotating hub.
 // References and tolerances:
 //   root stress with preload: Eq. 5, sigma = rho Omega^2 (r_tip^2 - r_root^2) / 2,
@@ -7,7 +7,7 @@
 //   without preload: the undamped oscillation of source §4.6 — peak-to-peak
 //   more than the steady value, and no decay (last period >= 90% of first);
 //   tangential velocity = Omega r along the span within 0.5%.
-// Note: Eq. 5 with these numbers is 209.7 MPa; cases.md quotes 411 MPa,
+// Note: Eq. 5 with these numbers is 209.7 MPa; docs/cases.md quotes 411 MPa,
 // which is about rho Omega^2 (r_tip^2 - r_root^2) without the 1/2 (419 MPa).
 #include <gtest/gtest.h>
 #include <omp.h>

@@ -1,4 +1,4 @@
-// A blade with a metal leading-edge strip (cases.md C5, "titanium
+// A blade with a metal leading-edge strip (docs/cases.md C5, "titanium
 // leading-edge option"): one part, two sections.
 // References and tolerances:
 //   strip membership: the elements whose centre is within the width of the

@@ -1,6 +1,6 @@
 // Plate verification: static cantilever by dynamic relaxation against beam
 // theory, and the first natural frequency of a simply supported plate
-// against Kirchhoff plate theory (physics.md §6 element formulations).
+// against Kirchhoff plate theory (docs/physics.md §6 element formulations).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -74,7 +74,7 @@ TEST(CantileverPlate, TipDeflectionBothFormulations) {
 // Eq. 4.18): f11 = (pi / a^2) sqrt(D / (rho t)), D = E t^3 / (12 (1 - nu^2)).
 // Free vibration from v_z = V0 sin(pi x/a) sin(pi y/a); the period comes from
 // the zero crossings of the centre displacement. Tolerance 3%, both
-// formulations. Energy health (physics.md §9): kinetic + internal +
+// formulations. Energy health (docs/physics.md §9): kinetic + internal +
 // hourglass work stays within 1% of the initial kinetic energy (no external
 // work), hourglass work < 10% of peak internal energy.
 TEST(SimplySupportedPlate, FirstNaturalFrequency) {
@@ -170,7 +170,7 @@ TEST(CantileverPlate, LargeDeflectionElastica) {
   }
 }
 
-// Energy health under an impact-like load (physics.md §9): a clamped
+// Energy health under an impact-like load (docs/physics.md §9): a clamped
 // Al-6061-T6 plate (Johnson-Cook) given a smooth 100 m/s velocity bump.
 // With no external work, kinetic + internal + hourglass (+ eroded) stays
 // within 3% of the initial kinetic energy; hourglass work < 10% of internal

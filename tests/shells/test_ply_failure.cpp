@@ -1,4 +1,4 @@
-// Chang-Chang (physics.md §5, Eq. 24-27 with the linear matrix-compression
+// Chang-Chang (docs/physics.md §5, Eq. 24-27 with the linear matrix-compression
 // middle term) and Tsai-Wu (Eq. 28) at the four uniaxial failure boundaries:
 // 0.1% below each strength the ply is intact, 0.1% above the named mode is
 // flagged and the stiffness drops as §5 prescribes. Exact arithmetic, so

@@ -1,5 +1,5 @@
 // A fan blade given by its running twist (shells/running_twist.h): the
-// centrifugal preload (physics.md §6) untwists a twisted blade, so the
+// centrifugal preload (docs/physics.md §6) untwists a twisted blade, so the
 // manufactured twist that turns into the requested one is found by
 // repeated relaxation.
 #include <gtest/gtest.h>
@@ -14,7 +14,7 @@ namespace {
 
 using testing::run_steps;
 
-constexpr double kOmega = 226.8;                       // rad/s, the C5 fan (cases.md C5)
+constexpr double kOmega = 226.8;                       // rad/s, the C5 fan (docs/cases.md C5)
 constexpr double kTwistRoot = 35.8, kTwistTip = 13.1;  // degrees, the C5 scene's blade
 
 // The C5 blade's planform and twist, in 10 mm aluminium at 100 mm elements

@@ -1,13 +1,13 @@
-// Lattice body generators (sph/generators.h, physics.md §1).
+// Lattice body generators (sph/generators.h, docs/physics.md §1).
 //
 // References and tolerances:
 // - Total mass: the requested mass exactly; the compensated sum of the
 //   particle masses within 1e-12 relative (rounding of n additions).
-// - C1 bird, 2.5 kg, 900 kg/m^3, L/D = 2 (physics.md §1):
+// - C1 bird, 2.5 kg, 900 kg/m^3, L/D = 2 (docs/physics.md §1):
 //   flat cylinder   D = (2m/(rho pi))^(1/3)   = 0.12091 m, L = 2D = 0.24182 m;
 //   hemi-cylinder   D = (12m/(5 rho pi))^(1/3) = 0.12851 m, L = 2D = 0.25701 m.
 //   The reported D and L must equal these formulas to 1e-12 relative, and
-//   the values physics.md quotes to 3 significant figures (0.121/0.242 and
+//   the values docs/physics.md quotes to 3 significant figures (0.121/0.242 and
 //   0.128/0.257) to within one unit of the third figure (1e-3 m): the spec's
 //   0.128 truncates 0.12851, which rounds to 0.129.
 // - Particle count: within 5% of V/pitch^3 at a fine pitch (about 20 or more
@@ -111,7 +111,7 @@ TEST(Generators, C1FlatCylinderDimensions) {
   EXPECT_NEAR(b.diameter, D, 1e-12 * D);
   EXPECT_NEAR(b.length, 2.0 * D, 1e-12 * D);
   EXPECT_NEAR(b.volume, 2.5 / 900.0, 1e-12 * 2.5 / 900.0);
-  EXPECT_NEAR(b.diameter, 0.121, 5e-4);  // physics.md §1, rounds to 0.121
+  EXPECT_NEAR(b.diameter, 0.121, 5e-4);  // docs/physics.md §1, rounds to 0.121
   EXPECT_NEAR(b.length, 0.242, 5e-4);    // rounds to 0.242
 }
 
@@ -121,7 +121,7 @@ TEST(Generators, C1HemiCylinderDimensions) {
   EXPECT_NEAR(b.diameter, D, 1e-12 * D);
   EXPECT_NEAR(b.length, 2.0 * D, 1e-12 * D);
   EXPECT_NEAR(b.volume, 2.5 / 900.0, 1e-12 * 2.5 / 900.0);
-  EXPECT_NEAR(b.diameter, 0.128, 1e-3);  // physics.md §1 quotes 0.128 (0.12851 truncated)
+  EXPECT_NEAR(b.diameter, 0.128, 1e-3);  // docs/physics.md §1 quotes 0.128 (0.12851 truncated)
   EXPECT_NEAR(b.length, 0.257, 5e-4);    // rounds to 0.257
 }
 

@@ -1,4 +1,4 @@
-// Cubic B-spline kernel (sph/kernel.h, physics.md §2, Eq. 51).
+// Cubic B-spline kernel (sph/kernel.h, docs/physics.md §2, Eq. 51).
 //
 // References and tolerances:
 // - Normalisation: the analytic value is exactly 1 in 1, 2 and 3 dimensions.

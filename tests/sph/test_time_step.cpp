@@ -1,4 +1,4 @@
-// CFL time step (sph/time_step.h, physics.md §2, Eq. 57).
+// CFL time step (sph/time_step.h, docs/physics.md §2, Eq. 57).
 //
 // Reference: the formula evaluated by hand for each particle,
 //   dt = C_cfl min_i h_i / (c_i + |v_i|), and for viscous materials also

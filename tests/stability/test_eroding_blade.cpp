@@ -3,7 +3,7 @@
 // erodes (cases/scenes/stability/bird_blade_400.toml).
 //
 // Stable means: the run completes without a guard tripping and without
-// NaN; elements erode (Johnson-Cook damage, physics.md §5 Eq. 64-65) and
+// NaN; elements erode (Johnson-Cook damage, docs/physics.md §5 Eq. 64-65) and
 // their segments leave the contact search, so particles pass through the
 // hole; every particle that does stays in the mass balance (on the
 // particles or in the domain-removed mass, to 1e-12 of the bird's mass);

@@ -135,7 +135,7 @@ Vec3 wall_normal(const Simulation& sim) { return sim.walls().at(0).normal; }
 
 /// Water-like projectile at speed v on a rigid wall.
 /// Stable: completes; no NaN; max particle pressure finite and below
-/// 20 x the rigid-wall Hugoniot P_H = rho0 (C + S1 v) v (physics.md §1,
+/// 20 x the rigid-wall Hugoniot P_H = rho0 (C + S1 v) v (docs/physics.md §1,
 /// Eq. 19 with the bracket 1; 3.40 GPa at 1000 m/s, 21.7 GPa at 3000 m/s),
 /// and above 0.2 P_H (the impact did load the fluid); impulse balance
 /// (impulse = momentum gained along the normal) to 1e-9 of m v; energy

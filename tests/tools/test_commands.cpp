@@ -24,7 +24,7 @@ std::filesystem::path scratch_dir(const std::string& name) {
 
 }  // namespace
 
-// physics.md §8 bird numbers with r = 2, 2: exit 0 and the table shows
+// docs/physics.md §8 bird numbers with r = 2, 2: exit 0 and the table shows
 // p = 3.540, GCI21 = 0.409%, GCI32 = 4.932% (hand values, 4 s.f.).
 TEST(GciCommand, BirdNumbers) {
   testing::internal::CaptureStdout();

@@ -1,7 +1,7 @@
-// C1 (cases.md, bird on a rigid plate): a three-pitch sweep small enough for
+// C1 (docs/cases.md, bird on a rigid plate): a three-pitch sweep small enough for
 // CI through `foisph converge` and the real engine. Reference: issue 3,
 // "Done when" — the filtered peak force converges, GCI21 < GCI32 for the
-// triple 16 / 12 / 9 mm (r = 4/3 both). Filter 10 kHz (cases.md C1). The
+// triple 16 / 12 / 9 mm (r = 4/3 both). Filter 10 kHz (docs/cases.md C1). The
 // run stops at 0.5 ms: the peak comes at first contact (~0.04-0.1 ms), more
 // than two cut-off periods before the end, so the filtered peak does not
 // depend on where the record ends; a full 2 ms pulse would not fit CI.

@@ -1,4 +1,4 @@
-// Zero-phase low-pass filter and amplitude spectrum (physics.md §8: force
+// Zero-phase low-pass filter and amplitude spectrum (docs/physics.md §8: force
 // histories are filtered before peaks are read; cut-off from the spectrum).
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-// GCI arithmetic (physics.md §8, Eq. 59-61, Celik et al. 2008) against the
+// GCI arithmetic (docs/physics.md §8, Eq. 59-61, Celik et al. 2008) against the
 // published figures and synthetic sequences of known order.
 #include <gtest/gtest.h>
 
@@ -24,7 +24,7 @@ namespace {
 
 }  // namespace
 
-// physics.md §8, bird: F = 572502, 552574, 784335 N at pitches 2/4/8 mm,
+// docs/physics.md §8, bird: F = 572502, 552574, 784335 N at pitches 2/4/8 mm,
 // N = 339809, 42381, 5261. The published p ≈ 3.53, GCI21 ≈ 0.41%,
 // GCI32 ≈ 4.93% follow from the ratios of the particle counts,
 // r = (N_fine/N_coarse)^(1/3) = 2.0015, 2.0046. Tolerance: the published
@@ -59,7 +59,7 @@ TEST(Gci, BirdNominalRatios) {
   EXPECT_TRUE(agrees(100 * g.e_a32, 41.9, 3));
 }
 
-// physics.md §8, ice: F = 11191, 12295, 14410 N, r21 = 2.480, r32 = 1.600 as
+// docs/physics.md §8, ice: F = 11191, 12295, 14410 N, r21 = 2.480, r32 = 1.600 as
 // published → p = 2.048, e_a21 = 9.862%, GCI21 = 2.274%, e_a32 = 17.20%,
 // GCI32 = 13.29%. Tolerance: 3 significant figures, as the issue asks (by
 // hand e_a21 = 1104/11191 = 9.865%, so the 4th published digit is not ours).

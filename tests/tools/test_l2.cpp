@@ -1,4 +1,4 @@
-// L2 norm between force histories (physics.md §8, Eq. 58).
+// L2 norm between force histories (docs/physics.md §8, Eq. 58).
 #include <gtest/gtest.h>
 
 #include <cmath>

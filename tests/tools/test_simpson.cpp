@@ -1,4 +1,4 @@
-// Impulse by Simpson's rule on uneven time steps (physics.md §8).
+// Impulse by Simpson's rule on uneven time steps (docs/physics.md §8).
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,4 +1,4 @@
-# Verification cases of cases.md run in-process (label verification; part
+# Verification cases of docs/cases.md run in-process (label verification; part
 # of the default suite, a few minutes on 2 cores).
 foisph_test(test_c1_bird_plate LABEL verification SOURCES test_c1_bird_plate.cpp impact_run.cpp
   LIBS foisph_cases TIMEOUT 900)

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a projectile-on-rigid-wall scene in-process and reads off the
-// figures the verification cases check (cases.md C1, C2).
+// figures the verification cases check (docs/cases.md C1, C2).
 #include <string>
 #include <vector>
 
@@ -37,7 +37,7 @@ struct ImpactFigures {
 /// to the end and measures. `threads` pins OpenMP.
 ImpactFigures run_impact(const std::string& scene_file, const std::vector<std::string>& overrides, int threads = 2);
 
-/// Rigid-target Hugoniot pressure (physics.md §1, Eq. 19 with a rigid
+/// Rigid-target Hugoniot pressure (docs/physics.md §1, Eq. 19 with a rigid
 /// target, Eq. 32): P_H = rho0 (C + S1 u) u.
 inline double rigid_wall_hugoniot(double rho0, double C, double S1, double u) { return rho0 * (C + S1 * u) * u; }
 

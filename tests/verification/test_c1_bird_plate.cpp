@@ -1,4 +1,4 @@
-// C1, bird on a rigid plate (cases.md C1; issue "SPH projectile engine",
+// C1, bird on a rigid plate (docs/cases.md C1; issue "SPH projectile engine",
 // done-when list). 2.5 kg water-like bird (Grüneisen C 1480 m/s, S1 1.92,
 // rho 900), 228 m/s, 8 mm pitch, times from first contact.
 #include <gtest/gtest.h>
@@ -32,7 +32,7 @@ TEST(C1BirdPlate, FirstLayerReachesHugoniotPressure) {
       << " s after contact";
 }
 
-// The 10 µs-averaged wall force peaks between 0.6 and 1.1 P_H A (cases.md:
+// The 10 µs-averaged wall force peaks between 0.6 and 1.1 P_H A (docs/cases.md:
 // raw peaks at coarse pitch are lattice artefacts).
 TEST(C1BirdPlate, InitialPeakNearHugoniotForce) {
   const double ratio = flat().peak_windowed / (P_H() * flat().area);
@@ -62,7 +62,7 @@ TEST(C1BirdPlate, DurationNearLengthOverSpeed) {
 TEST(C1BirdPlate, EnergyConserved) { EXPECT_LT(flat().energy_error, 0.02); }
 
 // Hemispherical nose: a softer start, lower 10 µs-averaged peak than the flat cylinder
-// (cases.md C1, "the flat cylinder gives a sharper, several times higher initial peak").
+// (docs/cases.md C1, "the flat cylinder gives a sharper, several times higher initial peak").
 TEST(C1BirdPlate, HemiCylinderPeakLowerThanFlat) {
   const ImpactFigures hemi = run_impact("cases/scenes/bird_plate_hemi.toml", {});
   EXPECT_LT(hemi.peak_windowed, flat().peak_windowed);

@@ -1,4 +1,4 @@
-// C2, ice on a rigid plate at 213.36 m/s, 1 mm pitch (cases.md C2): 9.0413 g
+// C2, ice on a rigid plate at 213.36 m/s, 1 mm pitch (docs/cases.md C2): 9.0413 g
 // cylinder 17.5 x 42.2 mm, inviscid fluidic ice with the Grüneisen EOS
 // (Table A-3) or the tabulated EOS (Table A-2).
 #include <gtest/gtest.h>

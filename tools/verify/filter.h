@@ -1,6 +1,6 @@
 #pragma once
 // Zero-phase low-pass filtering of force histories and their amplitude
-// spectrum (physics.md §8: peaks are read from filtered histories; the
+// spectrum (docs/physics.md §8: peaks are read from filtered histories; the
 // cut-off is picked from the dominant frequencies of the raw signal).
 #include <cstddef>
 #include <span>

@@ -1,5 +1,5 @@
 #pragma once
-// Grid convergence index for three resolutions (physics.md §8,
+// Grid convergence index for three resolutions (docs/physics.md §8,
 // Eq. 59-61, Celik et al. 2008, J. Fluids Eng. 130:078001).
 #include <stdexcept>
 

@@ -1,5 +1,5 @@
 #pragma once
-// Distance between two force histories (physics.md §8, Eq. 58).
+// Distance between two force histories (docs/physics.md §8, Eq. 58).
 #include <cstddef>
 #include <span>
 

@@ -4,7 +4,7 @@
 
 namespace foisph::verify {
 
-/// Composite Simpson's rule on a non-uniform base (physics.md §8, impulse):
+/// Composite Simpson's rule on a non-uniform base (docs/physics.md §8, impulse):
 /// the non-uniform three-point formula on interval pairs, plus a
 /// third-divided-difference correction so cubics integrate exactly on
 /// uneven steps (the plain rule is exact for cubics only on even steps).
