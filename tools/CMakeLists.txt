@@ -1,5 +1,10 @@
 # Libraries of the post-processing tools, each in its own folder, then the
 # `foisph` command that dispatches to them.
+# The reader of a run's particles.h5, shared by the fragments and compare commands.
+add_library(foisph_particles_h5 particles_h5.cpp)
+target_include_directories(foisph_particles_h5 PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_particles_h5 PUBLIC Eigen3::Eigen PRIVATE HDF5::HDF5)
+
 set(FOISPH_TOOL_PARTS "verify;fragments" CACHE STRING "tool libraries to build")
 foreach(part ${FOISPH_TOOL_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)

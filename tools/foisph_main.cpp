@@ -1,6 +1,6 @@
 // The `foisph` command: run a scene, and the post-processing tools.
 //   foisph run SCENE [--set k=v]... [--out DIR] [--threads N] [--quiet]
-//   foisph converge | gci | filter | fragments ...   (see `foisph help`)
+//   foisph converge | gci | filter | compare | fragments ...   (see `foisph help`)
 // Exit codes: 0 ok, 2 bad input (scene, option, file), 3 run aborted by a guard.
 #include <cstdio>
 #include <iostream>
@@ -27,6 +27,8 @@ void print_usage(std::FILE* to) {
                "                       pitch sweep: convergence.csv/.md/.png (L2, GCI, cost)\n"
                "  gci --phi F1,F2,F3 (--r R21,R32 | --n N1,N2,N3)   grid convergence index\n"
                "  filter HISTORY.csv --column force_N --cutoff HZ   zero-phase low-pass + spectrum\n"
+               "  compare RUNDIR --exact sod|noh|sedov|slab   last snapshot against an exact\n"
+               "                       solution: L1 of rho, u, p, compare.csv/.png\n"
                "  fragments RUNDIR     fragments, trajectories and mass grids of a finished run\n"
                "  help scene           every scene key with unit, range and default\n"
                "exit codes: 0 ok, 2 bad input, 3 run aborted by a stability guard\n");
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   if (command == "converge") return foisph::verify::converge_command(args, "/proc/self/exe");
   if (command == "gci") return foisph::verify::gci_command(args);
   if (command == "filter") return foisph::verify::filter_command(args);
+  if (command == "compare") return foisph::verify::compare_command(args);
 #endif
 #ifdef FOISPH_HAVE_FRAGMENTS
   if (command == "fragments") return foisph::fragments::fragments_command(args);

@@ -12,3 +12,8 @@ if(TARGET foisph)
   target_compile_definitions(test_converge_c1 PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
   add_dependencies(test_converge_c1 foisph)
 endif()
+
+# Exact solutions (Riemann, Noh, Sedov, slab impact) and `foisph compare`.
+foisph_test(test_exact LABEL unit
+  SOURCES test_exact_riemann.cpp test_exact_noh_slab.cpp test_exact_sedov.cpp test_compare.cpp
+  LIBS foisph_verify HDF5::HDF5 Eigen3::Eigen)

@@ -8,21 +8,12 @@
 #include <string>
 #include <vector>
 
+#include "tests/tools/scratch_dir.h"
 #include "tools/verify/commands.h"
 #include "tools/verify/history_csv.h"
 
 using namespace foisph::verify;
-
-namespace {
-
-std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(FOISPH_BINARY_DIR) / "tests" / "tools" / "scratch" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
+using foisph::test::scratch_dir;
 
 // physics.md §8 bird numbers with r = 2, 2: exit 0 and the table shows
 // p = 3.540, GCI21 = 0.409%, GCI32 = 4.932% (hand values, 4 s.f.).

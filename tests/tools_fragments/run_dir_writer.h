@@ -21,6 +21,7 @@ struct SyntheticSnapshot {
   std::vector<std::uint32_t> id;
   std::vector<Eigen::Vector3d> position, velocity;
   std::vector<double> mass, density;
+  std::vector<double> pressure;  ///< zeros when empty
   std::vector<std::int32_t> material;
 };
 
@@ -50,7 +51,8 @@ inline void write_particles_h5(const std::string& path, const std::vector<Synthe
       H5Dclose(id);
       H5Sclose(space);
     };
-    std::vector<double> pressure(n, 0.0);
+    std::vector<double> pressure = s.pressure;
+    pressure.resize(n, 0.0);
     dataset("id", H5T_STD_U32LE, H5T_NATIVE_UINT32, 1, s.id.data());
     dataset("position", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, s.position.data());
     dataset("velocity", H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, 3, s.velocity.data());

@@ -19,8 +19,8 @@
 #include "cases/ingestion/mass_grid.h"
 #include "sph/cell_list.h"
 #include "tools/fragments/fragments.h"
-#include "tools/fragments/particles_h5.h"
 #include "tools/fragments/trajectories.h"
+#include "tools/particles_h5.h"
 
 #ifndef FOISPH_PLOT_FRAGMENTS_SCRIPT
 #define FOISPH_PLOT_FRAGMENTS_SCRIPT "tools/plot_fragments.py"
@@ -32,6 +32,8 @@
 namespace foisph::fragments {
 
 namespace fs = std::filesystem;
+using tools::ParticleFile;
+using tools::ParticleSnapshot;
 
 namespace {
 

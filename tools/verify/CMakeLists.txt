@@ -1,5 +1,6 @@
 # Verification arithmetic (Simpson impulse, low-pass filter, L2, GCI, cost
-# law) and the `gci`, `filter` and `converge` subcommands that use it.
+# law), exact solutions (Riemann, Noh, Sedov, slab impact) and the `gci`,
+# `filter`, `converge` and `compare` subcommands that use them.
 # The arithmetic files do no I/O; history_csv, summary_json,
 # convergence_report and the *_command files do.
 find_package(nlohmann_json REQUIRED)
@@ -19,11 +20,19 @@ add_library(foisph_verify
   gci_command.cpp
   filter_command.cpp
   converge_command.cpp
+  run_process.cpp
+  flow_state.cpp
+  exact_riemann.cpp
+  exact_noh.cpp
+  exact_sedov.cpp
+  exact_slab.cpp
+  profile_bins.cpp
+  compare_command.cpp
 )
 target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_verify
   PUBLIC GSL::gsl PkgConfig::FFTW3
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE foisph_particles_h5 nlohmann_json::nlohmann_json)
 # converge runs the plot script from the source tree, with the system
 # interpreter first (Debian's matplotlib belongs to it).
 find_program(FOISPH_PYTHON_EXE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -35,4 +44,5 @@ if(NOT FOISPH_PYTHON_EXE)
 endif()
 target_compile_definitions(foisph_verify PRIVATE
   FOISPH_PLOT_CONVERGENCE_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_convergence.py"
+  FOISPH_PLOT_COMPARE_SCRIPT="${PROJECT_SOURCE_DIR}/tools/plot_compare.py"
   FOISPH_VERIFY_PYTHON="${FOISPH_PYTHON_EXE}")

@@ -24,4 +24,10 @@ int filter_command(const std::vector<std::string>& args);
 /// DIR/convergence.csv, DIR/convergence.md and (with matplotlib) DIR/convergence.png.
 int converge_command(const std::vector<std::string>& args, const std::string& foisph_exe);
 
+/// `foisph compare RUNDIR --exact sod|noh|sedov|slab [options]`: bins the
+/// last snapshot of RUNDIR/particles.h5 along x or radially, prints the L1
+/// errors of rho, u, p against the exact solution at the snapshot time and
+/// writes compare.csv, compare_exact.csv and (with matplotlib) compare.png.
+int compare_command(const std::vector<std::string>& args);
+
 }  // namespace foisph::verify

@@ -1,12 +1,7 @@
 // `foisph converge`: run a scene at each pitch of a sweep (reusing finished
 // runs), then tabulate accuracy against cost.
-#include <fcntl.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +15,7 @@
 #include "tools/verify/convergence_report.h"
 #include "tools/verify/filter.h"
 #include "tools/verify/history_csv.h"
+#include "tools/verify/run_process.h"
 #include "tools/verify/simpson.h"
 #include "tools/verify/summary_json.h"
 
@@ -38,32 +34,6 @@ constexpr const char* converge_usage =
     "  --cutoff: filter each history at HZ before reading its peak (default: summary's peak).\n"
     "  --production: the sweep value to mark as the production pitch.\n"
     "  exit codes: 0 ok, 2 bad input, 3 a run failed.\n";
-
-// Runs argv (PATH searched) with stdout and stderr sent to `log` (appended);
-// returns the exit status, or 127 if it could not start.
-int run_process(const std::vector<std::string>& argv, const fs::path& log) {
-  std::vector<char*> cargv;
-  for (const auto& a : argv) cargv.push_back(const_cast<char*>(a.c_str()));
-  cargv.push_back(nullptr);
-  std::fflush(nullptr);  // no buffered output duplicated into the child
-  const pid_t pid = fork();
-  if (pid < 0) return 127;
-  if (pid == 0) {
-    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
-    if (fd >= 0) {
-      dup2(fd, STDOUT_FILENO);
-      dup2(fd, STDERR_FILENO);
-      close(fd);
-    }
-    execvp(cargv[0], cargv.data());
-    _exit(127);
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0)
-    if (errno != EINTR) return 127;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);
-}
 
 // The sweep value as a directory name: keep it readable, drop anything odd.
 std::string run_name(const std::string& value) {
@@ -196,8 +166,6 @@ SweepRun load_run(const Options& o, std::size_t i, const fs::path& dir) {
   return r;
 }
 
-bool have_matplotlib() { return run_process({FOISPH_VERIFY_PYTHON, "-c", "import matplotlib"}, "/dev/null") == 0; }
-
 }  // namespace
 
 int converge_command(const std::vector<std::string>& args, const std::string& foisph_exe) {
@@ -292,8 +260,7 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
       return 3;
     }
     if (have_matplotlib()) {
-      const int rc =
-          run_process({FOISPH_VERIFY_PYTHON, FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out.string()}, o.out / "plot.log");
+      const int rc = run_plot_script(FOISPH_PLOT_CONVERGENCE_SCRIPT, o.out);
       if (rc == 0)
         std::printf("wrote %s\n", (o.out / "convergence.png").string().c_str());
       else

@@ -1,11 +1,11 @@
-#include "tools/fragments/particles_h5.h"
+#include "tools/particles_h5.h"
 
 #include <algorithm>
 #include <stdexcept>
 
 #include <hdf5.h>
 
-namespace foisph::fragments {
+namespace foisph::tools {
 
 static_assert(sizeof(Eigen::Vector3d) == 3 * sizeof(double), "N x 3 datasets are read straight into Vector3d");
 
@@ -121,7 +121,9 @@ ParticleSnapshot ParticleFile::read(const std::string& name) const {
   check_rows("velocity", read_dataset("velocity", H5T_NATIVE_DOUBLE, 3, s.velocity, false));
   check_rows("material", read_dataset("material", H5T_NATIVE_INT32, 1, s.material, false));
   check_rows("density", read_dataset("density", H5T_NATIVE_DOUBLE, 1, s.density, false));
+  check_rows("pressure", read_dataset("pressure", H5T_NATIVE_DOUBLE, 1, s.pressure, false));
+  check_rows("energy", read_dataset("energy", H5T_NATIVE_DOUBLE, 1, s.energy, false));
   return s;
 }
 
-}  // namespace foisph::fragments
+}  // namespace foisph::tools

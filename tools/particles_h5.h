@@ -6,12 +6,13 @@
 
 #include <Eigen/Core>
 
-namespace foisph::fragments {
+namespace foisph::tools {
 
 /// One snapshot group of a run's particles.h5 (written by `foisph run`):
 /// /snapshot_NNNNNN with attributes time [s] and step, datasets id, position
-/// (N×3), velocity (N×3), mass, material, density; velocity, material and
-/// density are optional here (empty when absent).
+/// (N×3), velocity (N×3), mass, material, density, pressure, energy;
+/// velocity, material, density, pressure and energy are optional here (empty
+/// when absent). Read by the fragments and compare commands.
 struct ParticleSnapshot {
   std::size_t index = 0;  ///< NNNNNN of the group name
   std::string name;       ///< group name
@@ -22,7 +23,9 @@ struct ParticleSnapshot {
   std::vector<Eigen::Vector3d> velocity;  ///< [m/s]
   std::vector<double> mass;               ///< [kg]
   std::vector<std::int32_t> material;
-  std::vector<double> density;  ///< [kg/m^3]
+  std::vector<double> density;   ///< [kg/m^3]
+  std::vector<double> pressure;  ///< [Pa]
+  std::vector<double> energy;    ///< specific internal energy [J/kg]
 };
 
 /// Read access to particles.h5. Throws std::runtime_error naming the file
@@ -44,4 +47,4 @@ class ParticleFile {
   std::vector<std::string> names_;
 };
 
-}  // namespace foisph::fragments
+}  // namespace foisph::tools
