@@ -9,9 +9,11 @@
 #include <functional>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "tools/particles_h5.h"
 #include "tools/verify/args.h"
