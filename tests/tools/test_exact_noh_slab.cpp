@@ -1,5 +1,5 @@
 // Noh implosion (Noh 1987, J. Comput. Phys. 72, §V) and the symmetric slab
-// impact (physics.md Eq. 32 with the momentum jump p = rho0 U_s u_p).
+// impact (docs/physics.md Eq. 32 with the momentum jump p = rho0 U_s u_p).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -43,7 +43,7 @@ TEST(ExactNoh, SphericalShockPositionAndPreShockCompression) {
   EXPECT_THROW(ExactNoh(5.0 / 3.0, 1.0, 1.0, Symmetry::spherical), std::invalid_argument);
 }
 
-// Water (rho0 = 1000, C = 1480, S = 1.92, physics.md §3) at the two
+// Water (rho0 = 1000, C = 1480, S = 1.92, docs/physics.md §3) at the two
 // closing speeds: u_p = v/2; U_s = 1672 and 3400 m/s; p = 167.2 MPa and
 // 3.4 GPa (hand values).
 TEST(SlabImpact, WaterHugoniotPlateau) {

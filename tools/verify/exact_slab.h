@@ -1,6 +1,6 @@
 #pragma once
 // Symmetric impact of two identical slabs of a material with the linear
-// shock-velocity law U_s = C + S u_p (physics.md Eq. 32, the Mie-Grüneisen
+// shock-velocity law U_s = C + S u_p (docs/physics.md Eq. 32, the Mie-Grüneisen
 // Hugoniot): meeting at ±v/2, the contact plane stays at rest, so the
 // particle velocity jump is u_p = v/2 and each slab carries a shock away from
 // the contact at U_s − u_p relative to the ground. Behind it (momentum and
@@ -11,9 +11,9 @@
 namespace foisph::verify {
 
 struct SlabMaterial {
-  double rho0 = 1000.0;  ///< [kg/m^3] water (physics.md §3)
+  double rho0 = 1000.0;  ///< [kg/m^3] water (docs/physics.md §3)
   double C = 1480.0;     ///< [m/s]
-  double S = 1.92;       ///< bird default (physics.md §3)
+  double S = 1.92;       ///< bird default (docs/physics.md §3)
 };
 
 struct SlabImpact {
