@@ -13,7 +13,10 @@ add_library(foisph_cases
   preload_file.cpp
   restart_file.cpp
   run_output.cpp
+  particle_integrator.cpp
   shell_stage.cpp
+  sph_stages.cpp
+  wall_stage.cpp
   simulation.cpp
 )
 target_include_directories(foisph_cases PUBLIC ${PROJECT_SOURCE_DIR})

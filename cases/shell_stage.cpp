@@ -2,6 +2,7 @@
 
 #include "cases/hdf5_io.h"
 #include "cases/preload_file.h"
+#include "cases/run_guard.h"
 #include "shells/mesh.h"
 
 #include <Eigen/Geometry>
@@ -194,7 +195,7 @@ shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
   return p;
 }
 
-ShellStage::ShellStage(const Scene& scene, const Log& log) {
+ShellStage::ShellStage(const Scene& scene, const Log& log) : Stage("shells"), dt_factor_(scene.run.shell_dt_factor) {
   auto say = [&log](const std::string& line) {
     if (log) log(line);
   };
@@ -223,11 +224,10 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
       twist_correction() = g->second.state.twist_correction_deg;
     parts_.push_back(build(s, spec));
     names_.push_back(s.name);
-    hubs_.push_back(
-        s.generator == "blade" && s.omega != 0.0
-            ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
-            : Hub{});
-    initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
+    hubs_.push_back(s.generator == "blade" && s.omega != 0.0
+                        ? contact::Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(),
+                                       to_eigen(s.radial).normalized(), s.omega}
+                        : contact::Hub{});
     shells::ShellModel& m = parts_.back();
     if (s.generator == "blade" && s.omega != 0.0) {
       // Rotating parts start from the steady centrifugal state (docs/physics.md §6,
@@ -319,33 +319,14 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
   // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so
   // the mask is rebuilt here from the same node sets.
-  std::vector<std::vector<std::uint8_t>> fixed(parts_.size());
+  fixed_.resize(parts_.size());
   for (std::size_t k = 0; k < parts_.size(); ++k) {
-    fixed[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
+    fixed_[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
     for (const std::string& set : scene.shells[k].clamp)
-      for (int n : parts_[k].node_set(set)) fixed[k][static_cast<std::size_t>(n)] = 1;
+      for (int n : parts_[k].node_set(set)) fixed_[k][static_cast<std::size_t>(n)] = 1;
     if (scene.shells[k].omega != 0.0)  // the hub drives the root nodes
-      for (int n : parts_[k].node_set("root")) fixed[k][static_cast<std::size_t>(n)] = 1;
+      for (int n : parts_[k].node_set("root")) fixed_[k][static_cast<std::size_t>(n)] = 1;
   }
-  for (const ContactSpec& c : scene.contacts) {
-    const int k = find(c.master);
-    if (k < 0) continue;
-    std::size_t body = scene.bodies.size();
-    for (std::size_t b = 0; b < scene.bodies.size(); ++b)
-      if (scene.bodies[b].name == c.slave) body = b;
-    if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
-    contacts_.push_back(
-        {static_cast<std::size_t>(k), contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
-                                                                     .penalty_scale = c.penalty_scale,
-                                                                     .gap = c.offset_factor * scene.bodies[body].pitch,
-                                                                     .friction = c.friction,
-                                                                     .damping = c.damping})});
-    contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
-  }
-  loads_.resize(parts_.size());
-  records_.resize(parts_.size());
-  torques_.resize(parts_.size(), 0.0);
-  power_first_half_.resize(parts_.size(), 0.0);
 }
 
 int ShellStage::find(const std::string& name) const {
@@ -354,65 +335,50 @@ int ShellStage::find(const std::string& name) const {
   return -1;
 }
 
-void ShellStage::kick(double dt_half) {
-  for (auto& p : parts_) p.kick(dt_half);
+void ShellStage::kick(double dt) {
+  for (auto& p : parts_) p.kick(dt);
 }
 
 void ShellStage::drift(double dt) {
-  // Velocities are at the half step now: first half of the contact work,
-  // trapezoid rule, f_n . v_{n+1/2} (the second half in end_step).
-  std::fill(power_first_half_.begin(), power_first_half_.end(), 0.0);
-  for (const Contact& c : contacts_) {
-    const auto v = parts_[c.part].velocities();
-    const auto& f = c.contact.node_forces();
-    double p = 0.0;
-    for (std::size_t a = 0; a < f.size(); ++a) p += f[a].dot(v[a]);
-    power_first_half_[c.part] += p;
-  }
   for (auto& p : parts_) p.drift(dt);
 }
 
-void ShellStage::evaluate(sph::ParticleSet& particles, double dt) {
+void ShellStage::evaluate(sph::ParticleSet&, const RunState& state) {
   // The first evaluation (before any step) has no strain increment.
-  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? dt : 0.0);
+  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? state.dt : 0.0);
   forces_initialised_ = true;
-  std::fill(loads_.begin(), loads_.end(), contact::ShellLoad{});
-  for (Contact& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts_[c.part], dt);
-  std::fill(torques_.begin(), torques_.end(), 0.0);
-  for (const Contact& c : contacts_) {
-    const Hub& hub = hubs_[c.part];
-    if (hub.omega == 0.0) continue;
-    const auto x = parts_[c.part].positions();
-    const auto& f = c.contact.node_forces();
-    double t = 0.0;
-    for (std::size_t a = 0; a < f.size(); ++a) t += (x[a] - hub.centre).cross(f[a]).dot(hub.axis);
-    torques_[c.part] += t;
+}
+
+void ShellStage::check(sph::ParticleSet&, RunState& state) {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const shells::ShellModel& m = parts_[k];
+    for (int n = 0; n < m.n_nodes(); ++n) {
+      if (!m.node_active(n)) continue;
+      const char* field = !m.positions()[n].allFinite()            ? "position"
+                          : !m.velocities()[n].allFinite()         ? "velocity"
+                          : !m.angular_velocities()[n].allFinite() ? "angular velocity"
+                                                                   : nullptr;
+      if (field) {
+        std::ostringstream msg;
+        msg << "non-finite " << field << " at step " << state.steps << ", t = " << state.time << " s, shell part '"
+            << names_[k] << "' node " << n << " at (" << m.positions()[n].transpose() << ")";
+        throw RunAborted(msg.str());
+      }
+    }
   }
 }
 
-void ShellStage::end_step(double dt, double time) {
-  for (std::size_t k = 0; k < parts_.size(); ++k) {
-    const contact::ShellLoad& L = loads_[k];
-    ShellPartRecord& R = records_[k];
-    R.impulse += L.force * dt;
-    R.normal_impulse += L.normal_force * dt;
-    R.contact_work += 0.5 * dt * (power_first_half_[k] + L.power);
-    R.peak_normal_force = std::max(R.peak_normal_force, L.normal_force);
-    if (L.max_penetration > R.max_penetration) {
-      R.max_penetration = L.max_penetration;
-      R.max_penetration_time = time;
-      R.max_penetration_point = L.deepest_point;
-    }
-    R.max_far_side = std::max(R.max_far_side, L.n_far_side);
-    const Hub& hub = hubs_[k];
-    if (hub.omega != 0.0) {
-      // The hub's angle at the evaluation (end of the step), from t = 0.
-      const sph::Vec3 e_r = Eigen::AngleAxisd(hub.omega * time, hub.axis) * hub.radial;
-      const sph::Vec3 e_t = hub.axis.cross(e_r);
-      R.spinning_frame_impulse += dt * sph::Vec3(L.force.dot(e_r), L.force.dot(e_t), L.force.dot(hub.axis));
-      R.angular_impulse += torques_[k] * dt;
-    }
-  }
+StageEnergy ShellStage::energy() const {
+  const shells::ShellEnergies e = energies();
+  return {e.kinetic, e.internal + e.hourglass + e.eroded(), 0.0};
+}
+
+void ShellStage::record(History& H, RunState&, double&) const {
+  const shells::ShellEnergies e = energies();
+  H.shell_kinetic.push_back(e.kinetic);
+  H.shell_internal.push_back(e.internal);
+  H.hourglass.push_back(e.hourglass);
+  H.eroded.push_back(e.eroded());
 }
 
 double ShellStage::stable_time_step() const {
@@ -432,12 +398,6 @@ shells::ShellEnergies ShellStage::energies() const {
     sum.eroded_kinetic += e.eroded_kinetic;
   }
   return sum;
-}
-
-double ShellStage::contact_work() const {
-  double w = 0.0;
-  for (const auto& r : records_) w += r.contact_work;
-  return w;
 }
 
 sph::Vec3 ShellStage::momentum() const {
@@ -461,8 +421,7 @@ std::size_t ShellStage::bytes() const {
                   sizeof(std::array<double, 5>) + sizeof(std::array<double, 6>));
     b += p.point_states().size() * sizeof(shells::PointState);
   }
-  for (const auto& c : contacts_) b += c.contact.bytes();
-  b += capacity_bytes(loads_) + capacity_bytes(records_) + capacity_bytes(hubs_) + capacity_bytes(torques_);
+  for (const auto& f : fixed_) b += capacity_bytes(f);
   return b;
 }
 
@@ -471,20 +430,25 @@ void ShellStage::write_snapshot(const std::filesystem::path& directory, double t
   writer_->write(names_, parts_, time, step);
 }
 
-nlohmann::json ShellStage::summary() const {
+void ShellStage::summarise(nlohmann::json& j, const RunState&) const {
   nlohmann::json parts = nlohmann::json::array();
+  std::size_t eroded_total = 0;
+  double eroded_mass = 0.0;
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const shells::ShellModel& p = parts_[k];
-    const ShellPartRecord& R = records_[k];
     const shells::ShellEnergies e = p.energies();
     std::size_t eroded = 0;
-    for (int el = 0; el < p.n_elements(); ++el) eroded += p.element_active(el) ? 0 : 1;
     double vm = 0.0, eps_p = 0.0;
     for (int el = 0; el < p.n_elements(); ++el) {
-      if (!p.element_active(el)) continue;
+      if (!p.element_active(el)) {
+        ++eroded;
+        continue;
+      }
       vm = std::max(vm, p.element_von_mises(el));
       eps_p = std::max(eps_p, p.element_plastic_strain(el));
     }
+    eroded_total += eroded;
+    eroded_mass += p.eroded_mass();
     parts.push_back(
         {{"name", names_[k]},
          {"nodes", p.n_nodes()},
@@ -494,15 +458,6 @@ nlohmann::json ShellStage::summary() const {
          {"preload_from_file", static_cast<bool>(preload_from_file_[k])},
          {"eroded_mass_kg", p.eroded_mass()},
          {"mass_kg", p.total_mass()},
-         {"impulse_Ns", R.normal_impulse},
-         {"impulse_vector_Ns", {R.impulse.x(), R.impulse.y(), R.impulse.z()}},
-         {"peak_force_N", R.peak_normal_force},
-         {"contact_work_J", R.contact_work},
-         {"max_penetration_m", R.max_penetration},
-         {"max_penetration_time_s", R.max_penetration_time},
-         {"max_penetration_point_m",
-          {R.max_penetration_point.x(), R.max_penetration_point.y(), R.max_penetration_point.z()}},
-         {"max_far_side_particles", R.max_far_side},
          {"max_von_mises_Pa", vm},
          {"max_plastic_strain", eps_p},
          {"energy_J",
@@ -510,13 +465,86 @@ nlohmann::json ShellStage::summary() const {
     // How far the turning blade's twist is from the twist keys: its untwist
     // for a manufactured shape, the residual for a running one.
     if (std::isfinite(running_twist_error_[k])) parts.back()["running_twist_error_deg"] = running_twist_error_[k];
-    if (spinning(k)) {
+  }
+  j["shells"] = parts;
+  j["eroded_elements"] = eroded_total;
+  j["eroded_mass_kg"] = eroded_mass;
+  const shells::ShellEnergies e = energies();
+  j["shell_energy_final_J"] = {
+      {"kinetic", e.kinetic}, {"internal", e.internal}, {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
+}
+
+nlohmann::json ShellStage::summary() const {
+  nlohmann::json j;
+  summarise(j, RunState{});
+  return j["shells"];
+}
+
+ShellContactStage::ShellContactStage(const Scene& scene, ShellStage& shells)
+    : Stage("shell_contact"), shells_(shells), coupling_([&] {
+        std::vector<contact::ShellCoupling::Pair> pairs;
+        for (const ContactSpec& c : scene.contacts) {
+          const int k = shells.find(c.master);
+          if (k < 0) continue;
+          std::size_t body = scene.bodies.size();
+          for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+            if (scene.bodies[b].name == c.slave) body = b;
+          if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
+          pairs.push_back({static_cast<std::size_t>(k),
+                           contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
+                                                          .penalty_scale = c.penalty_scale,
+                                                          .gap = c.offset_factor * scene.bodies[body].pitch,
+                                                          .friction = c.friction,
+                                                          .damping = c.damping})});
+          pairs.back().contact.set_fixed_nodes(shells.fixed_nodes(static_cast<std::size_t>(k)));
+        }
+        return contact::ShellCoupling(std::move(pairs), shells.hubs());
+      }()) {}
+
+void ShellContactStage::evaluate(sph::ParticleSet& P, const RunState& state) {
+  coupling_.apply(P, shells_.parts(), state.dt);
+}
+
+void ShellContactStage::end_step(sph::ParticleSet&, RunState& state) { coupling_.end_step(state.dt, state.time); }
+
+void ShellContactStage::record(History& H, RunState& state, double& total_force) const {
+  if (H.shell_force.size() != coupling_.n_parts()) {
+    H.shell_force.resize(coupling_.n_parts());
+    H.shell_torque.resize(coupling_.n_parts());
+  }
+  for (std::size_t k = 0; k < coupling_.n_parts(); ++k) {
+    const contact::ShellLoad& load = coupling_.loads()[k];
+    total_force += load.normal_force;
+    H.shell_force[k].push_back(load.normal_force);
+    if (coupling_.spinning(k)) H.shell_torque[k].push_back(coupling_.torque(k));
+    state.max_penetration = std::max(state.max_penetration, load.max_penetration);
+  }
+}
+
+void ShellContactStage::summarise(nlohmann::json& j, const RunState& state) const {
+  std::size_t far_side = 0;
+  for (std::size_t k = 0; k < coupling_.n_parts(); ++k) {
+    const contact::ShellPartRecord& R = coupling_.records()[k];
+    far_side = std::max(far_side, R.max_far_side);
+    nlohmann::json& part = j["shells"][k];
+    part["impulse_Ns"] = R.normal_impulse;
+    part["impulse_vector_Ns"] = {R.impulse.x(), R.impulse.y(), R.impulse.z()};
+    part["peak_force_N"] = R.peak_normal_force;
+    part["contact_work_J"] = R.contact_work;
+    part["max_penetration_m"] = R.max_penetration;
+    part["max_penetration_time_s"] = R.max_penetration_time;
+    part["max_penetration_point_m"] = {R.max_penetration_point.x(), R.max_penetration_point.y(),
+                                       R.max_penetration_point.z()};
+    part["max_far_side_particles"] = R.max_far_side;
+    if (coupling_.spinning(k)) {
       const sph::Vec3& I = R.spinning_frame_impulse;
-      parts.back()["angular_impulse_Nms"] = R.angular_impulse;
-      parts.back()["spinning_frame_impulse_Ns"] = {{"radial", I.x()}, {"tangential", I.y()}, {"axial", I.z()}};
+      part["angular_impulse_Nms"] = R.angular_impulse;
+      part["spinning_frame_impulse_Ns"] = {{"radial", I.x()}, {"tangential", I.y()}, {"axial", I.z()}};
     }
   }
-  return parts;
+  j["max_far_side_particles"] = far_side;
+  j["shell_contact_work_J"] = coupling_.contact_work();
+  j["particle_contact_work_J"] = state.external_work;
 }
 
 }  // namespace foisph::cases

@@ -5,17 +5,18 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <numbers>
-#include <sstream>
 #include <stdexcept>
 
 #include "cases/force_metrics.h"
+#include "cases/probe_stage.h"
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
 #include "cases/shell_stage.h"
+#include "cases/sph_stages.h"
+#include "cases/wall_stage.h"
 #include "sph/generators.h"
-#include "sph/kernel.h"
-#include "sph/time_step.h"
 
 namespace foisph::cases {
 
@@ -33,11 +34,6 @@ sph::Shape parse_shape(const std::string& name) {
   throw std::invalid_argument("unknown body shape '" + name + "'");
 }
 
-/// rho(t + dt) from drho/dt = -rho div v with the rate held over the step:
-/// rho exp(dt drho / rho). Second order like rho + dt drho, but a strongly
-/// expanding particle (a light gas next to a heavy liquid) stays positive.
-inline double advance_density(double rho, double drho, double dt) { return rho * std::exp(dt * drho / rho); }
-
 template <class T>
 std::size_t index_of(const std::vector<T>& items, const std::string& name, const char* what) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -45,9 +41,76 @@ std::size_t index_of(const std::vector<T>& items, const std::string& name, const
   throw std::invalid_argument(std::string("no ") + what + " named '" + name + "'");
 }
 
+/// Whether the scene bounds its domain (the defaults are +-1e30 m).
+bool domain_is_bounded(const RunSettings& run) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(run.domain_min[k]) < 1e30 || std::abs(run.domain_max[k]) < 1e30) return true;
+  return false;
+}
+
 }  // namespace
 
-Simulation::Simulation(const Scene& scene, const std::function<void(const std::string&)>& log) : scene_(scene) {
+template <class F>
+auto Simulation::timed(double& seconds, F&& f) {
+  const auto start = std::chrono::steady_clock::now();
+  struct AddOnExit {
+    double& seconds;
+    std::chrono::steady_clock::time_point start;
+    ~AddOnExit() { seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
+  } add{seconds, start};
+  return f();
+}
+
+template <class F>
+void Simulation::for_each_stage(F&& f) {
+  for (std::size_t k = 0; k < stages_.size(); ++k) timed(stage_seconds_[k], [&] { f(*stages_[k]); });
+}
+
+Simulation::Simulation(const Scene& scene, const std::function<void(const std::string&)>& log)
+    : scene_(scene),
+      integrator_(ParticleIntegrator::parse(scene.run.integrator), scene.run.h_min_ratio, scene.run.h_max_ratio) {
+  build_particles();
+  build_stages(log);
+  initialise();
+}
+
+Simulation::~Simulation() = default;
+
+void Simulation::step() {
+  const double dt = state_.dt;
+  double work = 0.0;  // of the contact forces on the particles over the step
+  timed(integration_seconds_, [&] { integrator_.open_step(particles_, materials_, dt, work); });
+  for_each_stage([&](Stage& s) {
+    s.kick(0.5 * dt);
+    s.drift(dt);
+  });
+  evaluate();  // may reorder particles (arrays move together)
+  timed(integration_seconds_, [&] { integrator_.close_step(particles_, materials_, dt, work); });
+  for_each_stage([&](Stage& s) { s.kick(0.5 * dt); });
+  state_.external_work += work;
+  state_.time += dt;
+  ++state_.steps;
+  for_each_stage([&](Stage& s) { s.end_step(particles_, state_); });
+  record_history();
+  for_each_stage([&](Stage& s) { s.check(particles_, state_); });
+  state_.dt = next_time_step();
+}
+
+void Simulation::evaluate() {
+  // Contact stages add their forces to f_ext.
+  std::fill(particles_.f_ext.begin(), particles_.f_ext.end(), Vec3::Zero());
+  for_each_stage([&](Stage& s) { s.evaluate(particles_, state_); });
+}
+
+double Simulation::stage_time_step() const {
+  double dt = std::numeric_limits<double>::infinity();
+  for (const auto& s : stages_) dt = std::min(dt, s->stable_dt(particles_, state_));
+  return dt;
+}
+
+double Simulation::next_time_step() const { return std::min(stage_time_step(), scene_.run.max_dt_growth * state_.dt); }
+
+void Simulation::build_particles() {
   // Materials: the engine's view of each [[material]].
   bool any_viscous = false, any_tabulated = false;
   for (const MaterialSpec& spec : scene_.materials) {
@@ -93,12 +156,10 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
 
   particles_.resize(n_total, any_viscous, any_tabulated);
   std::size_t k = 0;
-  double h0_max = 0.0;
   for (std::size_t bi = 0; bi < generated.size(); ++bi) {
     const BodySpec& spec = scene_.bodies[bi];
     const std::size_t mi = index_of(scene_.materials, spec.material, "material");
     const double h0 = scene_.run.h_factor * spec.pitch;
-    h0_max = std::max(h0_max, h0);
     for (const Vec3& x : generated[bi].x) {
       particles_.x[k] = x;
       particles_.v[k] = to_vec(spec.velocity);
@@ -114,233 +175,88 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
       ++k;
     }
   }
-  skin_ = scene_.run.neighbour_skin * h0_max;
-
-  for (const WallSpec& w : scene_.walls)
-    walls_.push_back({w.name, to_vec(w.point), to_vec(w.normal).normalized(), w.pressure_disc_radius});
-  if (!scene_.shells.empty()) {
-    if (scene_.run.integrator != "velocity_verlet")
-      throw std::invalid_argument(
-          "a scene with [[shell]] parts needs run.integrator = \"velocity_verlet\" "
-          "(shells step kick-drift-kick)");
-    shells_ = std::make_unique<ShellStage>(scene_, log);
-    history_.shell_force.resize(shells_->n_parts());
-    history_.shell_torque.resize(shells_->n_parts());
-  }
-  for (const ContactSpec& c : scene_.contacts) {
-    const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
-    if (shells_ && shells_->handles_contact(c)) continue;  // particle-shell: the shell stage's
-    const std::size_t wi = index_of(walls_, c.master, "wall");
-    contacts_.push_back({wi,
-                         {static_cast<std::uint16_t>(bi), c.penalty_scale, c.offset_factor * scene_.bodies[bi].pitch,
-                          c.friction, c.damping}});
-  }
-  for (const ProbeSpec& p : scene_.probes)
-    probes_.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal), p.splitter_radius,
-                                                         p.outer_radius, p.voxel_size});
-  wall_loads_.resize(walls_.size());
-  history_.wall_force.resize(walls_.size());
-  history_.wall_disc_pressure.resize(walls_.size());
-
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     state_.initial_mass += particles_.m[i];
     state_.initial_momentum += particles_.m[i] * particles_.v[i];
   }
-  initialise_rates();
 }
 
-Simulation::~Simulation() = default;
+void Simulation::build_stages(const std::function<void(const std::string&)>& log) {
+  // The order of the stages is the order of every call in the step: the
+  // neighbour list before the EOS and the rates, the shells' forces before
+  // the contacts that add to them, the domain before the guards.
+  double h0_max = 0.0;
+  for (const BodySpec& b : scene_.bodies) h0_max = std::max(h0_max, scene_.run.h_factor * b.pitch);
+  auto add = [this](auto stage) {
+    auto* raw = stage.get();
+    stages_.push_back(std::move(stage));
+    return raw;
+  };
+  std::unique_ptr<ShellStage> shells;
+  if (!scene_.shells.empty()) {
+    if (!integrator_.steps_stages())
+      throw std::invalid_argument(
+          "a scene with [[shell]] parts needs run.integrator = \"velocity_verlet\" "
+          "(shells step kick-drift-kick)");
+    shells = std::make_unique<ShellStage>(scene_, log);
+  }
+  std::vector<contact::RigidWall> walls;
+  for (const WallSpec& w : scene_.walls)
+    walls.push_back({w.name, to_vec(w.point), to_vec(w.normal).normalized(), w.pressure_disc_radius});
+  std::vector<WallStage::Pair> wall_contacts;
+  for (const ContactSpec& c : scene_.contacts) {
+    const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
+    if (shells && shells->find(c.master) >= 0) continue;  // particle-shell: the shell contact stage's
+    const std::size_t wi = index_of(walls, c.master, "wall");
+    wall_contacts.push_back({wi,
+                             {static_cast<std::uint16_t>(bi), c.penalty_scale,
+                              c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
+  }
 
-void Simulation::initialise_rates() {
-  {
-    auto t = timer_.time(Stage::NeighbourSearch);
-    neighbours_.build(particles_, skin_);
+  neighbours_ = add(std::make_unique<NeighbourSearchStage>(scene_.run.neighbour_skin * h0_max));
+  eos_ = add(std::make_unique<EosStage>(materials_));
+  if (!walls.empty()) walls_ = add(std::make_unique<WallStage>(std::move(walls), std::move(wall_contacts)));
+  if (shells) {
+    shells_ = add(std::move(shells));
+    shell_contact_ = add(std::make_unique<ShellContactStage>(scene_, *shells_));
   }
-  {
-    auto t = timer_.time(Stage::Eos);
-    sph::update_pressure(particles_, materials_, eos_counters_);
+  rates_ = add(
+      std::make_unique<SphRatesStage>(materials_, neighbours_->list(), scene_.run.cfl, scene_.run.first_step_factor));
+  if (!scene_.probes.empty()) {
+    std::vector<ingestion::IngestionProbe> probes;
+    std::vector<std::string> names;
+    for (const ProbeSpec& p : scene_.probes) {
+      probes.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal), p.splitter_radius,
+                                                          p.outer_radius, p.voxel_size});
+      names.push_back(p.name);
+    }
+    probes_ = add(std::make_unique<ProbeStage>(std::move(probes), std::move(names)));
   }
-  // A safe first step: a fraction of the CFL estimate on the initial state
-  // (the source had to set it by hand, docs/physics.md §2).
-  state_.first_dt = scene_.run.first_step_factor * sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
-  if (shells_) state_.first_dt = std::min(state_.first_dt, scene_.run.shell_dt_factor * shells_->stable_time_step());
+  if (domain_is_bounded(scene_.run)) add(std::make_unique<DomainStage>(scene_.run.domain_min, scene_.run.domain_max));
+  add(std::make_unique<GuardStage>(scene_.run.h_min_ratio, scene_.run.min_dt_fraction));
+  stage_seconds_.assign(stages_.size(), 0.0);
+}
+
+void Simulation::initialise() {
+  for (std::size_t k = 0; k < stages_.size(); ++k)
+    if (stages_[k].get() == neighbours_)
+      timed(stage_seconds_[k], [&] { neighbours_->build(particles_); });
+    else if (stages_[k].get() == eos_)
+      timed(stage_seconds_[k], [&] { eos_->update(particles_); });
+  state_.first_dt = stage_time_step();  // before the first step: a fraction of the CFL limit (SphRatesStage)
   state_.dt = state_.first_dt;
-  evaluate_rates();
+  evaluate();
   double kinetic = 0.0, internal = 0.0;
   for (std::size_t i = 0; i < particles_.size(); ++i) {
     kinetic += 0.5 * particles_.m[i] * particles_.v[i].squaredNorm();
     internal += particles_.m[i] * particles_.e[i];
   }
-  if (shells_) {
-    const shells::ShellEnergies e = shells_->energies();
+  for (const auto& s : stages_) {
+    const StageEnergy e = s->energy();
     kinetic += e.kinetic;
-    internal += e.internal + e.hourglass + e.eroded();
+    internal += e.internal;
   }
   state_.initial_energy = kinetic + internal;
-}
-
-void Simulation::evaluate_rates() {
-  sph::ParticleSet& P = particles_;
-  {
-    auto t = timer_.time(Stage::NeighbourSearch);
-    if (neighbours_.needs_rebuild(P)) neighbours_.build(P, skin_);
-  }
-  {
-    auto t = timer_.time(Stage::Eos);
-    sph::update_pressure(P, materials_, eos_counters_);
-  }
-  if (!contacts_.empty() || shells_) {
-    auto t = timer_.time(Stage::Contact);
-    std::fill(P.f_ext.begin(), P.f_ext.end(), Vec3::Zero());
-    std::fill(wall_loads_.begin(), wall_loads_.end(), contact::WallLoad{});
-    for (const ContactPair& c : contacts_)
-      wall_loads_[c.wall] += contact::apply_wall_contact(P, walls_[c.wall], c.params, state_.dt);
-  }
-  if (shells_) {
-    // Shell internal forces, then particle-shell contact on top of them.
-    auto t = timer_.time(Stage::Shells);
-    shells_->evaluate(P, state_.dt);
-  }
-  {
-    auto t = timer_.time(Stage::SphRates);
-    sph::compute_rates(P, neighbours_, materials_, rate_workspace_, rate_counters_);
-  }
-}
-
-void Simulation::update_smoothing_lengths() {
-  // dh/dt = (1/3) h div v with div v = -(1/rho) drho/dt integrates exactly
-  // to h = h0 (rho0/rho)^(1/3); bounded to [h_min, h_max] x h0 (docs/physics.md §2).
-  // First the density floor m W(0, h_max h0): the kernel sum sum_j m_j W_ij
-  // of a particle is never below its own term, and with h at its upper
-  // bound that is this (rho0/43 at h0 = 1.2 pitch and h_max = 2). Where a
-  // gas expands into vacuum the continuity density (Eq. 52) falls far below
-  // it: the ratio f of kernel-sum to continuity density obeys
-  // d ln f/dt = (f - 1) div v, so f grows while the gas expands, the volumes
-  // m/rho overstate the divergence the next rates see by f, and the density
-  // collapses (a 1 atm gas box in vacuum: 1e-20 kg/m^3 at its edges after
-  // 44 us, then a guard trips). Liquids and solids never come near the floor.
-  sph::ParticleSet& P = particles_;
-  const double lo = scene_.run.h_min_ratio, hi = scene_.run.h_max_ratio;
-  const std::size_t n = P.size();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    P.rho[i] = std::max(P.rho[i], P.m[i] * sph::Kernel3D::value(0.0, hi * P.h0[i]));
-    const double ratio = std::cbrt(materials_[P.material[i]].rho0 / P.rho[i]);
-    P.h[i] = P.h0[i] * std::clamp(ratio, lo, hi);
-  }
-}
-
-void Simulation::step() {
-  sph::ParticleSet& P = particles_;
-  const std::size_t n = P.size();
-  const double dt = state_.dt;
-  const bool leapfrog = scene_.run.integrator == "leapfrog";
-  double work_first_half = 0.0;
-  {
-    auto t = timer_.time(Stage::Integration);
-    if (leapfrog) {
-      // Drift-kick-drift (symplectic position Verlet): predict the
-      // midpoint state with the old rates.
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        P.v_old[i] = P.v[i];
-        P.rho_old[i] = P.rho[i];
-        P.e_old[i] = P.e[i];
-        const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
-        P.x[i] += 0.5 * dt * P.v[i];
-        P.v[i] += 0.5 * dt * a_total;
-        P.rho[i] = advance_density(P.rho[i], P.drho[i], 0.5 * dt);
-        P.e[i] += 0.5 * dt * P.de[i];
-      }
-    } else {
-      // Velocity Verlet (kick-drift-kick); density and energy kicked like
-      // velocity. v_old keeps v_{n+1/2}; the rates are evaluated with every
-      // kicked quantity predicted to the end of the step (velocity too: a
-      // rate taken with v_{n+1/2} lags half a step and the artificial
-      // viscosity then heats more than the kinetic energy it removes).
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
-        P.v_old[i] = P.v[i] + 0.5 * dt * a_total;
-        P.x[i] += dt * P.v_old[i];
-        P.v[i] = P.v_old[i] + 0.5 * dt * a_total;
-        P.rho_old[i] = advance_density(P.rho[i], P.drho[i], 0.5 * dt);
-        P.e_old[i] = P.e[i] + 0.5 * dt * P.de[i];
-        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], 0.5 * dt);
-        P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
-      }
-      // First half of the contact work, trapezoid rule: f_n . v_{n+1/2} dt/2
-      // (with the second half below, exact for the kinetic energy velocity
-      // Verlet gives). Serial sum: thread-count independent.
-      for (std::size_t i = 0; i < n; ++i) work_first_half += P.f_ext[i].dot(P.v_old[i]) * (0.5 * dt);
-    }
-    update_smoothing_lengths();
-  }
-  if (shells_) {
-    auto t = timer_.time(Stage::Shells);
-    shells_->kick(0.5 * dt);
-    shells_->drift(dt);
-  }
-
-  evaluate_rates();  // may reorder particles (arrays move together)
-
-  double work = work_first_half;
-  {
-    auto t = timer_.time(Stage::Integration);
-    if (leapfrog) {
-#pragma omp parallel for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
-        P.v[i] = P.v_old[i] + dt * a_total;
-        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], dt);
-        P.e[i] = P.e_old[i] + dt * P.de[i];
-        P.x[i] += 0.5 * dt * P.v[i];
-      }
-      // Work of the contact forces over the step, midpoint rule:
-      // f_{n+1/2} . (x_{n+1} - x_n) = f . (v_n + v_{n+1})/2 dt. Serial sum: thread-count independent.
-      for (std::size_t i = 0; i < n; ++i) work += P.f_ext[i].dot(0.5 * (P.v_old[i] + P.v[i])) * dt;
-    } else {
-      for (std::size_t i = 0; i < n; ++i) {
-        const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];
-        const Vec3 v_half = P.v_old[i];
-        P.v[i] = v_half + 0.5 * dt * a_total;
-        P.rho[i] = advance_density(P.rho_old[i], P.drho[i] * P.rho_old[i] / P.rho[i], 0.5 * dt);
-        P.e[i] = P.e_old[i] + 0.5 * dt * P.de[i];
-        work += P.f_ext[i].dot(v_half) * (0.5 * dt);  // second half: f_{n+1} . v_{n+1/2} dt/2
-      }
-    }
-    update_smoothing_lengths();
-  }
-  if (shells_) {
-    auto t = timer_.time(Stage::Shells);
-    shells_->kick(0.5 * dt);
-    shells_->end_step(dt, state_.time + dt);
-  }
-  state_.external_work += work;
-  state_.time += dt;
-  ++state_.steps;
-  record_history();
-  update_probes();
-  remove_escaped_particles();
-  check_state();
-  state_.dt = next_time_step();
-}
-
-double Simulation::next_time_step() const {
-  double dt_cfl = sph::cfl_time_step(particles_, materials_, scene_.run.cfl);
-  // Penalty contact stops a particle within |v| dt / sqrt(SF) (the spring
-  // k = SF m / dt^2 has period 2 pi dt / sqrt(SF)); keep that under half
-  // the contact gap so fast impacts cannot pass through a wall.
-  for (const ContactPair& c : contacts_) {
-    const double limit = 0.5 * std::sqrt(c.params.penalty_scale) * c.params.gap;
-    for (std::size_t i = 0; i < particles_.size(); ++i)
-      if (particles_.body[i] == c.params.body) {
-        const double speed = particles_.v[i].dot(walls_[c.wall].normal);
-        if (speed < 0.0) dt_cfl = std::min(dt_cfl, limit / -speed);
-      }
-  }
-  if (shells_) dt_cfl = std::min(dt_cfl, scene_.run.shell_dt_factor * shells_->stable_time_step());  // Eq. 56
-  return std::min(dt_cfl, scene_.run.max_dt_growth * state_.dt);
 }
 
 void Simulation::record_history() {
@@ -352,43 +268,22 @@ void Simulation::record_history() {
     p_max = std::max(p_max, P.p[i]);
   }
   state_.max_particle_pressure = p_max;
-  state_.sound_speed_clamps = eos_counters_.sound_speed_clamps;
-  state_.tension_clips = eos_counters_.tension_clips;
   // Minus the work of all contact forces: on particles (walls and shells)
   // and on shell nodes; what the penalty springs and dampers hold or took.
   double contact_energy = -state_.external_work;
   double total = kinetic + internal + state_.removed_energy;
+  double force = 0.0;  // normal force on every target part
   History& H = history_;
-  if (shells_) {
-    const shells::ShellEnergies e = shells_->energies();
-    contact_energy -= shells_->contact_work();
-    total += e.kinetic + e.internal + e.hourglass + e.eroded();
-    H.shell_kinetic.push_back(e.kinetic);
-    H.shell_internal.push_back(e.internal);
-    H.hourglass.push_back(e.hourglass);
-    H.eroded.push_back(e.eroded());
-  }
+  for_each_stage([&](Stage& s) {
+    const StageEnergy e = s.energy();
+    contact_energy -= e.contact_work;
+    total += e.kinetic + e.internal;
+    s.record(H, state_, force);
+  });
   total += contact_energy;
   // Forces act at the step midpoint.
   H.time.push_back(state_.time - 0.5 * state_.dt);
   H.dt.push_back(state_.dt);
-  double force = 0.0;
-  for (std::size_t w = 0; w < walls_.size(); ++w) {
-    const contact::WallLoad& load = wall_loads_[w];
-    force += load.normal_force;
-    H.wall_force[w].push_back(load.normal_force);
-    const double r = walls_[w].pressure_disc_radius;
-    H.wall_disc_pressure[w].push_back(r > 0.0 ? load.disc_force / (std::numbers::pi * r * r) : 0.0);
-    state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
-  }
-  if (shells_)
-    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
-      const contact::ShellLoad& load = shells_->loads()[k];
-      force += load.normal_force;
-      H.shell_force[k].push_back(load.normal_force);
-      if (shells_->spinning(k)) H.shell_torque[k].push_back(shells_->torque(k));
-      state_.max_penetration = std::max(state_.max_penetration, load.max_penetration);
-    }
   H.force.push_back(force);
   if (force > 0.0 && state_.first_contact_time < 0.0) state_.first_contact_time = state_.time - state_.dt;
   H.kinetic.push_back(kinetic);
@@ -400,36 +295,34 @@ void Simulation::record_history() {
         std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
 }
 
-void Simulation::update_probes() {
-  if (probes_.empty()) return;
-  auto t = timer_.time(Stage::Output);
-  for (ingestion::IngestionProbe& probe : probes_) probe.update(state_.time, particles_.id, particles_.x, particles_.m);
+const std::vector<contact::RigidWall>& Simulation::walls() const {
+  static const std::vector<contact::RigidWall> none;
+  return walls_ ? walls_->walls() : none;
 }
 
-void Simulation::remove_escaped_particles() {
-  // Particles that leave the scene's domain are removed; their mass,
-  // momentum and energy are counted so the balances still close.
-  sph::ParticleSet& P = particles_;
-  const Vec3 lo = to_vec(scene_.run.domain_min), hi = to_vec(scene_.run.domain_max);
-  std::vector<char> keep;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const bool inside = (P.x[i].array() >= lo.array()).all() && (P.x[i].array() <= hi.array()).all();
-    if (inside) continue;
-    if (keep.empty()) keep.assign(P.size(), 1);
-    keep[i] = 0;
-    state_.removed_mass += P.m[i];
-    state_.removed_momentum += P.m[i] * P.v[i];
-    state_.removed_energy += P.m[i] * (0.5 * P.v[i].squaredNorm() + P.e[i]);
-    ++state_.removed_particles;
-  }
-  if (!keep.empty()) {
-    P.compact(keep);
-    if (P.size() == 0)
-      throw RunAborted("every particle has left the domain at t = " + std::to_string(state_.time) + " s");
-  }
+const std::vector<ingestion::IngestionProbe>& Simulation::probes() const {
+  static const std::vector<ingestion::IngestionProbe> none;
+  return probes_ ? probes_->probes() : none;
 }
 
-std::size_t Simulation::shell_bytes() const { return shells_ ? shells_->bytes() : 0; }
+const sph::RateCounters& Simulation::rate_counters() const { return rates_->counters(); }
+
+const sph::NeighbourList& Simulation::neighbour_list() const { return neighbours_->list(); }
+
+double Simulation::stage_seconds(const std::string& name) const {
+  if (name == "integration") return integration_seconds_;
+  if (name == "output") return output_seconds_;
+  for (std::size_t k = 0; k < stages_.size(); ++k)
+    if (stages_[k]->name() == name) return stage_seconds_[k];
+  return 0.0;
+}
+
+std::size_t Simulation::shell_bytes() const {
+  std::size_t b = 0;
+  if (shells_) b += shells_->bytes();
+  if (shell_contact_) b += shell_contact_->bytes();
+  return b;
+}
 
 void Simulation::restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
                          const std::vector<Vec3>& neighbour_reference, double neighbour_h_max,
@@ -438,66 +331,8 @@ void Simulation::restore(const sph::ParticleSet& particles, const RunState& stat
   particles_ = particles;
   state_ = state;
   history_ = history;
-  eos_counters_.sound_speed_clamps = state.sound_speed_clamps;
-  eos_counters_.tension_clips = state.tension_clips;
-  neighbours_.restore(particles_, skin_, neighbour_reference, neighbour_h_max, neighbour_builds);
-}
-
-void Simulation::check_state() const {
-  const sph::ParticleSet& P = particles_;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const char* field = nullptr;
-    if (!P.x[i].allFinite())
-      field = "position";
-    else if (!P.v[i].allFinite())
-      field = "velocity";
-    else if (!std::isfinite(P.rho[i]) || P.rho[i] <= 0.0)
-      field = "density";
-    else if (!std::isfinite(P.e[i]))
-      field = "energy";
-    else if (!std::isfinite(P.p[i]))
-      field = "pressure";
-    if (field) {
-      std::ostringstream msg;
-      msg << "non-finite or invalid " << field << " at step " << state_.steps << ", t = " << state_.time
-          << " s, particle id " << P.id[i] << " at (" << P.x[i].transpose() << ")";
-      throw RunAborted(msg.str());
-    }
-  }
-  if (shells_)
-    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
-      const shells::ShellModel& m = shells_->part(k);
-      for (int n = 0; n < m.n_nodes(); ++n) {
-        if (!m.node_active(n)) continue;
-        const char* field = !m.positions()[n].allFinite()            ? "position"
-                            : !m.velocities()[n].allFinite()         ? "velocity"
-                            : !m.angular_velocities()[n].allFinite() ? "angular velocity"
-                                                                     : nullptr;
-        if (field) {
-          std::ostringstream msg;
-          msg << "non-finite " << field << " at step " << state_.steps << ", t = " << state_.time << " s, shell part '"
-              << shells_->part_name(k) << "' node " << n << " at (" << m.positions()[n].transpose() << ")";
-          throw RunAborted(msg.str());
-        }
-      }
-    }
-  // Smoothing lengths held at the lower bound mean compression beyond any
-  // physical state (h = 0.2 h0 is rho/rho0 = 125): the run has collapsed.
-  std::size_t at_lower_bound = 0;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.h[i] <= scene_.run.h_min_ratio * P.h0[i] * (1.0 + 1e-12)) ++at_lower_bound;
-  if (at_lower_bound > std::max<std::size_t>(1, P.size() / 100)) {
-    std::ostringstream msg;
-    msg << at_lower_bound << " of " << P.size() << " particles have their smoothing length at the lower bound "
-        << scene_.run.h_min_ratio << " h0 at step " << state_.steps << ", t = " << state_.time << " s";
-    throw RunAborted(msg.str());
-  }
-  if (state_.dt < scene_.run.min_dt_fraction * state_.first_dt) {
-    std::ostringstream msg;
-    msg << "time step collapsed to " << state_.dt << " s (< " << scene_.run.min_dt_fraction << " x first step "
-        << state_.first_dt << " s) at step " << state_.steps << ", t = " << state_.time << " s";
-    throw RunAborted(msg.str());
-  }
+  eos_->restore_counters(state);
+  neighbours_->list().restore(particles_, neighbours_->skin(), neighbour_reference, neighbour_h_max, neighbour_builds);
 }
 
 void Simulation::run(RunOutput* output) {
@@ -506,10 +341,7 @@ void Simulation::run(RunOutput* output) {
   auto elapsed = [&] {
     return earlier + std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   };
-  if (output) {
-    auto t = timer_.time(Stage::Output);
-    output->begin(*this);
-  }
+  if (output) timed(output_seconds_, [&] { output->begin(*this); });
   const double end = scene_.run.end_time;
   try {
     while (state_.time < end * (1.0 - 1e-12)) {
@@ -517,10 +349,7 @@ void Simulation::run(RunOutput* output) {
       // jump with it. The run ends within one step past end_time.
       step();
       state_.wall_seconds = elapsed();
-      if (output) {
-        auto t = timer_.time(Stage::Output);
-        output->after_step(*this);
-      }
+      if (output) timed(output_seconds_, [&] { output->after_step(*this); });
     }
   } catch (const RunAborted& e) {
     state_.wall_seconds = elapsed();
@@ -528,10 +357,7 @@ void Simulation::run(RunOutput* output) {
     throw;
   }
   state_.wall_seconds = elapsed();
-  if (output) {
-    auto t = timer_.time(Stage::Output);
-    output->finish(*this, "ok", "");
-  }
+  if (output) timed(output_seconds_, [&] { output->finish(*this, "ok", ""); });
 }
 
 nlohmann::json Simulation::summary() const {
@@ -579,47 +405,12 @@ nlohmann::json Simulation::summary() const {
   j["removed_mass_kg"] = state_.removed_mass;
   j["removed_energy_J"] = state_.removed_energy;
   j["removed_momentum_Ns"] = state_.removed_momentum.norm();
-  j["sound_speed_clamps"] = eos_counters_.sound_speed_clamps;
-  j["tension_clips"] = eos_counters_.tension_clips;
-  j["neighbour_builds"] = neighbours_.n_builds();
-  j["neighbour_pairs"] = neighbours_.n_pairs();
-  j["rate_kernel"] = rate_counters_.viscous_passes > 0 ? "viscous" : "inviscid";
   j["shell_bytes"] = shell_bytes();
-  if (shells_) {
-    const shells::ShellEnergies e = shells_->energies();
-    j["shells"] = shells_->summary();
-    std::size_t far_side = 0, eroded = 0;
-    double eroded_mass = 0.0;
-    for (std::size_t k = 0; k < shells_->n_parts(); ++k) {
-      far_side = std::max(far_side, shells_->records()[k].max_far_side);
-      eroded_mass += shells_->part(k).eroded_mass();
-      for (int el = 0; el < shells_->part(k).n_elements(); ++el) eroded += shells_->part(k).element_active(el) ? 0 : 1;
-    }
-    j["max_far_side_particles"] = far_side;
-    j["eroded_elements"] = eroded;
-    j["eroded_mass_kg"] = eroded_mass;
-    j["shell_contact_work_J"] = shells_->contact_work();
-    j["particle_contact_work_J"] = state_.external_work;
-    j["shell_energy_final_J"] = {
-        {"kinetic", e.kinetic}, {"internal", e.internal}, {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
-  }
-  if (!probes_.empty()) {
-    double core = 0.0, bypass = 0.0;
-    nlohmann::json probes = nlohmann::json::object();
-    for (std::size_t k = 0; k < probes_.size(); ++k) {
-      core += probes_[k].core_mass();
-      bypass += probes_[k].bypass_mass();
-      probes[scene_.probes[k].name] = {{"core_kg", probes_[k].core_mass()},
-                                       {"bypass_kg", probes_[k].bypass_mass()},
-                                       {"outside_kg", probes_[k].outside_mass()}};
-    }
-    j["ingested_core_kg"] = core;
-    j["ingested_bypass_kg"] = bypass;
-    j["ingestion_probes"] = probes;
-  }
+  for (const auto& s : stages_) s->summarise(j, state_);
   nlohmann::json stages;
-  for (int s = 0; s < static_cast<int>(Stage::Count); ++s)
-    stages[std::string(kStageNames[s])] = timer_.seconds(static_cast<Stage>(s));
+  for (std::size_t k = 0; k < stages_.size(); ++k) stages[stages_[k]->name()] = stage_seconds_[k];
+  stages["integration"] = integration_seconds_;
+  stages["output"] = output_seconds_;
   j["stage_seconds"] = stages;
   nlohmann::json bodies = nlohmann::json::array();
   for (const BodyInfo& b : bodies_)

@@ -3,6 +3,6 @@ target_include_directories(foisph_contact PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_contact PUBLIC foisph_sph)
 # Particle-shell contact: the one place that sees both particles and shells.
 if(TARGET foisph_shells)
-  target_sources(foisph_contact PRIVATE particle_shell.cpp)
+  target_sources(foisph_contact PRIVATE particle_shell.cpp shell_coupling.cpp)
   target_link_libraries(foisph_contact PUBLIC foisph_shells OpenMP::OpenMP_CXX)
 endif()

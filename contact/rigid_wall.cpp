@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace foisph::contact {
 
@@ -43,6 +44,17 @@ WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const Wa
     ++load.n_contacts;
   }
   return load;
+}
+
+double wall_contact_time_step(const sph::ParticleSet& P, const RigidWall& wall, const WallContact& contact) {
+  const double limit = 0.5 * std::sqrt(contact.penalty_scale) * contact.gap;
+  double dt = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < P.size(); ++i)
+    if (P.body[i] == contact.body) {
+      const double speed = P.v[i].dot(wall.normal);
+      if (speed < 0.0) dt = std::min(dt, limit / -speed);
+    }
+  return dt;
 }
 
 }  // namespace foisph::contact

@@ -45,4 +45,11 @@ struct WallLoad {
 /// particle order, so the result does not depend on the thread count.
 WallLoad apply_wall_contact(sph::ParticleSet& particles, const RigidWall& wall, const WallContact& contact, double dt);
 
+/// The contact's own time-step limit: the spring k = SF m / dt^2 has the
+/// period 2 pi dt / sqrt(SF), so a particle approaching at speed u stops
+/// within u dt / sqrt(SF); keeping that under half the gap means a fast
+/// impact cannot pass through the wall: dt <= 0.5 sqrt(SF) gap / u over the
+/// body's approaching particles (infinity when none approaches).
+double wall_contact_time_step(const sph::ParticleSet& particles, const RigidWall& wall, const WallContact& contact);
+
 }  // namespace foisph::contact

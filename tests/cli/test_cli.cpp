@@ -248,7 +248,8 @@ const std::vector<std::string> kSummaryKeys{
     "scene",        "particles",   "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
     "mass_kg",      "momentum_Ns", "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
     "stage_seconds"};
-const std::vector<std::string> kStages{"neighbour_search", "eos", "sph_rates", "contact", "integration", "output"};
+const std::vector<std::string> kStages{"neighbour_search", "eos",         "wall_contact", "sph_rates",
+                                       "guards",           "integration", "output"};
 
 json read_summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");

@@ -63,8 +63,8 @@ PlateRun run_scene(const std::string& scene_file, std::vector<std::string> overr
   for (std::size_t i = 0; i < sim.particles().size(); ++i) p += sim.particles().m[i] * sim.particles().v[i];
   r.particle_momentum_change = p - sim.state().initial_momentum;
   if (const cases::ShellStage* s = sim.shells()) {
-    r.shell_impulse = s->records()[0].impulse;
-    r.normal_impulse = s->records()[0].normal_impulse;
+    r.shell_impulse = sim.shell_contact()->coupling().records()[0].impulse;
+    r.normal_impulse = sim.shell_contact()->coupling().records()[0].normal_impulse;
     r.far_side_at_end = count_far_side(sim.particles(), s->part(0), scene.bodies.at(0).pitch);
   }
   r.energy_error = r.summary["energy_error"].get<double>();

@@ -144,7 +144,7 @@ TEST(ShellScene, TimeStepBytesAndStageTimer) {
     EXPECT_LE(sim.dt(), with.run.shell_dt_factor * sim.shells()->stable_time_step() * (1 + 1e-12));
   }
   EXPECT_GT(sim.shell_bytes(), 0u);
-  EXPECT_GT(sim.timer().seconds(cases::Stage::Shells), 0.0);
+  EXPECT_GT(sim.stage_seconds("shells"), 0.0);
   EXPECT_EQ(sim.history().shell_force.size(), 1u);
   EXPECT_EQ(sim.summary()["shells"][0]["name"], "plate");
 
@@ -511,7 +511,7 @@ penalty_scale = 0.2
   const sph::ParticleSet& P = sim.particles();
   double L = 0.0;  // about +z through the origin; the body starts at rest
   for (std::size_t i = 0; i < P.size(); ++i) L += P.m[i] * P.x[i].cross(P.v[i]).z();
-  const cases::ShellPartRecord& R = sim.shells()->records()[0];
+  const contact::ShellPartRecord& R = sim.shell_contact()->coupling().records()[0];
   const nlohmann::json part = sim.summary()["shells"][0];
   std::printf("dL %.4g N m s, angular impulse %.4g N m s, normal impulse %.4g N s, turning frame %s, inertial %s\n", L,
               R.angular_impulse, R.normal_impulse, part["spinning_frame_impulse_Ns"].dump().c_str(),

@@ -1,0 +1,46 @@
+#pragma once
+// The state of a run besides its particles: the per-step history and the
+// scalars a restart file holds.
+#include <cstdint>
+#include <vector>
+
+#include "sph/particles.h"
+
+namespace foisph::cases {
+
+/// One row per step: forces at the step midpoint (where the integrator
+/// evaluates them), energies at the end of the step.
+struct History {
+  std::vector<double> time, dt;
+  std::vector<double> force;                              ///< N, total normal force on all walls
+  std::vector<std::vector<double>> wall_force;            ///< N, per wall
+  std::vector<std::vector<double>> wall_disc_pressure;    ///< Pa, per wall (centre disc)
+  std::vector<double> kinetic, internal, contact, total;  ///< J
+  // Scenes with [[shell]] parts only:
+  std::vector<std::vector<double>> shell_force;   ///< N, per shell part (normal contact force)
+  std::vector<std::vector<double>> shell_torque;  ///< N m, per spinning shell part (about its hub axis)
+  std::vector<double> shell_kinetic, shell_internal, hourglass, eroded;  ///< J
+};
+
+/// The scalars of a run that, with the particles and the history, make up
+/// its full state (what a restart file holds).
+struct RunState {
+  double time = 0.0, dt = 0.0, first_dt = 0.0;
+  std::uint64_t steps = 0;
+  double external_work = 0.0;  ///< J, work done on particles by contact forces
+  double initial_energy = 0.0;
+  double max_energy_error = 0.0;
+  double max_particle_pressure = 0.0;
+  double max_penetration = 0.0;
+  double first_contact_time = -1.0;
+  double wall_seconds = 0.0;
+  double removed_mass = 0.0;
+  double removed_energy = 0.0;  ///< J, kinetic + internal energy carried out with removed particles
+  std::uint64_t removed_particles = 0;
+  double initial_mass = 0.0;
+  sph::Vec3 initial_momentum = sph::Vec3::Zero();
+  sph::Vec3 removed_momentum = sph::Vec3::Zero();
+  std::uint64_t sound_speed_clamps = 0, tension_clips = 0;
+};
+
+}  // namespace foisph::cases
