@@ -36,7 +36,10 @@ set(BUILD_SHARED_LIBS OFF)  # FindOpenVDB switches it on
 
 # One library per folder; each links only what the dependency direction
 # allows (eos <- sph; contact -> sph, shells; cases -> all; tools -> cases),
-# so a wrong-way include fails to build.
+# so a wrong-way include fails to build. A module's scene keys are a small
+# library of their own in its folder (foisph_<module>_keys) on top of
+# cases/schema (foisph_schema), which depends on nothing of the project.
+add_subdirectory(cases/schema)  # the scene-key machinery every module's keys use (toml++ only)
 add_subdirectory(eos)
 add_subdirectory(sph)
 option(FOISPH_WITH_SHELLS "Build the shell module" ON)

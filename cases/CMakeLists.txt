@@ -4,8 +4,11 @@ endif()
 
 find_package(nlohmann_json REQUIRED)
 # TOML scene files -> validated Scene (scene.h); the simulation never sees TOML.
-add_library(foisph_scene units.cpp parameters.cpp scene_loader.cpp)
-target_link_libraries(foisph_scene PUBLIC foisph_eos tomlplusplus::tomlplusplus)
+# Each module declares its own tables (<module>/scene_keys.h, target
+# foisph_<module>_keys); the loader composes them.
+add_library(foisph_scene scene_keys.cpp scene_loader.cpp)
+target_link_libraries(foisph_scene PUBLIC foisph_schema foisph_eos_keys foisph_sph_keys foisph_contact_keys
+  foisph_shells_keys foisph_ingestion_keys)
 target_include_directories(foisph_scene PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(foisph_cases

@@ -1,7 +1,8 @@
 #pragma once
 // Reads a TOML scene file into a validated Scene (cases/scene.h).
 //
-// Every table declares its keys (cases/parameters.h); an undeclared key, a
+// Every table declares its keys (cases/schema/parameters.h) in the module
+// that owns it (<module>/scene_keys.h); an undeclared key, a
 // missing required key, a value of the wrong type, a unit of the wrong
 // dimension or a value out of its range stops the load with a SceneError
 // that names the file, the line, the key path and what is allowed:
@@ -26,9 +27,11 @@
 #include <vector>
 
 #include "cases/scene.h"
-#include "cases/scene_error.h"
+#include "cases/schema/scene_error.h"
 
 namespace foisph::cases {
+
+using schema::SceneError;
 
 /// Loads, overrides and validates a scene file. Throws SceneError.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});

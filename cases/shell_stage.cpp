@@ -20,8 +20,6 @@ namespace foisph::cases {
 
 namespace {
 
-Eigen::Vector3d to_eigen(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
 template <class T>
 std::size_t capacity_bytes(const std::vector<T>& v) {
   return v.capacity() * sizeof(T);
@@ -137,63 +135,6 @@ void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) cons
   std::filesystem::rename(tmp, xdmf_path_);
 }
 
-shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
-  shells::ShellPartSpec p;
-  p.name = s.name;
-  if (s.generator == "plate") {
-    p.geometry = shells::RectangularPlate{.length = s.length,
-                                          .width = s.width,
-                                          .element_size = s.element_size,
-                                          .origin = to_eigen(s.origin),
-                                          .e_length = to_eigen(s.e_length),
-                                          .e_width = to_eigen(s.e_width)};
-  } else {
-    p.geometry = shells::FanBlade{.r_root = s.r_root,
-                                  .r_tip = s.r_tip,
-                                  .chord_root = s.chord_root,
-                                  .chord_tip = s.chord_tip,
-                                  .twist_root_deg = s.twist_root_deg,
-                                  .twist_tip_deg = s.twist_tip_deg,
-                                  .element_size = s.element_size,
-                                  .hub_centre = to_eigen(s.hub_centre),
-                                  .e_axis = to_eigen(s.axis),
-                                  .e_radial = to_eigen(s.radial)};
-    if (s.omega != 0.0)
-      p.rotation = shells::RigidRotationBoundary{.nodes = shells::NodeSelection{.set = "root", .box = {}, .ids = {}},
-                                                 .axis_point = to_eigen(s.hub_centre),
-                                                 .axis = to_eigen(s.axis),
-                                                 .omega = s.omega};
-  }
-  p.formulation.kind =
-      s.formulation == "full_2x2" ? shells::ElementFormulation::full_2x2 : shells::ElementFormulation::reduced_bt;
-  p.formulation.hourglass =
-      s.hourglass == "stiffness" ? shells::HourglassControl::stiffness : shells::HourglassControl::viscous;
-  p.formulation.hourglass_coefficient = s.hourglass_coefficient;
-  if (!s.layup_deg.empty()) {
-    shells::LayupSection lay;
-    for (double a : s.layup_deg)
-      lay.plies.push_back(shells::PlySpec{.angle_deg = a, .thickness_m = s.ply_thickness, .material = s.material});
-    p.section = lay;
-  } else {
-    p.section =
-        shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material, .n_points = s.thickness_points};
-  }
-  if (s.leading_edge_width > 0.0)
-    p.leading_edge =
-        shells::LeadingEdgeStrip{.width = s.leading_edge_width,
-                                 .section = shells::IsotropicSection{.thickness_m = s.leading_edge_thickness,
-                                                                     .material = s.leading_edge_material,
-                                                                     .n_points = s.leading_edge_thickness_points},
-                                 .strain_limit = s.leading_edge_strain_limit};
-  for (const std::string& set : s.clamp)
-    p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
-  p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers,
-                                  .strain_limit = s.erosion_strain_limit,
-                                  .time_step_ratio = s.erosion_time_step_ratio};
-  p.mass_damping = s.mass_damping;
-  return p;
-}
-
 ShellStage::ShellStage(const Scene& scene, const Log& log) {
   auto say = [&log](const std::string& line) {
     if (log) log(line);
@@ -205,16 +146,16 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     bool from_file = false;  ///< read from the preload file, not relaxed in this run
   };
   std::map<std::string, GroupPreload> group_preload;
-  auto build = [&](const ShellSpec& s, const shells::ShellPartSpec& spec) {
+  auto build = [&](const shells::ScenePart& s, const shells::ShellPartSpec& spec) {
     try {
       return shells::build_shell_model(spec, library);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': " + e.what());
+      throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name + "': " + e.what());
     }
   };
-  for (const ShellSpec& s : scene.shells) {
-    shells::ShellPartSpec spec = to_part_spec(s);
-    const bool running_twist = s.twist_shape == "running";
+  for (const shells::ScenePart& s : scene.shells) {
+    shells::ShellPartSpec spec = s.part;
+    const bool running_twist = s.twist_shape == shells::TwistShape::running;
     auto twist_correction = [&spec]() -> std::vector<double>& {
       return std::get<shells::FanBlade>(spec.geometry).twist_correction_deg;
     };
@@ -222,17 +163,17 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     if (const auto g = group_preload.find(s.group); running_twist && !s.group.empty() && g != group_preload.end())
       twist_correction() = g->second.state.twist_correction_deg;
     parts_.push_back(build(s, spec));
-    names_.push_back(s.name);
+    names_.push_back(s.part.name);
+    const shells::FanBlade* blade = std::get_if<shells::FanBlade>(&s.part.geometry);
+    const double omega = s.part.rotation ? s.part.rotation->omega : 0.0;  // blades only
     hubs_.push_back(
-        s.generator == "blade" && s.omega != 0.0
-            ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
-            : Hub{});
+        omega != 0.0 ? Hub{blade->hub_centre, blade->e_axis.normalized(), blade->e_radial.normalized(), omega} : Hub{});
     initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
     shells::ShellModel& m = parts_.back();
-    if (s.generator == "blade" && s.omega != 0.0) {
+    if (omega != 0.0) {
       // Rotating parts start from the steady centrifugal state (physics.md §6,
       // source §4.6); without it the stress oscillates and never damps.
-      if (s.preload) {
+      if (s.preload.enabled) {
         // The blades of a row are one blade turned about the axis: relax the
         // first and turn its steady state to the others (the point states
         // are in co-rotational element frames, unchanged by a rigid turn).
@@ -242,17 +183,15 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
           // material constants show (mass; stable step, from E / rho).
           std::ostringstream fingerprint;
           fingerprint.precision(17);
-          fingerprint << s.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
+          fingerprint << s.preload.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
                       << m.total_mass() << " dt " << m.stable_time_step();
           std::optional<shells::PreloadState> cached;
-          if (!s.preload_file.empty()) cached = read_preload(s.preload_file, fingerprint.str());
+          if (!s.preload.file.empty()) cached = read_preload(s.preload.file, fingerprint.str());
           const bool from_file = cached.has_value();
-          const std::string who = "[[shell]] '" + (s.group.empty() ? s.name : s.group) + "'";
-          if (from_file) say(who + ": preload read from " + s.preload_file);
+          const std::string who = "[[shell]] '" + (s.group.empty() ? s.part.name : s.group) + "'";
+          if (from_file) say(who + ": preload read from " + s.preload.file);
           if (!from_file) {
-            shells::RelaxationSettings relax;
-            relax.mass_damping = s.preload_damping;
-            relax.tolerance = s.preload_tolerance;
+            const shells::RelaxationSettings relax = s.preload.relaxation;
             shells::RunningTwist found;
             shells::RunningTwistSettings search;
             if (running_twist) {
@@ -270,42 +209,41 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
               cached = shells::centrifugal_preload(m, relax);
             }
             if (!cached->relaxation.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
+              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
                                           "': centrifugal preload did not converge in " +
                                           std::to_string(cached->relaxation.steps) + " steps (kinetic energy ratio " +
                                           std::to_string(cached->relaxation.ke_ratio) + ")");
             if (running_twist && !found.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': twist_shape = \"running\": after " +
-                                          std::to_string(found.iterations) +
+              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
+                                          "': twist_shape = \"running\": after " + std::to_string(found.iterations) +
                                           " relaxations the running twist is still " +
                                           format_fixed(found.max_error_deg, 2) + " deg off (" +
                                           format_fixed(search.tolerance_deg, 2) + " deg allowed)");
-            if (!s.preload_file.empty()) write_preload(s.preload_file, fingerprint.str(), *cached);
+            if (!s.preload.file.empty()) write_preload(s.preload.file, fingerprint.str(), *cached);
           }
           if (running_twist) {
             if (cached->twist_correction_deg.empty())
-              throw std::runtime_error(s.preload_file +
+              throw std::runtime_error(s.preload.file +
                                        ": preload file holds no manufactured twist for a blade with "
                                        "twist_shape = \"running\" (remove it to relax again)");
             twist_correction() = cached->twist_correction_deg;
             m = build(s, spec);
           }
-          first =
-              group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), to_eigen(s.radial), from_file})
-                  .first;
+          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), blade->e_radial, from_file})
+                      .first;
         }
         shells::PreloadState pre = first->second.state;
-        const Eigen::Vector3d axis = to_eigen(s.axis), radial = to_eigen(s.radial), r1 = first->second.radial;
+        const Eigen::Vector3d axis = blade->e_axis, radial = blade->e_radial, r1 = first->second.radial;
         const double angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
         const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-        const Eigen::Vector3d c = to_eigen(s.hub_centre);
+        const Eigen::Vector3d c = blade->hub_centre;
         for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         shells::apply_preload(m, pre);
         running_twist_error_.push_back(max_twist_error(spec, pre.x));
         preload_steps_.push_back(first->second.from_file ? 0 : pre.relaxation.steps);
         preload_from_file_.push_back(first->second.from_file);
       } else {
-        m.set_rigid_rotation_velocity(to_eigen(s.hub_centre), to_eigen(s.axis), s.omega);
+        m.set_rigid_rotation_velocity(blade->hub_centre, blade->e_axis, omega);
         running_twist_error_.push_back(std::numeric_limits<double>::quiet_NaN());
         preload_steps_.push_back(0);
         preload_from_file_.push_back(false);
@@ -322,9 +260,9 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
   std::vector<std::vector<std::uint8_t>> fixed(parts_.size());
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     fixed[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
-    for (const std::string& set : scene.shells[k].clamp)
-      for (int n : parts_[k].node_set(set)) fixed[k][static_cast<std::size_t>(n)] = 1;
-    if (scene.shells[k].omega != 0.0)  // the hub drives the root nodes
+    for (const shells::FixedBoundary& clamp : scene.shells[k].part.fixed)
+      for (int n : parts_[k].node_set(clamp.nodes.set)) fixed[k][static_cast<std::size_t>(n)] = 1;
+    if (scene.shells[k].part.rotation)  // the hub drives the root nodes
       for (int n : parts_[k].node_set("root")) fixed[k][static_cast<std::size_t>(n)] = 1;
   }
   for (const ContactSpec& c : scene.contacts) {
@@ -334,12 +272,10 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     for (std::size_t b = 0; b < scene.bodies.size(); ++b)
       if (scene.bodies[b].name == c.slave) body = b;
     if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
-    contacts_.push_back(
-        {static_cast<std::size_t>(k), contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
-                                                                     .penalty_scale = c.penalty_scale,
-                                                                     .gap = c.offset_factor * scene.bodies[body].pitch,
-                                                                     .friction = c.friction,
-                                                                     .damping = c.damping})});
+    contacts_.push_back({static_cast<std::size_t>(k),
+                         contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
+                                                        .penalty = c.penalty,
+                                                        .gap = c.offset_factor * scene.bodies[body].pitch})});
     contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
   }
   loads_.resize(parts_.size());

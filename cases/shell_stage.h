@@ -19,9 +19,6 @@
 
 namespace foisph::cases {
 
-/// Converts a [[shell]] table into the shells module's part spec.
-shells::ShellPartSpec to_part_spec(const ShellSpec& spec);
-
 /// Per master part: what contact did to it over the run.
 struct ShellPartRecord {
   sph::Vec3 impulse = sph::Vec3::Zero();                ///< N s, integral of the contact force on the part

@@ -131,9 +131,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     if (shells_ && shells_->handles_contact(c)) continue;  // particle-shell: the shell stage's
     const std::size_t wi = index_of(walls_, c.master, "wall");
-    contacts_.push_back({wi,
-                         {static_cast<std::uint16_t>(bi), c.penalty_scale, c.offset_factor * scene_.bodies[bi].pitch,
-                          c.friction, c.damping}});
+    contacts_.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
   }
   for (const ProbeSpec& p : scene_.probes)
     probes_.emplace_back(ingestion::IngestionProbeParams{p.name, to_vec(p.point), to_vec(p.normal), p.splitter_radius,
@@ -332,7 +330,7 @@ double Simulation::next_time_step() const {
   // k = SF m / dt^2 has period 2 pi dt / sqrt(SF)); keep that under half
   // the contact gap so fast impacts cannot pass through a wall.
   for (const ContactPair& c : contacts_) {
-    const double limit = 0.5 * std::sqrt(c.params.penalty_scale) * c.params.gap;
+    const double limit = 0.5 * std::sqrt(c.params.penalty.penalty_scale) * c.params.gap;
     for (std::size_t i = 0; i < particles_.size(); ++i)
       if (particles_.body[i] == c.params.body) {
         const double speed = particles_.v[i].dot(walls_[c.wall].normal);

@@ -104,8 +104,8 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
   if (side_.size() <= max_id) side_.resize(static_cast<std::size_t>(max_id) + 1, 0);
   if (hits_.size() < n) hits_.resize(n);
 
-  const double kpm = params_.penalty_scale / (dt * dt);       // k / m
-  const double cpm = 2.0 * params_.damping * std::sqrt(kpm);  // c / m
+  const double kpm = params_.penalty.penalty_scale / (dt * dt);       // k / m
+  const double cpm = 2.0 * params_.penalty.damping * std::sqrt(kpm);  // c / m
   const std::uint16_t body = params_.body;
   const auto ms = shell.masses();
   const bool any_fixed = !fixed_.empty();
@@ -201,10 +201,10 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       continue;
     }
     Vec3 f = fn * n_out;
-    if (params_.friction > 0.0) {
+    if (params_.penalty.friction > 0.0) {
       const Vec3 vt = v_rel - vn * n_out;
       const double speed = vt.norm();
-      if (speed > 0.0) f -= std::min(params_.friction * fn, mu * speed / dt) * (vt / speed);
+      if (speed > 0.0) f -= std::min(params_.penalty.friction * fn, mu * speed / dt) * (vt / speed);
     }
     hit.element = e;
     hit.s = at.s;

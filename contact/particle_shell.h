@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "contact/penalty.h"
 #include "shells/shell_model.h"
 #include "sph/cell_list.h"
 #include "sph/particles.h"
@@ -17,11 +18,9 @@ using sph::Vec3;
 
 /// Penalty parameters of one particle body against one shell part.
 struct ShellContactParams {
-  std::uint16_t body = 0;      ///< slave body index
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
-  double gap = 0.0;            ///< m; particle gap added to half the shell thickness
-  double friction = 0.0;       ///< Coulomb coefficient
-  double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
+  std::uint16_t body = 0;  ///< slave body index
+  PenaltyParams penalty;
+  double gap = 0.0;  ///< m; particle gap added to half the shell thickness
 };
 
 /// What one shell part felt in one evaluation.

@@ -18,7 +18,7 @@ WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const Wa
   WallLoad load;
   const Vec3 n = wall.normal;
   const double disc_r2 = wall.pressure_disc_radius * wall.pressure_disc_radius;
-  const double stiffness_per_mass = contact.penalty_scale / (dt * dt);
+  const double stiffness_per_mass = contact.penalty.penalty_scale / (dt * dt);
   for (std::size_t i = 0; i < P.size(); ++i) {
     if (P.body[i] != contact.body) continue;
     const Vec3 rel = P.x[i] - wall.point;
@@ -26,14 +26,14 @@ WallLoad apply_wall_contact(sph::ParticleSet& P, const RigidWall& wall, const Wa
     if (penetration <= 0.0) continue;
     // Damping removes the elastic rebound of the contact layer: fluid
     // arriving at a rigid wall stops there, it does not bounce.
-    const double damping_per_mass = 2.0 * contact.damping * std::sqrt(stiffness_per_mass);
+    const double damping_per_mass = 2.0 * contact.penalty.damping * std::sqrt(stiffness_per_mass);
     const double fn = std::max(0.0, P.m[i] * (stiffness_per_mass * penetration - damping_per_mass * P.v[i].dot(n)));
     if (fn == 0.0) continue;
     Vec3 f = fn * n;
-    if (contact.friction > 0.0) {
+    if (contact.penalty.friction > 0.0) {
       const Vec3 vt = P.v[i] - P.v[i].dot(n) * n;
       const double speed = vt.norm();
-      if (speed > 0.0) f -= std::min(contact.friction * fn, P.m[i] * speed / dt) * (vt / speed);
+      if (speed > 0.0) f -= std::min(contact.penalty.friction * fn, P.m[i] * speed / dt) * (vt / speed);
     }
     P.f_ext[i] += f;
     load.force -= f;

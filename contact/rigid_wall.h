@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <string>
 
+#include "contact/penalty.h"
 #include "sph/particles.h"
 
 namespace foisph::contact {
@@ -18,11 +19,9 @@ struct RigidWall {
 
 /// Penalty parameters of one particle body against one wall.
 struct WallContact {
-  std::uint16_t body = 0;      ///< slave body index
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
-  double gap = 0.0;            ///< m; contact starts at this distance from the plane
-  double friction = 0.0;       ///< Coulomb coefficient
-  double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
+  std::uint16_t body = 0;  ///< slave body index
+  PenaltyParams penalty;
+  double gap = 0.0;  ///< m; contact starts at this distance from the plane
 };
 
 /// What one wall felt in one evaluation.

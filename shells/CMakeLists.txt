@@ -8,3 +8,7 @@ add_library(foisph_shells
   shell_part_spec.cpp)
 target_include_directories(foisph_shells PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_shells PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# The [[shell]] scene keys and the shells' [run] key.
+add_library(foisph_shells_keys scene_keys.cpp)
+target_link_libraries(foisph_shells_keys PUBLIC foisph_shells foisph_schema)

@@ -9,3 +9,7 @@ add_library(foisph_sph
 )
 target_include_directories(foisph_sph PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_sph PUBLIC foisph_eos Eigen3::Eigen OpenMP::OpenMP_CXX)
+
+# The scene keys of [[material]], [[body]] and the SPH step's [run] keys.
+add_library(foisph_sph_keys scene_keys.cpp)
+target_link_libraries(foisph_sph_keys PUBLIC foisph_eos_keys foisph_schema)

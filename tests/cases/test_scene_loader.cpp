@@ -102,7 +102,7 @@ TEST(SceneLoader, DefaultSceneValues) {
   expect_rel(s.output.snapshot_interval, 1e-4);
   expect_rel(s.output.filter_cutoff, 1e4);
   expect_rel(s.output.peak_window, 1e-5);
-  expect_rel(s.contacts[0].penalty_scale, 0.1);
+  expect_rel(s.contacts[0].penalty.penalty_scale, 0.1);
 }
 
 TEST(SceneLoader, IceScenes) {
@@ -170,7 +170,7 @@ TEST(SceneLoader, OverridesReachTheirValues) {
   expect_rel(std::get<eos::MieGruneisen>(s.materials[0].eos).S1, 2.0);
   expect_rel(s.materials[0].pressure_cutoff, 50e6);
   EXPECT_EQ(s.output.snapshot_interval, 0.0);
-  expect_rel(s.contacts[0].penalty_scale, 0.2);
+  expect_rel(s.contacts[0].penalty.penalty_scale, 0.2);
   expect_rel(s.walls[0].point[2], -0.001);
   EXPECT_EQ(s.run.integrator, "velocity_verlet");
   expect_rel(s.materials[0].av.b, 1.5);
@@ -254,7 +254,7 @@ TEST(SceneLoader, OverrideOfAWholeSubTable) {
   const auto& gas = std::get<eos::Polynomial>(s.materials[0].eos);
   expect_rel(gas.C4, 0.4);
   EXPECT_EQ(s.output.fields, std::vector<std::string>{"energy"});
-  expect_rel(s.contacts[0].friction, 0.1);
+  expect_rel(s.contacts[0].penalty.friction, 0.1);
 }
 
 TEST(SceneLoader, OverrideErrorsNameTheCommandLine) {

@@ -5,9 +5,9 @@
 #include <cmath>
 #include <numbers>
 
-#include "cases/units.h"
+#include "cases/schema/units.h"
 
-namespace foisph::cases {
+namespace foisph::schema {
 namespace {
 
 void expect_rel(double got, double want) { EXPECT_NEAR(got, want, 1e-12 * std::abs(want)) << got << " vs " << want; }
@@ -73,4 +73,4 @@ TEST(Units, Malformed) {
 }
 
 }  // namespace
-}  // namespace foisph::cases
+}  // namespace foisph::schema

@@ -50,7 +50,8 @@ sph::ParticleSet particles(const std::vector<Vec3>& x, const Vec3& v, double mas
 }
 
 ShellContactParams params(double damping = 0.0) {
-  return ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.0, .damping = damping};
+  return ShellContactParams{
+      .body = 0, .penalty = {.penalty_scale = 0.1, .friction = 0.0, .damping = damping}, .gap = kGap};
 }
 
 void zero_forces(shells::ShellModel& m) {
@@ -326,8 +327,8 @@ TEST(ParticleShellContact, ThreadCountIndependent) {
     for (int i = 0; i < 12; ++i)
       for (int j = 0; j < 12; ++j) x.push_back(Vec3(0.02 + 0.005 * i + 0.0011, 0.02 + 0.005 * j + 0.0023, 0.0035));
     sph::ParticleSet P = particles(x, Vec3(3.0, 0, -60), 1e-3);
-    ParticleShellContact c(
-        ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.3, .damping = 0.25});
+    ParticleShellContact c(ShellContactParams{
+        .body = 0, .penalty = {.penalty_scale = 0.1, .friction = 0.3, .damping = 0.25}, .gap = kGap});
     const double dt = 0.5 * m.stable_time_step();
     for (int step = 0; step < 300; ++step) {
       for (std::size_t i = 0; i < P.size(); ++i) {

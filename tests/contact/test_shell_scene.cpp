@@ -14,7 +14,6 @@
 
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
-#include "cases/scene_error.h"
 #include "cases/scene_loader.h"
 #include "cases/shell_stage.h"
 #include "cases/simulation.h"
@@ -78,8 +77,8 @@ std::string message(const std::string& text, const std::vector<std::string>& ove
 TEST(ShellScene, LoadsAShellMasterAndDefaultsToVelocityVerlet) {
   const cases::Scene s = cases::load_scene_from_string(kBase + kShell, "test.toml");
   ASSERT_EQ(s.shells.size(), 1u);
-  EXPECT_EQ(s.shells[0].generator, "plate");
-  EXPECT_DOUBLE_EQ(s.shells[0].thickness, 2e-3);
+  EXPECT_TRUE(std::holds_alternative<shells::RectangularPlate>(s.shells[0].part.geometry));
+  EXPECT_DOUBLE_EQ(std::get<shells::IsotropicSection>(s.shells[0].part.section).thickness_m, 2e-3);
   EXPECT_EQ(s.contacts.at(0).master, "plate");
   EXPECT_EQ(s.run.integrator, "velocity_verlet");
 }
@@ -127,7 +126,7 @@ TEST(ShellScene, UnknownMasterListsWallsAndShells) {
 
 TEST(ShellScene, OverrideReachesShellKeys) {
   const cases::Scene s = cases::load_scene_from_string(kBase + kShell, "test.toml", {"shell.plate.thickness=\"3 mm\""});
-  EXPECT_DOUBLE_EQ(s.shells.at(0).thickness, 3e-3);
+  EXPECT_DOUBLE_EQ(std::get<shells::IsotropicSection>(s.shells.at(0).part.section).thickness_m, 3e-3);
 }
 
 // The coupled step: dt <= TSSFAC x the shells' stable step (Eq. 56); the
@@ -205,7 +204,7 @@ thickness = "5 mm"
   std::string text = kBase + blade;
   text.replace(text.find("position = [0.0, 0.0, 0.02]"), 27, "position = [0.0, 0.0, 0.5]");
   const cases::Scene s = cases::load_scene_from_string(text, "test.toml");
-  ASSERT_TRUE(s.shells.at(0).preload);
+  ASSERT_TRUE(s.shells.at(0).preload.enabled);
   cases::Simulation sim(s);
   const shells::ShellModel& m = sim.shells()->part(0);
   const int tip = m.nearest_node(Eigen::Vector3d(0.62, 0.0, 0.0));
@@ -251,14 +250,15 @@ TEST(ShellScene, BladeCountMakesOnePartAndOneContactPerBlade) {
   ASSERT_EQ(s.contacts.size(), 3u);
   for (int k = 0; k < 3; ++k) {
     const auto& b = s.shells[static_cast<std::size_t>(k)];
-    EXPECT_EQ(b.name, "fan_" + std::to_string(k + 1));
+    EXPECT_EQ(b.part.name, "fan_" + std::to_string(k + 1));
     EXPECT_EQ(b.group, "fan");
     const double a = 2.0 * M_PI * k / 3.0;  // radial turned about +z
-    EXPECT_NEAR(b.radial[0], std::cos(a), 1e-15);
-    EXPECT_NEAR(b.radial[1], std::sin(a), 1e-15);
-    EXPECT_NEAR(b.radial[2], 0.0, 1e-15);
-    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].master, b.name);
-    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].penalty_scale, 0.2);
+    const Eigen::Vector3d& radial = std::get<shells::FanBlade>(b.part.geometry).e_radial;
+    EXPECT_NEAR(radial[0], std::cos(a), 1e-15);
+    EXPECT_NEAR(radial[1], std::sin(a), 1e-15);
+    EXPECT_NEAR(radial[2], 0.0, 1e-15);
+    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].master, b.part.name);
+    EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].penalty.penalty_scale, 0.2);
   }
 }
 
@@ -289,12 +289,12 @@ TEST(ShellScene, LeadingEdgeStripKeysAndTheirChecks) {
   const std::string strip = "leading_edge_width = \"20 mm\"\nleading_edge_thickness = \"2 mm\"\n";
   text.replace(text.find("thickness = \"5 mm\""), 0, strip);
   const cases::Scene s = cases::load_scene_from_string(text, "test.toml");
-  EXPECT_DOUBLE_EQ(s.shells[0].leading_edge_width, 0.02);
-  EXPECT_DOUBLE_EQ(s.shells[0].leading_edge_thickness, 0.002);
-  EXPECT_EQ(s.shells[0].leading_edge_material, "Ti-6Al-4V");
-  const shells::ShellPartSpec p = cases::to_part_spec(s.shells[0]);
+  const shells::ShellPartSpec& p = s.shells[0].part;
   ASSERT_TRUE(p.leading_edge.has_value());
-  EXPECT_DOUBLE_EQ(std::get<shells::IsotropicSection>(p.leading_edge->section).thickness_m, 0.002);
+  EXPECT_DOUBLE_EQ(p.leading_edge->width, 0.02);
+  const auto& sheath = std::get<shells::IsotropicSection>(p.leading_edge->section);
+  EXPECT_DOUBLE_EQ(sheath.thickness_m, 0.002);
+  EXPECT_EQ(sheath.material, "Ti-6Al-4V");
 
   std::string wide = text;
   wide.replace(wide.find("\"20 mm\""), 7, "\"0.1 m\"");
@@ -324,15 +324,16 @@ TEST(ShellScene, BladeRowSharesOnePreloadTurnedToEachBlade) {
                  "radial = [" + std::to_string(std::cos(2.0 * M_PI / 3.0)) + ", " +
                      std::to_string(std::sin(2.0 * M_PI / 3.0)) + ", 0.0]");
   cases::Scene alone = cases::load_scene_from_string(single, "test.toml");
-  alone.shells[0].radial = row.shells[1].radial;  // exactly the same angle
+  const Eigen::Vector3d& radial = std::get<shells::FanBlade>(row.shells[1].part.geometry).e_radial;
+  std::get<shells::FanBlade>(alone.shells[0].part.geometry).e_radial = radial;  // exactly the same angle
   cases::ShellStage reference(alone);
   const shells::ShellModel& a = stage.part(1);
   const shells::ShellModel& b = reference.part(0);
   ASSERT_EQ(a.n_nodes(), b.n_nodes());
   double diff = 0.0;
   for (int i = 0; i < a.n_nodes(); ++i) diff = std::max(diff, (a.positions()[i] - b.positions()[i]).norm());
-  const int tip = b.nearest_node(0.62 * row.shells[1].radial[0] * Eigen::Vector3d::UnitX() +
-                                 0.62 * row.shells[1].radial[1] * Eigen::Vector3d::UnitY());
+  const int tip =
+      b.nearest_node(0.62 * radial[0] * Eigen::Vector3d::UnitX() + 0.62 * radial[1] * Eigen::Vector3d::UnitY());
   EXPECT_LT(diff, 1e-9) << "largest node position difference, m";
   EXPECT_NEAR(a.velocities()[tip].norm(), b.velocities()[tip].norm(), 1e-9 * b.velocities()[tip].norm());
   EXPECT_NEAR(a.energies().internal, b.energies().internal, 1e-6 * b.energies().internal);
@@ -351,7 +352,7 @@ TEST(ShellScene, PreloadFileIsWrittenReadAndRefreshedWhenTheTableChanges) {
   std::string text = bird_far_from_blades(kBase + kBladeRow);
   text.replace(text.find("omega = 226.8"), 0, "preload_file = \"" + file + "\"\n");
   const cases::Scene scene = cases::load_scene_from_string(text, "test.toml");
-  EXPECT_EQ(scene.shells[0].preload_file, file);
+  EXPECT_EQ(scene.shells[0].preload.file, file);
   cases::ShellStage first(scene);
   ASSERT_TRUE(std::filesystem::exists(file));
   EXPECT_FALSE(first.summary()[0]["preload_from_file"].get<bool>());
@@ -407,7 +408,7 @@ TEST(ShellScene, RunningTwistBladeRowTurnsAtTheRequestedTwist) {
 
   const cases::Scene scene =
       cases::load_scene_from_string(text, "test.toml", {"shell.fan.twist_shape=\"running\"", "shell.fan.omega=600.0"});
-  EXPECT_EQ(scene.shells[0].twist_shape, "running");
+  EXPECT_EQ(scene.shells[0].twist_shape, shells::TwistShape::running);
   cases::ShellStage first(scene);
   cases::ShellStage second(scene);
   for (std::size_t k = 0; k < 3; ++k) {

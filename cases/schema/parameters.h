@@ -14,10 +14,10 @@
 
 #include <toml++/toml.h>
 
-#include "cases/scene_error.h"
-#include "cases/units.h"
+#include "cases/schema/scene_error.h"
+#include "cases/schema/units.h"
 
-namespace foisph::cases {
+namespace foisph::schema {
 
 using Vec3 = std::array<double, 3>;
 
@@ -84,6 +84,8 @@ class ParameterSchema {
   ParameterSchema& table(std::string key, Presence presence, std::string doc);
   /// A value the caller reads itself (e.g. EOS table rows); only presence is checked here.
   ParameterSchema& custom(std::string key, Presence presence, std::string doc);
+  /// Appends the keys of `other`: a table whose keys several modules declare ([run]).
+  ParameterSchema& include(const ParameterSchema& other);
 
   const ParamDecl* find(const std::string& key) const;
   const std::vector<ParamDecl>& decls() const { return decls_; }
@@ -164,9 +166,24 @@ class ParameterReader {
   std::string what_;
 };
 
+/// The reader of one element of an array of tables: key paths "<kind>.<name>.key",
+/// messages about "[[<kind>]] '<name>'".
+ParameterReader element_reader(const toml::table& table, const ParameterSchema& schema, const SceneSource& source,
+                               const std::string& kind, const std::string& name);
+
+/// A declared vector3 key normalised to unit length; a zero or non-finite vector is refused.
+Vec3 unit_vector(const ParameterReader& r, const std::string& key);
+
+/// Names appear in --set key paths (so no '.') and in file names: letters,
+/// digits, '_', '-' (and '.' where allow_dot).
+void check_name(const ParameterReader& r, const std::string& key, const std::string& name, bool allow_dot = false);
+
+/// "a, b, c" for messages that list the names defined; "none" when empty.
+std::string name_list(const std::vector<std::string>& names);
+
 /// "file:12" for a node parsed from the file.
 std::string where_node(const SceneSource& source, const toml::source_region& region);
 /// Formats an SI number for messages: 0.001, 2.5e+06.
 std::string format_number(double v);
 
-}  // namespace foisph::cases
+}  // namespace foisph::schema

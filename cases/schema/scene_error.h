@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace foisph::cases {
+namespace foisph::schema {
 
 /// A scene file (or a --set override) that cannot be run. what() names the
 /// file, the line (or "command line"), the key and what was allowed, e.g.
@@ -14,4 +14,4 @@ class SceneError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-}  // namespace foisph::cases
+}  // namespace foisph::schema

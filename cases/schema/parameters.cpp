@@ -1,11 +1,12 @@
-#include "cases/parameters.h"
+#include "cases/schema/parameters.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <set>
 #include <sstream>
 
-namespace foisph::cases {
+namespace foisph::schema {
 
 // ---------------------------------------------------------------- Range
 
@@ -115,6 +116,11 @@ ParameterSchema& ParameterSchema::table(std::string key, Presence presence, std:
 }
 ParameterSchema& ParameterSchema::custom(std::string key, Presence presence, std::string doc) {
   return add({std::move(key), ParamType::custom, Dimension::dimensionless, presence, {}, {}, {}, std::move(doc)});
+}
+
+ParameterSchema& ParameterSchema::include(const ParameterSchema& other) {
+  for (const ParamDecl& d : other.decls_) add(d);
+  return *this;
 }
 
 const ParamDecl* ParameterSchema::find(const std::string& key) const {
@@ -452,4 +458,37 @@ const toml::table* ParameterReader::table(const std::string& key) const {
   return t;
 }
 
-}  // namespace foisph::cases
+// ---------------------------------------------------------------- helpers
+
+ParameterReader element_reader(const toml::table& table, const ParameterSchema& schema, const SceneSource& source,
+                               const std::string& kind, const std::string& name) {
+  return ParameterReader(table, schema, source, kind + "." + name, "[[" + kind + "]] '" + name + "'");
+}
+
+Vec3 unit_vector(const ParameterReader& r, const std::string& key) {
+  Vec3 v = r.vector3(key);
+  // Scale by the largest component first so huge entries cannot overflow the norm.
+  const double scale = std::max({std::abs(v[0]), std::abs(v[1]), std::abs(v[2])});
+  if (!(scale > 0.0) || !std::isfinite(scale))
+    r.fail_value(key, "must be a finite, non-zero vector (it is normalised)");
+  for (auto& x : v) x /= scale;
+  const double n = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]);
+  for (auto& x : v) x /= n;
+  return v;
+}
+
+void check_name(const ParameterReader& r, const std::string& key, const std::string& name, bool allow_dot) {
+  if (name.empty()) r.fail_value(key, "must not be empty");
+  for (char c : name)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || (allow_dot && c == '.')))
+      r.fail_value(key, std::string("may hold only letters, digits, '_', '-'") + (allow_dot ? ", '.'" : "") +
+                            " (names are used in --set key paths and file names)");
+}
+
+std::string name_list(const std::vector<std::string>& names) {
+  std::string s;
+  for (const auto& x : names) s += (s.empty() ? "" : ", ") + x;
+  return s.empty() ? "none" : s;
+}
+
+}  // namespace foisph::schema

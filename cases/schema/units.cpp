@@ -1,11 +1,11 @@
-#include "cases/units.h"
+#include "cases/schema/units.h"
 
 #include <charconv>
 #include <cmath>
 #include <numbers>
 #include <string>
 
-namespace foisph::cases {
+namespace foisph::schema {
 
 namespace {
 
@@ -310,4 +310,4 @@ double parse_quantity_as(std::string_view text, Dimension expected) {
   return q.value;
 }
 
-}  // namespace foisph::cases
+}  // namespace foisph::schema

@@ -10,7 +10,7 @@
 #include <string>
 #include <string_view>
 
-namespace foisph::cases {
+namespace foisph::schema {
 
 /// The dimension a parameter expects.
 enum class Dimension {
@@ -68,4 +68,4 @@ Quantity parse_unit(std::string_view unit);
 /// unit found and the unit expected.
 double parse_quantity_as(std::string_view text, Dimension expected);
 
-}  // namespace foisph::cases
+}  // namespace foisph::schema

@@ -1,0 +1,239 @@
+#include "sph/scene_keys.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "eos/scene_keys.h"
+
+namespace foisph::sph {
+
+using schema::Dimension;
+using schema::format_number;
+using schema::ParameterReader;
+using schema::ParameterSchema;
+using schema::Range;
+using D = Dimension;
+
+const ParameterSchema& run_schema() {
+  static const ParameterSchema s = [] {
+    const SphRunSettings d;
+    ParameterSchema p("[run] (SPH)");
+    p.real("cfl", D::dimensionless, d.cfl, Range::open(0, 1), "Courant factor C_cfl (physics.md §2, Eq. 57)")
+        .real("h_factor", D::dimensionless, d.h_factor, Range::closed(1, 2), "h0 = h_factor * pitch")
+        .real("h_min_ratio", D::dimensionless, d.h_min_ratio, Range::open_closed(0, 1),
+              "lower bound of h as a fraction of h0 (source §4.5.2: 0.2)")
+        .real("h_max_ratio", D::dimensionless, d.h_max_ratio, Range::closed(1, 4),
+              "upper bound of h as a multiple of h0 (source §4.5.2: 2.0)")
+        .real("neighbour_skin", D::dimensionless, d.neighbour_skin, Range::open_closed(0, 1),
+              "Verlet skin as a fraction of h0");
+    return p;
+  }();
+  return s;
+}
+
+const ParameterSchema& material_schema() {
+  static const ParameterSchema s = [] {
+    const MaterialSpec d;
+    ParameterSchema p("[[material]]");
+    p.required_string("name", {}, "material name, referenced by [[body]] material")
+        .required_real("density", D::density, Range::open_closed(0, 1e5), "reference density rho0")
+        .real("viscosity", D::viscosity, d.viscosity, Range::non_negative(),
+              "Newtonian dynamic viscosity (Eq. 38-39); 0 = inviscid")
+        .real("pressure_cutoff", D::pressure, d.pressure_cutoff, Range::non_negative(),
+              "tension limit: p is clipped at -pressure_cutoff")
+        .real("initial_energy", D::energy_per_mass, d.initial_energy, Range::non_negative(),
+              "specific internal energy at t = 0")
+        .table("eos", schema::Presence::required, "equation of state, [material.eos] with type = ...")
+        .table("artificial_viscosity", schema::Presence::optional, "Monaghan artificial viscosity (Eq. 54)");
+    return p;
+  }();
+  return s;
+}
+
+const ParameterSchema& artificial_viscosity_schema() {
+  static const ParameterSchema s = [] {
+    const ArtificialViscosity d;
+    ParameterSchema p("[material.artificial_viscosity]");
+    p.real("a", D::dimensionless, d.a, Range::non_negative(), "linear coefficient (Monaghan alpha, Eq. 54)")
+        .real("b", D::dimensionless, d.b, Range::non_negative(), "quadratic coefficient (Monaghan beta, Eq. 54)");
+    return p;
+  }();
+  return s;
+}
+
+const ParameterSchema& body_schema() {
+  static const ParameterSchema s = [] {
+    const BodySpec d;
+    ParameterSchema p("[[body]]");
+    p.required_string("name", {}, "body name")
+        .required_string("material", {}, "name of a [[material]]")
+        .required_string("shape", {"cylinder", "hemi_cylinder", "sphere", "box"}, "generator shape")
+        .required_real("pitch", D::length, Range::closed(1e-6, 1),
+                       "lattice spacing (from 1 um: a finer lattice would not fit in memory)")
+        .required_real("mass", D::mass, Range::positive(), "total mass (exact after generation)")
+        .real("diameter", D::length, d.diameter, Range::non_negative(),
+              "cylinders, sphere; 0 = from mass, density and aspect_ratio")
+        .real("length", D::length, d.length, Range::non_negative(),
+              "cylinders, total length; 0 = from mass, density and aspect_ratio")
+        .real("aspect_ratio", D::dimensionless, d.aspect_ratio, Range::positive(), "cylinders: L/D")
+        .optional_vector3("box_size", D::length, "box: edge lengths along x, y, z")
+        .vector3("position", D::length, d.position, "position of the leading point (nose)")
+        .vector3("direction", D::dimensionless, d.direction, "the way the nose points (normalised)")
+        .optional_vector3("velocity", D::speed, "initial velocity (give velocity or speed)")
+        .optional_real("speed", D::speed, Range::non_negative(),
+                       "initial speed along direction (give velocity or speed)");
+    return p;
+  }();
+  return s;
+}
+
+SphRunSettings read_run_settings(const ParameterReader& r) {
+  SphRunSettings s;
+  s.cfl = r.real("cfl");
+  s.h_factor = r.real("h_factor");
+  s.h_min_ratio = r.real("h_min_ratio");
+  s.h_max_ratio = r.real("h_max_ratio");
+  s.neighbour_skin = r.real("neighbour_skin");
+  return s;
+}
+
+MaterialSpec read_material(const toml::table& t, const schema::SceneSource& src, const std::string& name) {
+  const ParameterReader r = schema::element_reader(t, material_schema(), src, "material", name);
+  r.check_keys();
+  MaterialSpec m;
+  m.name = r.string("name");
+  schema::check_name(r, "name", m.name);
+  m.density = r.real("density");
+  m.viscosity = r.real("viscosity");
+  m.pressure_cutoff = r.real("pressure_cutoff");
+  m.initial_energy = r.real("initial_energy");
+  if (const toml::table* av = r.table("artificial_viscosity")) {
+    ParameterReader ar(*av, artificial_viscosity_schema(), src, r.key_path("artificial_viscosity"),
+                       "[material.artificial_viscosity] of '" + name + "'");
+    ar.check_keys();
+    m.av.a = ar.real("a");
+    m.av.b = ar.real("b");
+  }
+  const toml::table* eos = r.table("eos");
+  m.eos = eos::read_eos(*eos, src, r.key_path("eos"), "[material.eos] of '" + name + "'", m.density);
+  return m;
+}
+
+namespace {
+
+// Volume of the shape per D^3 for a cylinder of aspect ratio ar (physics.md §1).
+double volume_per_d3(const std::string& shape, double ar) {
+  constexpr double pi = std::numbers::pi;
+  if (shape == "cylinder") return pi * ar / 4.0;
+  if (shape == "hemi_cylinder") return pi / 6.0 + pi * (ar - 1.0) / 4.0;
+  return pi / 6.0;  // sphere
+}
+
+}  // namespace
+
+BodySpec read_body(const toml::table& t, const schema::SceneSource& src, const std::string& name,
+                   const std::vector<MaterialSpec>& materials) {
+  const ParameterReader r = schema::element_reader(t, body_schema(), src, "body", name);
+  r.check_keys();
+  BodySpec b;
+  b.name = r.string("name");
+  schema::check_name(r, "name", b.name);
+  b.material = r.string("material");
+  const MaterialSpec* mat = nullptr;
+  std::vector<std::string> defined;
+  for (const auto& m : materials) {
+    defined.push_back(m.name);
+    if (m.name == b.material) mat = &m;
+  }
+  if (!mat)
+    r.fail_at("material", "body '" + b.name + "' names material '" + b.material +
+                              "' which no [[material]] defines (defined: " + schema::name_list(defined) + ")");
+  b.shape = r.string("shape");
+  b.pitch = r.real("pitch");
+  b.mass = r.real("mass");
+  b.diameter = r.real("diameter");
+  b.length = r.real("length");
+  b.aspect_ratio = r.real("aspect_ratio");
+  b.position = r.vector3("position");
+  b.direction = schema::unit_vector(r, "direction");
+
+  auto not_for_shape = [&](const char* key) {
+    if (r.has(key))
+      r.fail_at(key, "key '" + std::string(key) + "' does not apply to shape \"" + b.shape + "\" in [[body]] '" +
+                         b.name + "'");
+  };
+  double smallest = 0.0;  // smallest dimension, for the pitch check
+  if (b.shape == "box") {
+    for (const char* k : {"diameter", "length", "aspect_ratio"}) not_for_shape(k);
+    const auto size = r.optional_vector3("box_size");
+    if (!size)
+      r.fail_table("missing key 'box_size' in [[body]] '" + b.name +
+                   "' (shape \"box\": edge lengths [x, y, z] in m, each > 0)");
+    for (double x : *size)
+      if (!(x > 0.0)) r.fail_value("box_size", "every edge must be > 0 m");
+    b.box_size = *size;
+    smallest = std::min({b.box_size[0], b.box_size[1], b.box_size[2]});
+  } else {
+    not_for_shape("box_size");
+    if (b.shape == "sphere") {
+      not_for_shape("length");
+      not_for_shape("aspect_ratio");
+    } else {
+      if (b.diameter > 0.0 && b.length > 0.0 && r.has("aspect_ratio"))
+        r.fail_at("aspect_ratio",
+                  "give two of diameter, length and aspect_ratio in [[body]] '" + b.name + "', not all three");
+      if (b.shape == "hemi_cylinder" && b.aspect_ratio < 1.0)
+        r.fail_value("aspect_ratio", "must be >= 1 for a hemi_cylinder (the two end caps take one diameter)");
+      if (b.diameter > 0.0 && b.length == 0.0) b.length = b.aspect_ratio * b.diameter;
+      if (b.length > 0.0 && b.diameter == 0.0) b.diameter = b.length / b.aspect_ratio;
+      if (b.shape == "hemi_cylinder" && b.length < b.diameter)
+        r.fail_value("length", "must be >= diameter (" + format_number(b.diameter) + " m) for a hemi_cylinder");
+    }
+    if (b.diameter > 0.0) {
+      smallest = b.shape == "sphere" ? b.diameter : std::min(b.diameter, b.length);
+    } else {
+      const double ar = b.shape == "sphere" ? 1.0 : b.aspect_ratio;
+      const double d = std::cbrt(b.mass / (mat->density * volume_per_d3(b.shape, ar)));
+      smallest = b.shape == "sphere" ? d : std::min(d, ar * d);
+    }
+  }
+  // With the size fixed the mass still wins (the generator scales the
+  // particle mass); a large mismatch with the material density is almost
+  // always a unit slip, so it is refused.
+  if (b.shape == "box" || b.diameter > 0.0) {
+    constexpr double pi = std::numbers::pi;
+    double volume = 0.0;
+    if (b.shape == "box")
+      volume = b.box_size[0] * b.box_size[1] * b.box_size[2];
+    else if (b.shape == "sphere")
+      volume = pi * std::pow(b.diameter, 3) / 6.0;
+    else if (b.shape == "cylinder")
+      volume = pi * b.diameter * b.diameter * b.length / 4.0;
+    else
+      volume = pi * std::pow(b.diameter, 3) / 6.0 + pi * b.diameter * b.diameter * (b.length - b.diameter) / 4.0;
+    const double implied = b.mass / volume;
+    if (implied > 2.0 * mat->density || implied < 0.5 * mat->density)
+      r.fail_value("mass", "in the given size (" + format_number(volume) + " m^3) implies a density of " +
+                               format_number(implied) + " kg/m^3, more than a factor 2 from material '" + mat->name +
+                               "' (" + format_number(mat->density) +
+                               " kg/m^3); check the units of mass and size (the mass wins, the size is kept)");
+  }
+  if (b.pitch > 0.5 * smallest)
+    r.fail_value("pitch", "must be at most half the body's smallest dimension (" + format_number(smallest) +
+                              " m) so that at least two particles span it");
+
+  const auto velocity = r.optional_vector3("velocity");
+  const auto speed = r.optional_real("speed");
+  if (velocity && speed) r.fail_at("speed", "give either velocity or speed in [[body]] '" + b.name + "', not both");
+  if (!velocity && !speed)
+    r.fail_table("missing key 'velocity' or 'speed' in [[body]] '" + b.name +
+                 "' (velocity = [vx, vy, vz] m/s, or speed in m/s along direction)");
+  if (velocity)
+    b.velocity = *velocity;
+  else
+    for (int k = 0; k < 3; ++k) b.velocity[k] = *speed * b.direction[k];
+  return b;
+}
+
+}  // namespace foisph::sph

@@ -1,0 +1,77 @@
+#pragma once
+// The scene keys of the particle engine: [[material]] (its [material.eos]
+// is eos/scene_keys.h), [material.artificial_viscosity], [[body]] and the
+// [run] keys of the SPH step. Plain data in SI units; each default lives
+// in the struct below and the schema takes it from there.
+#include <array>
+#include <string>
+#include <vector>
+
+#include <toml++/toml.h>
+
+#include "cases/schema/parameters.h"
+#include "eos/eos.h"
+
+namespace foisph::sph {
+
+/// The [run] keys of the SPH step.
+struct SphRunSettings {
+  double cfl = 0.3;          ///< Courant factor, (0, 1) (physics.md §2, Eq. 57)
+  double h_factor = 1.2;     ///< h0 = h_factor * pitch, [1, 2]
+  double h_min_ratio = 0.2;  ///< h bounded to [h_min_ratio, h_max_ratio] * h0
+  double h_max_ratio = 2.0;
+  double neighbour_skin = 0.4;  ///< Verlet skin as a fraction of h0 (0, 1]
+};
+
+struct ArtificialViscosity {
+  double a = 1.0;  ///< linear (Monaghan alpha), >= 0 (Eq. 54)
+  double b = 2.0;  ///< quadratic (Monaghan beta), >= 0
+};
+
+struct MaterialSpec {
+  std::string name;
+  double density = 0.0;          ///< kg/m^3, reference density rho0, > 0
+  double viscosity = 0.0;        ///< Pa s, Newtonian dynamic viscosity (Eq. 38-39), >= 0
+  double pressure_cutoff = 0.0;  ///< Pa, tension limit: p >= -pressure_cutoff, >= 0
+  double initial_energy = 0.0;   ///< J/kg, specific internal energy at t = 0
+  ArtificialViscosity av;
+  eos::Eos eos = eos::MieGruneisen{1000.0, 1480.0};
+};
+
+/// A particle body filled by a generator on a cubic lattice.
+struct BodySpec {
+  std::string name;
+  std::string material;
+  std::string shape;   ///< "cylinder" | "hemi_cylinder" | "sphere" | "box"
+  double pitch = 0.0;  ///< m, lattice spacing, > 0
+  double mass = 0.0;   ///< kg, total mass (exact after generation), > 0
+  /// Dimensions: for cylinders either (diameter, length) or aspect ratio
+  /// L/D with the size then following from mass and density; sphere:
+  /// diameter (or from mass); box: size xyz.
+  double diameter = 0.0;                      ///< m, 0 = from mass, density and aspect ratio
+  double length = 0.0;                        ///< m, 0 = from mass, density and aspect ratio
+  double aspect_ratio = 2.0;                  ///< L/D for cylinders
+  std::array<double, 3> box_size{0, 0, 0};    ///< m
+  std::array<double, 3> position{0, 0, 0};    ///< m, position of the leading point (nose) of the body
+  std::array<double, 3> direction{0, 0, -1};  ///< unit axis, the way the nose points
+  std::array<double, 3> velocity{0, 0, 0};    ///< m/s
+};
+
+/// The SPH keys of [run]; the scene composes them with the other modules'.
+const schema::ParameterSchema& run_schema();
+const schema::ParameterSchema& material_schema();
+const schema::ParameterSchema& artificial_viscosity_schema();
+const schema::ParameterSchema& body_schema();
+
+/// The SPH keys of a [run] table read against a schema that includes run_schema().
+SphRunSettings read_run_settings(const schema::ParameterReader& run);
+
+/// A [[material]] named `name` (its [material.eos] too). Throws schema::SceneError.
+MaterialSpec read_material(const toml::table& table, const schema::SceneSource& source, const std::string& name);
+
+/// A [[body]] named `name`; its material must be one of `materials`
+/// (the mass, size and pitch are checked against that material's density).
+BodySpec read_body(const toml::table& table, const schema::SceneSource& source, const std::string& name,
+                   const std::vector<MaterialSpec>& materials);
+
+}  // namespace foisph::sph
