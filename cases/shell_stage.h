@@ -20,9 +20,6 @@
 
 namespace foisph::cases {
 
-/// Converts a [[shell]] table into the shells module's part spec.
-shells::ShellPartSpec to_part_spec(const ShellSpec& spec);
-
 /// Shell snapshots in one HDF5 file (/snapshot_000000/<part>/: position,
 /// connectivity, active, von_mises, plastic_strain, damage_ft, damage_fc,
 /// damage_mt, damage_mc; attributes time and step) with an XDMF index

@@ -208,9 +208,7 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     if (shells && shells->find(c.master) >= 0) continue;  // particle-shell: the shell contact stage's
     const std::size_t wi = index_of(walls, c.master, "wall");
-    wall_contacts.push_back({wi,
-                             {static_cast<std::uint16_t>(bi), c.penalty_scale,
-                              c.offset_factor * scene_.bodies[bi].pitch, c.friction, c.damping}});
+    wall_contacts.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
   }
 
   neighbours_ = add(std::make_unique<NeighbourSearchStage>(scene_.run.neighbour_skin * h0_max));
