@@ -4,14 +4,16 @@ endif()
 
 find_package(nlohmann_json REQUIRED)
 # TOML scene files -> validated Scene (scene.h); the simulation never sees TOML.
-add_library(foisph_scene units.cpp parameters.cpp scene_loader.cpp)
-target_link_libraries(foisph_scene PUBLIC foisph_eos tomlplusplus::tomlplusplus)
+add_library(foisph_scene units.cpp parameters.cpp scene_loader.cpp scene_identity.cpp scene_limits.cpp
+  body_geometry.cpp run_estimate.cpp)
+target_link_libraries(foisph_scene PUBLIC foisph_eos foisph_sph tomlplusplus::tomlplusplus)
 target_include_directories(foisph_scene PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(foisph_cases
   particle_snapshots.cpp
   preload_file.cpp
   restart_file.cpp
+  run_directory.cpp
   run_output.cpp
   shell_stage.cpp
   simulation.cpp

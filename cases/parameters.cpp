@@ -1,5 +1,7 @@
 #include "cases/parameters.h"
 
+#include "cases/scene_limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <set>
@@ -232,7 +234,7 @@ std::string ParameterReader::where_table() const { return where_node(source_, ta
 
 std::string ParameterReader::where(const std::string& key) const {
   if (auto it = source_.overrides.find(key_path(key)); it != source_.overrides.end())
-    return source_.file + ": command line (--set " + it->second + ")";
+    return source_.file + ": command line (--set " + capped(it->second) + ")";
   if (const toml::node* n = table_.get(key)) {
     if (n->source().begin.line != 0) return where_node(source_, n->source());
   }
@@ -246,7 +248,7 @@ void ParameterReader::check_keys() const {
     const std::string hint = schema_.suggest(key);
     std::string loc;
     if (auto it = source_.overrides.find(key_path(key)); it != source_.overrides.end())
-      loc = source_.file + ": command line (--set " + it->second + ")";
+      loc = source_.file + ": command line (--set " + capped(it->second) + ")";
     else
       loc = where_node(source_, k.source().begin.line ? k.source() : v.source());
     throw SceneError(loc + ": unknown key '" + key + "' in " + what_ + " (allowed: " + schema_.key_list() + ")" + hint);
@@ -263,10 +265,10 @@ void ParameterReader::check_keys() const {
 std::string ParameterReader::shown_value(const std::string& key) const {
   const toml::node* n = table_.get(key);
   if (!n) return "(absent)";
-  if (auto str = n->as_string()) return "\"" + str->get() + "\"";
+  if (auto str = n->as_string()) return "\"" + capped(str->get()) + "\"";
   std::ostringstream os;
   n->visit([&](auto&& v) { os << v; });
-  std::string s = os.str();
+  std::string s = capped(os.str());
   if (n->is_number()) {
     const ParamDecl* d = schema_.find(key);
     if (d && !si_unit(d->dim).empty()) s += " " + si_unit(d->dim);

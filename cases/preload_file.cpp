@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "cases/hdf5_io.h"
+#include "cases/run_directory.h"
 
 namespace foisph::cases {
 namespace {
@@ -27,8 +28,9 @@ std::vector<double> read_doubles(hid_t file, const char* name, std::size_t cols,
                              " columns, expected " + std::to_string(cols));
   }
   std::vector<double> out(dims[0] * dims[1]);
-  if (!out.empty()) H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data());
+  const bool read = out.empty() || H5Dread(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, out.data()) >= 0;
   H5Dclose(set);
+  if (!read) throw std::runtime_error(where + ": preload dataset '" + name + "' cannot be read (truncated file?)");
   return out;
 }
 
@@ -90,8 +92,9 @@ std::optional<shells::PreloadState> read_preload(const std::filesystem::path& pa
 void write_preload(const std::filesystem::path& path, const std::string& fingerprint, const shells::PreloadState& s) {
   const std::filesystem::path tmp = path.string() + ".tmp";
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error(path.string() + ": cannot create the preload file");
+  h5::silence_errors();
+  h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw OutputFailed(tmp.string() + ": cannot create the preload file: " + h5::error_reason());
   h5::write_string_attribute(file, "fingerprint", fingerprint);
   h5::write_dataset(file, "position", H5T_NATIVE_DOUBLE, s.x.data(), s.x.size(), 3);
   std::vector<double> p;
@@ -114,8 +117,8 @@ void write_preload(const std::filesystem::path& path, const std::string& fingerp
   if (!s.twist_correction_deg.empty())  // degrees per spanwise node row (manufactured - running twist)
     h5::write_dataset(file, "twist_correction", H5T_NATIVE_DOUBLE, s.twist_correction_deg.data(),
                       s.twist_correction_deg.size(), 1);
-  H5Fclose(file);
-  std::filesystem::rename(tmp, path);
+  h5::close_file(file, tmp.string());
+  commit_file(tmp, path);
 }
 
 }  // namespace foisph::cases

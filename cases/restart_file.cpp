@@ -2,9 +2,11 @@
 
 #include <hdf5.h>
 
-#include "cases/hdf5_io.h"
-
+#include <cstdio>
 #include <stdexcept>
+
+#include "cases/hdf5_io.h"
+#include "cases/run_directory.h"
 
 namespace foisph::cases {
 
@@ -39,29 +41,57 @@ struct H5Type<sph::Mat3> {
   static constexpr int cols = 9;
 };
 
-template <class T>
-void write_array(hid_t loc, const std::string& name, const std::vector<T>& data) {
-  const hsize_t dims[2] = {data.size(), static_cast<hsize_t>(H5Type<T>::cols)};
-  const hid_t space = H5Screate_simple(2, dims, nullptr);
-  const hid_t set = H5Dcreate2(loc, name.c_str(), H5Type<T>::id(), space, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error("restart: cannot write " + name);
-  if (!data.empty()) H5Dwrite(set, H5Type<T>::id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Dclose(set);
-  H5Sclose(space);
+using h5::Handle;
+
+/// Writes every array and keeps the running checksum of their bytes (the
+/// reader recomputes it over what it reads, in the same order).
+struct ArrayWriter {
+  std::uint64_t checksum = fnv1a(nullptr, 0);
+  template <class T>
+  void operator()(hid_t loc, const std::string& name, const std::vector<T>& data) {
+    h5::write_dataset(loc, name.c_str(), H5Type<T>::id(), data.data(), data.size(), H5Type<T>::cols);
+    checksum = fnv1a(data.data(), data.size() * sizeof(T), checksum);
+  }
+};
+
+struct ArrayReader {
+  std::string file;
+  std::uint64_t checksum = fnv1a(nullptr, 0);
+  template <class T>
+  void operator()(hid_t loc, const std::string& name, std::vector<T>& data) {
+    const Handle set(H5Dopen2(loc, name.c_str(), H5P_DEFAULT), H5Dclose);
+    if (!set.valid()) throw std::runtime_error(file + ": restart dataset '" + name + "' is missing");
+    const Handle space(H5Dget_space(set), H5Sclose);
+    hsize_t dims[2] = {0, 0};
+    const int rank = H5Sget_simple_extent_ndims(space);
+    if (rank < 1 || rank > 2 || H5Sget_simple_extent_dims(space, dims, nullptr) < 0 ||
+        (rank == 2 ? dims[1] : 1) != static_cast<hsize_t>(H5Type<T>::cols))
+      throw std::runtime_error(file + ": restart dataset '" + name + "' has the wrong shape");
+    data.resize(dims[0]);
+    if (dims[0] > 0 && H5Dread(set, H5Type<T>::id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
+      throw std::runtime_error(file + ": restart dataset '" + name + "' cannot be read (truncated file?)");
+    checksum = fnv1a(data.data(), data.size() * sizeof(T), checksum);
+  }
+};
+
+std::string hex(std::uint64_t v) {
+  char s[20];
+  std::snprintf(s, sizeof s, "%016llx", static_cast<unsigned long long>(v));
+  return s;
 }
 
-template <class T>
-void read_array(hid_t loc, const std::string& name, std::vector<T>& data, const std::string& file) {
-  const hid_t set = H5Dopen2(loc, name.c_str(), H5P_DEFAULT);
-  if (set < 0) throw std::runtime_error(file + ": restart dataset '" + name + "' is missing");
-  const hid_t space = H5Dget_space(set);
-  hsize_t dims[2] = {0, 0};
-  H5Sget_simple_extent_dims(space, dims, nullptr);
-  data.resize(dims[0]);
-  if (dims[0] > 0) H5Dread(set, H5Type<T>::id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data());
-  H5Sclose(space);
-  H5Dclose(set);
+/// Opens a restart file for reading; throws std::runtime_error naming it.
+hid_t open_restart(const std::filesystem::path& path) {
+  const std::string name = path.string();
+  if (!std::filesystem::exists(path))
+    throw std::runtime_error(name + ": no restart file (a run writes it at each snapshot interval)");
+  h5::silence_errors();
+  const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
+  if (file < 0) throw std::runtime_error(name + ": not a readable HDF5 restart file (truncated or damaged)");
+  return file;
 }
+
+constexpr const char* kFormat = "foisph restart 2";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>
@@ -128,16 +158,20 @@ void for_each_history_series(H& h, F&& f) {
 }  // namespace
 
 void write_restart(const std::filesystem::path& path, const Simulation& sim, const std::string& scene_path,
-                   const std::vector<std::string>& overrides, std::uint64_t snapshots) {
+                   const std::vector<std::string>& overrides, const SceneIdentity& scene, std::uint64_t snapshots) {
+  h5::silence_errors();
   const std::filesystem::path tmp = path.string() + ".tmp";
-  const hid_t file = H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error("cannot create " + tmp.string());
+  Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  if (!file.valid()) throw OutputFailed(tmp.string() + ": cannot create the restart file: " + h5::error_reason());
   h5::write_string_attribute(file, "scene", scene_path);
-  h5::write_string_attribute(file, "format", "foisph restart 1");
+  h5::write_string_attribute(file, "format", kFormat);
   std::string joined;
   for (const auto& o : overrides) joined += o + '\n';
   h5::write_string_attribute(file, "overrides", joined);
+  h5::write_string_attribute(file, "scene_entries", scene.text());
+  h5::write_string_attribute(file, "scene_hash", hex(scene.hash()));
 
+  ArrayWriter write_array;
   const RunState& state = sim.state();
   std::vector<double> scalars;
   for_each_scalar(state, [&](const char*, double v) { scalars.push_back(v); });
@@ -148,44 +182,53 @@ void write_restart(const std::filesystem::path& path, const Simulation& sim, con
   counts.push_back(static_cast<double>(sim.neighbour_list().n_builds()));
   write_array(file, "state_counts", counts);
   write_array(file, "state_vectors", std::vector<sph::Vec3>{state.initial_momentum, state.removed_momentum});
-
-  const hid_t particles = H5Gcreate2(file, "particles", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  for_each_particle_array(sim.particles(), [&](const char* name, const auto& a) { write_array(particles, name, a); });
-  H5Gclose(particles);
-
-  const hid_t neighbours = H5Gcreate2(file, "neighbours", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  write_array(neighbours, "reference_positions", sim.neighbour_list().reference_positions());
-  write_array(neighbours, "reference_h_max", std::vector<double>{sim.neighbour_list().reference_h_max()});
-  H5Gclose(neighbours);
-
-  const hid_t history = H5Gcreate2(file, "history", H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  for_each_history_series(sim.history(), [&](const char* name, const auto& s) { write_array(history, name, s); });
-  for (std::size_t w = 0; w < sim.history().wall_force.size(); ++w) {
-    write_array(history, "wall_force_" + std::to_string(w), sim.history().wall_force[w]);
-    write_array(history, "wall_disc_pressure_" + std::to_string(w), sim.history().wall_disc_pressure[w]);
+  {
+    const Handle particles(h5::create_group(file, "particles"), H5Gclose);
+    for_each_particle_array(sim.particles(), [&](const char* name, const auto& a) { write_array(particles, name, a); });
   }
-  write_array(history, "n_walls", std::vector<double>{static_cast<double>(sim.history().wall_force.size())});
-  H5Gclose(history);
-  H5Fclose(file);
-  std::filesystem::rename(tmp, path);
+  {
+    const Handle neighbours(h5::create_group(file, "neighbours"), H5Gclose);
+    write_array(neighbours, "reference_positions", sim.neighbour_list().reference_positions());
+    write_array(neighbours, "reference_h_max", std::vector<double>{sim.neighbour_list().reference_h_max()});
+  }
+  {
+    const Handle history(h5::create_group(file, "history"), H5Gclose);
+    for_each_history_series(sim.history(), [&](const char* name, const auto& s) { write_array(history, name, s); });
+    write_array(history, "n_walls", std::vector<double>{static_cast<double>(sim.history().wall_force.size())});
+    for (std::size_t w = 0; w < sim.history().wall_force.size(); ++w) {
+      write_array(history, "wall_force_" + std::to_string(w), sim.history().wall_force[w]);
+      write_array(history, "wall_disc_pressure_" + std::to_string(w), sim.history().wall_disc_pressure[w]);
+    }
+  }
+  h5::write_string_attribute(file, "checksum", hex(write_array.checksum));
+  h5::close_file(file, tmp.string());
+  commit_file(tmp, path);
 }
 
-RestartData read_restart(const std::filesystem::path& path) {
+SceneIdentity read_restart_scene(const std::filesystem::path& path) {
+  const Handle file(open_restart(path), H5Fclose);
+  return SceneIdentity::from_text(h5::read_string_attribute(file, "scene_entries"));
+}
+
+RestartData read_restart(const std::filesystem::path& path) try {
   const std::string name = path.string();
-  if (!std::filesystem::exists(path))
-    throw std::runtime_error(name + ": no restart file (a run writes it at each snapshot interval)");
-  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
-  const hid_t file = H5Fopen(name.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT);
-  if (file < 0) throw std::runtime_error(name + ": not a readable HDF5 restart file");
+  const Handle file(open_restart(path), H5Fclose);
+  if (const std::string format = h5::read_string_attribute(file, "format"); format != kFormat)
+    throw std::runtime_error(name + ": restart format '" + format + "', this build reads '" + kFormat +
+                             "' (run the scene again)");
   RestartData d;
   d.scene_path = h5::read_string_attribute(file, "scene");
   const std::string joined = h5::read_string_attribute(file, "overrides");
   for (std::size_t start = 0, end; (end = joined.find('\n', start)) != std::string::npos; start = end + 1)
     d.overrides.push_back(joined.substr(start, end - start));
+  d.scene = SceneIdentity::from_text(h5::read_string_attribute(file, "scene_entries"));
+  if (h5::read_string_attribute(file, "scene_hash") != hex(d.scene.hash()))
+    throw std::runtime_error(name + ": the scene recorded in the restart file does not match its hash (damaged file)");
 
+  ArrayReader read_array{name};
   std::vector<double> scalars, counts;
-  read_array(file, "state_scalars", scalars, name);
-  read_array(file, "state_counts", counts, name);
+  read_array(file, "state_scalars", scalars);
+  read_array(file, "state_counts", counts);
   std::size_t k = 0;
   for_each_scalar(d.state, [&](const char*, double& v) { v = scalars.at(k++); });
   k = 0;
@@ -193,32 +236,39 @@ RestartData read_restart(const std::filesystem::path& path) {
   d.snapshots = static_cast<std::uint64_t>(counts.at(k++));
   d.neighbour_builds = static_cast<std::uint64_t>(counts.at(k++));
   std::vector<sph::Vec3> vectors;
-  read_array(file, "state_vectors", vectors, name);
+  read_array(file, "state_vectors", vectors);
   d.state.initial_momentum = vectors.at(0);
   d.state.removed_momentum = vectors.at(1);
-
-  const hid_t particles = H5Gopen2(file, "particles", H5P_DEFAULT);
-  for_each_particle_array(d.particles, [&](const char* field, auto& a) { read_array(particles, field, a, name); });
-  H5Gclose(particles);
-  const hid_t neighbours = H5Gopen2(file, "neighbours", H5P_DEFAULT);
-  read_array(neighbours, "reference_positions", d.neighbour_reference, name);
-  std::vector<double> h_max;
-  read_array(neighbours, "reference_h_max", h_max, name);
-  d.neighbour_h_max = h_max.at(0);
-  H5Gclose(neighbours);
-  const hid_t history = H5Gopen2(file, "history", H5P_DEFAULT);
-  for_each_history_series(d.history, [&](const char* field, auto& s) { read_array(history, field, s, name); });
-  std::vector<double> n_walls;
-  read_array(history, "n_walls", n_walls, name);
-  d.history.wall_force.resize(static_cast<std::size_t>(n_walls.at(0)));
-  d.history.wall_disc_pressure.resize(d.history.wall_force.size());
-  for (std::size_t w = 0; w < d.history.wall_force.size(); ++w) {
-    read_array(history, "wall_force_" + std::to_string(w), d.history.wall_force[w], name);
-    read_array(history, "wall_disc_pressure_" + std::to_string(w), d.history.wall_disc_pressure[w], name);
+  {
+    const Handle particles(H5Gopen2(file, "particles", H5P_DEFAULT), H5Gclose);
+    for_each_particle_array(d.particles, [&](const char* field, auto& a) { read_array(particles, field, a); });
   }
-  H5Gclose(history);
-  H5Fclose(file);
+  {
+    const Handle neighbours(H5Gopen2(file, "neighbours", H5P_DEFAULT), H5Gclose);
+    read_array(neighbours, "reference_positions", d.neighbour_reference);
+    std::vector<double> h_max;
+    read_array(neighbours, "reference_h_max", h_max);
+    d.neighbour_h_max = h_max.at(0);
+  }
+  {
+    const Handle history(H5Gopen2(file, "history", H5P_DEFAULT), H5Gclose);
+    for_each_history_series(d.history, [&](const char* field, auto& s) { read_array(history, field, s); });
+    std::vector<double> n_walls;
+    read_array(history, "n_walls", n_walls);
+    if (n_walls.size() != 1 || !(n_walls[0] >= 0.0 && n_walls[0] < 65536.0))
+      throw std::runtime_error(name + ": restart dataset 'n_walls' is damaged");
+    d.history.wall_force.resize(static_cast<std::size_t>(n_walls[0]));
+    d.history.wall_disc_pressure.resize(d.history.wall_force.size());
+    for (std::size_t w = 0; w < d.history.wall_force.size(); ++w) {
+      read_array(history, "wall_force_" + std::to_string(w), d.history.wall_force[w]);
+      read_array(history, "wall_disc_pressure_" + std::to_string(w), d.history.wall_disc_pressure[w]);
+    }
+  }
+  if (h5::read_string_attribute(file, "checksum") != hex(read_array.checksum))
+    throw std::runtime_error(name + ": the restart arrays do not match their checksum (damaged file)");
   return d;
+} catch (const std::out_of_range&) {
+  throw std::runtime_error(path.string() + ": a restart dataset holds too few values (damaged file)");
 }
 
 }  // namespace foisph::cases

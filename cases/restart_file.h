@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "cases/scene_identity.h"
 #include "cases/simulation.h"
 
 namespace foisph::cases {
@@ -16,6 +17,7 @@ namespace foisph::cases {
 struct RestartData {
   std::string scene_path;
   std::vector<std::string> overrides;
+  SceneIdentity scene;          ///< the scene as loaded when the restart was written
   std::uint64_t snapshots = 0;  ///< snapshots written up to this state
   sph::ParticleSet particles;
   RunState state;
@@ -25,12 +27,19 @@ struct RestartData {
   std::uint64_t neighbour_builds = 0;
 };
 
-/// Writes `path` through a temporary file and a rename, so a stopped run
-/// always leaves the previous or the new restart file, never half of one.
+/// Writes `path` through a temporary file that is synced and renamed, so a
+/// stopped run or a failed write always leaves the previous or the new
+/// restart file, never half of one. The file carries the scene's identity
+/// and a checksum of every array. Throws OutputFailed naming the file.
 void write_restart(const std::filesystem::path& path, const Simulation& sim, const std::string& scene_path,
-                   const std::vector<std::string>& overrides, std::uint64_t snapshots);
+                   const std::vector<std::string>& overrides, const SceneIdentity& scene, std::uint64_t snapshots);
 
-/// Throws std::runtime_error naming the file and what is missing.
+/// Throws std::runtime_error naming the file and what is missing, damaged
+/// (checksum) or of another format.
 RestartData read_restart(const std::filesystem::path& path);
+
+/// Only the scene identity of a restart file (cheap: no arrays are read).
+/// Throws std::runtime_error when the file cannot be read.
+SceneIdentity read_restart_scene(const std::filesystem::path& path);
 
 }  // namespace foisph::cases

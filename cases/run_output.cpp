@@ -1,23 +1,18 @@
 #include "cases/run_output.h"
 
-#include <fstream>
+#include <cerrno>
 #include <stdexcept>
 
 #include "cases/particle_snapshots.h"
 #include "cases/restart_file.h"
+#include "cases/run_directory.h"
 #include "cases/shell_stage.h"
 #include "cases/simulation.h"
 
 namespace foisph::cases {
 
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& json) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    if (!out) throw std::runtime_error("cannot write " + tmp.string());
-    out << json.dump(2) << "\n";
-  }
-  std::filesystem::rename(tmp, path);
+  write_file_atomically(path, [&](std::ostream& out) { out << json.dump(2) << "\n"; });
 }
 
 RunOutput::RunOutput(std::filesystem::path directory, std::size_t resume_snapshots)
@@ -25,6 +20,12 @@ RunOutput::RunOutput(std::filesystem::path directory, std::size_t resume_snapsho
   std::error_code ec;
   std::filesystem::create_directories(dir_, ec);
   if (ec) throw std::runtime_error("cannot create output directory " + dir_.string() + ": " + ec.message());
+  if (resume_snapshots_ > 0) ParticleSnapshotWriter::read_index(dir_ / "particles.h5", resume_snapshots_);
+}
+
+void RunOutput::flush_history() {
+  errno = 0;
+  if (std::fflush(history_) != 0 || std::ferror(history_)) throw_output_failed(dir_ / "history.csv", "write failed");
 }
 
 RunOutput::~RunOutput() {
@@ -33,13 +34,19 @@ RunOutput::~RunOutput() {
 
 void RunOutput::begin(const Simulation& sim) {
   const OutputSettings& out = sim.scene().output;
-  history_ = std::fopen((dir_ / "history.csv").c_str(), "w");
-  if (!history_) throw std::runtime_error("cannot create " + (dir_ / "history.csv").string());
-  write_history_header(sim);
   snapshots_ = std::make_unique<ParticleSnapshotWriter>(dir_ / "particles.h5", dir_ / "particles.xdmf", out.fields,
                                                         resume_snapshots_);
-  if (resume_snapshots_ > 0) {  // continuing: history so far, next snapshot after the restart time
-    write_history_rows(sim);
+  // The new history (with the restored rows when continuing) replaces the
+  // old file only once written: the stream stays open on the renamed file.
+  const std::filesystem::path tmp = dir_ / "history.csv.tmp";
+  errno = 0;
+  history_ = std::fopen(tmp.c_str(), "w");
+  if (!history_) throw_output_failed(tmp, "cannot create");
+  write_history_header(sim);
+  write_history_rows(sim);
+  flush_history();
+  commit_file(tmp, dir_ / "history.csv");
+  if (resume_snapshots_ > 0) {  // continuing: next snapshot after the restart time
     last_snapshot_time_ = sim.time();
     next_snapshot_time_ = out.snapshot_interval * static_cast<double>(resume_snapshots_);
     return;
@@ -98,20 +105,20 @@ void RunOutput::write_snapshot(const Simulation& sim) {
 void RunOutput::after_step(const Simulation& sim) {
   if (on_step) on_step(sim);
   write_history_rows(sim);
-  if (sim.steps() % 200 == 0) std::fflush(history_);
+  if (sim.steps() % 200 == 0) flush_history();
   const double interval = sim.scene().output.snapshot_interval;
   if (interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9)) {
     write_snapshot(sim);
     while (next_snapshot_time_ <= sim.time() * (1.0 + 1e-9)) next_snapshot_time_ += interval;
-    std::fflush(history_);
-    write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, snapshots_->count());
+    flush_history();
+    write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, scene_identity, snapshots_->count());
   }
 }
 
 void RunOutput::finish(const Simulation& sim, const std::string& status, const std::string& reason) {
   if (history_) {
     write_history_rows(sim);
-    std::fflush(history_);
+    flush_history();
   }
   if (snapshots_ && sim.time() != last_snapshot_time_) write_snapshot(sim);
   for (std::size_t k = 0; k < sim.probes().size(); ++k) {

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/scene_identity.h"
+
 namespace foisph::cases {
 
 class Simulation;
@@ -17,20 +19,26 @@ class ParticleSnapshotWriter;
 ///   summary.json  - the run's figures, written at the end (also on abort);
 ///   history.csv   - one row per `history_every` steps;
 ///   particles.h5 + particles.xdmf - snapshots at the scene's interval.
-/// Every file is flushed as it grows and summary.json is replaced
-/// atomically, so what has been written stays readable if the run stops.
+/// history.csv is written to history.csv.tmp and renamed into place at the
+/// start of the run, then grows (flushed every 200 steps and at every
+/// snapshot); every other file is written to a temporary file that is
+/// synced and renamed, so an existing file is never truncated before its
+/// replacement is complete. A failed write throws OutputFailed (exit 4).
 class RunOutput {
  public:
   /// Creates the directory. Throws std::runtime_error if it cannot.
   /// resume_snapshots > 0 continues a restarted run in place: the history
   /// is rewritten from the restored one and the snapshot file keeps its
-  /// first resume_snapshots snapshots.
+  /// first resume_snapshots snapshots; a snapshot file that is missing or
+  /// holds fewer throws std::runtime_error here, before anything is written.
   explicit RunOutput(std::filesystem::path directory, std::size_t resume_snapshots = 0);
 
-  /// Where the scene came from; stored in restart.h5 (written at every
-  /// snapshot interval) so `foisph run --restart DIR` can continue the run.
+  /// Where the scene came from and what it was; stored in restart.h5
+  /// (written at every snapshot interval) so `foisph run --restart DIR`
+  /// can continue the run and refuse a changed scene.
   std::string scene_path;
   std::vector<std::string> scene_overrides;
+  SceneIdentity scene_identity;
   ~RunOutput();
 
   /// Called with the summary before it is written, to add figures
@@ -51,6 +59,7 @@ class RunOutput {
   void write_history_header(const Simulation& sim);
   void write_history_rows(const Simulation& sim);
   void write_snapshot(const Simulation& sim);
+  void flush_history();
 
   std::filesystem::path dir_;
   std::FILE* history_ = nullptr;
@@ -61,7 +70,8 @@ class RunOutput {
   std::size_t resume_snapshots_ = 0;
 };
 
-/// Writes `json` to `path` through a temporary file and a rename.
+/// Writes `json` to `path` through a temporary file, synced and renamed.
+/// Throws OutputFailed.
 void write_json_atomically(const std::filesystem::path& path, const nlohmann::json& json);
 
 }  // namespace foisph::cases

@@ -12,6 +12,7 @@
 
 #include <toml++/toml.h>
 
+#include "cases/body_geometry.h"
 #include "cases/parameters.h"
 
 namespace foisph::cases {
@@ -362,12 +363,13 @@ std::string trim(std::string s) {
 }
 
 void apply_override(toml::table& root, const std::string& text, SceneSource& source) {
-  const std::string where = source.file + ": command line (--set " + text + ")";
+  const std::string where = source.file + ": command line (--set " + capped(text) + ")";
   auto fail = [&](const std::string& msg) -> void { throw SceneError(where + ": " + msg); };
   const auto eq = text.find('=');
   if (eq == std::string::npos || eq == 0) fail("expected key.path=value, e.g. body.bird.pitch=4e-3");
   const std::string path = trim(text.substr(0, eq));
   const std::string value = trim(text.substr(eq + 1));
+  check_scene_limits(value, source.file + ": command line (--set " + capped(text) + ")");
   std::vector<std::string> seg;
   for (std::size_t b = 0;;) {
     const auto dot = path.find('.', b);
@@ -489,7 +491,15 @@ RunSettings read_run(const toml::table& t, const SceneSource& src, const std::st
   RunSettings s;
   const auto name = r.optional_string("name");
   s.name = name ? *name : std::filesystem::path(path).stem().string();
-  if (name) check_name(r, "name", s.name, /*allow_dot=*/true);
+  if (name) {
+    check_name(r, "name", s.name, /*allow_dot=*/true);
+    // The run directory is runs/<name>: "." and ".." would write the run into runs/ or the working directory.
+    if (s.name == "." || s.name == "..")
+      r.fail_value("name", "must not be \".\" or \"..\" (it names the run directory runs/<name>)");
+    if (s.name.size() > kMaxNameLength)
+      r.fail_value("name", "is " + std::to_string(s.name.size()) + " characters long; at most " +
+                               std::to_string(kMaxNameLength) + " are allowed");
+  }
   s.end_time = r.real("end_time");
   s.cfl = r.real("cfl");
   s.integrator = r.string("integrator");
@@ -932,8 +942,8 @@ std::vector<ShellSpec> read_shell(const toml::table& t, const SceneSource& src, 
 }
 
 ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std::string& name,
-                         const std::vector<BodySpec>& bodies, const std::vector<WallSpec>& walls,
-                         const std::vector<ShellSpec>& shells) {
+                         const std::vector<BodySpec>& bodies, const std::vector<MaterialSpec>& materials,
+                         const std::vector<WallSpec>& walls, const std::vector<ShellSpec>& shells) {
   ParameterReader r(t, contact_schema(), src, "contact." + name, "[[contact]] '" + name + "'");
   r.check_keys();
   ContactSpec c;
@@ -973,6 +983,22 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
   if (gap < 0.0)
     r.fail_at("slave", "body '" + body->name + "' starts behind wall '" + wall->name + "': its nose is " +
                            format_number(gap) + " m along the wall normal (must be >= 0 m)");
+  // The rest of the body (tail, sides) must start in front of the wall too:
+  // particles behind it are pushed through at once by the penalty force.
+  double density = 0.0;
+  for (const auto& m : materials)
+    if (m.name == body->material) density = m.density;
+  try {
+    const sph::Vec3 n(wall->normal[0], wall->normal[1], wall->normal[2]);
+    const sph::Vec3 p(wall->point[0], wall->point[1], wall->point[2]);
+    const double lowest = sph::lowest_point_along(body_geometry(*body, density), n) - n.normalized().dot(p);
+    if (lowest < 0.0)
+      r.fail_at("slave", "body '" + body->name + "' crosses wall '" + wall->name + "': part of it lies " +
+                             format_number(-lowest) +
+                             " m behind the wall (the whole body must start on the side the normal points to)");
+  } catch (const std::invalid_argument&) {
+    // A body that cannot be sized is reported by the generator with its own message.
+  }
   return c;
 }
 
@@ -1053,7 +1079,7 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
     scene.run.integrator = "velocity_verlet";
   }
   for (const auto& [t, name] : elements(root, "contact", src)) {
-    const ContactSpec c = read_contact(*t, src, name, scene.bodies, scene.walls, scene.shells);
+    const ContactSpec c = read_contact(*t, src, name, scene.bodies, scene.materials, scene.walls, scene.shells);
     bool group = false;
     for (const auto& part : scene.shells)
       if (part.group == c.master) {  // one contact per blade of the row
@@ -1071,28 +1097,74 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
 std::string parse_error_message(const std::string& path, const toml::parse_error& e) {
   const auto& b = e.source().begin;
   return path + ":" + std::to_string(b.line) + ":" + std::to_string(b.column) +
-         ": malformed TOML: " + std::string(e.description());
+         ": malformed TOML: " + capped(std::string(e.description()));
+}
+
+toml::table parse_scene(std::string_view toml_text, const std::string& path) {
+  check_scene_limits(toml_text, path);
+  try {
+    return toml::parse(toml_text, std::string_view(path));
+  } catch (const toml::parse_error& e) {
+    throw SceneError(parse_error_message(path, e));
+  }
+}
+
+std::string read_scene_file(const std::string& path) {
+  std::error_code ec;
+  const auto bytes = std::filesystem::file_size(path, ec);
+  if (!ec && bytes > kMaxSceneBytes)
+    throw SceneError(path + ": the scene file is " + std::to_string(bytes) + " bytes; at most " +
+                     std::to_string(kMaxSceneBytes) + " bytes (16 MiB) are read");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path + ": cannot open the scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// Leaf keys as --set paths (arrays of tables keyed by element name) with their TOML text.
+void flatten(const toml::node& node, const std::string& key, const std::string& kind,
+             std::map<std::string, std::string>& out) {
+  if (const toml::table* t = node.as_table()) {
+    for (auto&& [k, v] : *t)
+      flatten(v, key.empty() ? std::string(k.str()) : key + "." + std::string(k.str()), std::string(k.str()), out);
+    return;
+  }
+  if (const toml::array* a = node.as_array(); a && a->is_array_of_tables()) {
+    for (std::size_t i = 0; i < a->size(); ++i) {
+      const toml::table& e = *a->get(i)->as_table();
+      const std::string name = element_name(kind, e);
+      flatten(e, key + "." + (name.empty() ? std::to_string(i) : name), "", out);
+    }
+    return;
+  }
+  std::ostringstream os;
+  node.visit([&](auto&& v) { os << v; });
+  std::string text = os.str();
+  for (char& c : text)
+    if (c == '\n') c = ' ';  // one line per key
+  out[key] = text;
 }
 
 }  // namespace
 
 Scene load_scene_from_string(std::string_view toml_text, const std::string& path,
                              const std::vector<std::string>& overrides) {
-  toml::table root;
-  try {
-    root = toml::parse(toml_text, std::string_view(path));
-  } catch (const toml::parse_error& e) {
-    throw SceneError(parse_error_message(path, e));
-  }
+  toml::table root = parse_scene(toml_text, path);
   return read_scene(root, path, overrides);
 }
 
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw SceneError(path + ": cannot open the scene file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return load_scene_from_string(text.str(), path, overrides);
+  return load_scene_from_string(read_scene_file(path), path, overrides);
+}
+
+SceneIdentity scene_identity(const std::string& path, const std::vector<std::string>& overrides) {
+  toml::table root = parse_scene(read_scene_file(path), path);
+  SceneSource src{path, {}};
+  for (const auto& o : overrides) apply_override(root, o, src);
+  SceneIdentity id;
+  flatten(root, "", "", id.entries);
+  return id;
 }
 
 std::string scene_reference() {

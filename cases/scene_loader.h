@@ -27,6 +27,8 @@
 
 #include "cases/scene.h"
 #include "cases/scene_error.h"
+#include "cases/scene_identity.h"
+#include "cases/scene_limits.h"
 
 namespace foisph::cases {
 
@@ -36,6 +38,13 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 /// The same from TOML text; `path` is used for messages and the default run name.
 Scene load_scene_from_string(std::string_view toml_text, const std::string& path,
                              const std::vector<std::string>& overrides = {});
+
+/// The scene after overrides, key by key (what a restart file records and
+/// compares). Throws SceneError as load_scene does for unreadable input.
+SceneIdentity scene_identity(const std::string& path, const std::vector<std::string>& overrides = {});
+
+/// Longest run.name: it becomes a directory name.
+inline constexpr std::size_t kMaxNameLength = 128;
 
 /// A reference of every table and key a scene may hold: type, unit,
 /// default or required, range and doc (for `foisph help scene` and docs).

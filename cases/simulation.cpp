@@ -9,6 +9,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "cases/body_geometry.h"
 #include "cases/force_metrics.h"
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
@@ -24,14 +25,6 @@ using sph::Vec3;
 namespace {
 
 Vec3 to_vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
-
-sph::Shape parse_shape(const std::string& name) {
-  if (name == "cylinder") return sph::Shape::Cylinder;
-  if (name == "hemi_cylinder") return sph::Shape::HemiCylinder;
-  if (name == "sphere") return sph::Shape::Sphere;
-  if (name == "box") return sph::Shape::Box;
-  throw std::invalid_argument("unknown body shape '" + name + "'");
-}
 
 /// rho(t + dt) from drho/dt = -rho div v with the rate held over the step:
 /// rho exp(dt drho / rho). Second order like rho + dt drho, but a strongly
@@ -69,16 +62,7 @@ Simulation::Simulation(const Scene& scene, const std::function<void(const std::s
   std::size_t n_total = 0;
   for (const BodySpec& spec : scene_.bodies) {
     const std::size_t mi = index_of(scene_.materials, spec.material, "material");
-    sph::BodyGeometry g{.shape = parse_shape(spec.shape),
-                        .pitch = spec.pitch,
-                        .mass = spec.mass,
-                        .density = scene_.materials[mi].density,
-                        .diameter = spec.diameter,
-                        .length = spec.length,
-                        .aspect_ratio = spec.aspect_ratio,
-                        .box_size = to_vec(spec.box_size),
-                        .nose = to_vec(spec.position),
-                        .direction = to_vec(spec.direction)};
+    const sph::BodyGeometry g = body_geometry(spec, scene_.materials[mi].density);
     generated.push_back(sph::generate_body(g));
     const sph::GeneratedBody& b = generated.back();
     BodyInfo info{spec.name, b.count(), spec.pitch, b.particle_mass, b.diameter, b.length, b.volume};

@@ -13,7 +13,7 @@ namespace {
 constexpr double pi = std::numbers::pi;
 
 /// Fills in D and L of the analytic shape from mass/density when not given.
-void size_body(const BodyGeometry& g, GeneratedBody& out) {
+void size_analytic_body(const BodyGeometry& g, GeneratedBody& out) {
   const double volume_from_mass = g.density > 0.0 ? g.mass / g.density : 0.0;
   double D = g.diameter, L = g.length;
   const double A = g.aspect_ratio;
@@ -74,6 +74,43 @@ const char* shape_name(Shape shape) {
   return "?";
 }
 
+GeneratedBody size_body(const BodyGeometry& g) {
+  GeneratedBody body;
+  size_analytic_body(g, body);
+  return body;
+}
+
+double estimate_particle_count(const BodyGeometry& g) {
+  if (!(g.pitch > 0.0)) return 0.0;
+  return size_body(g).volume / (g.pitch * g.pitch * g.pitch);
+}
+
+double lowest_point_along(const BodyGeometry& g, const Vec3& normal) {
+  const Vec3 n = normal.normalized();
+  const Vec3 w = g.direction.normalized();
+  const GeneratedBody body = size_body(g);
+  if (g.shape == Shape::Box) {
+    const Vec3 half = 0.5 * g.box_size;
+    const Vec3 centre = g.nose - w.cwiseAbs().dot(half) * w;
+    return n.dot(centre) - n.cwiseAbs().dot(half);
+  }
+  // A round body is a swept disc (cylinder) or sphere-swept segment
+  // (hemi-cylinder, sphere) along the axis from the nose backwards.
+  const double R = 0.5 * body.diameter;
+  const double wn = w.dot(n);
+  const double across = std::sqrt(std::max(0.0, 1.0 - wn * wn));  // |n| across the axis
+  auto axis_min = [&](double z0, double z1) {                     // min over z in [z0, z1] of n . (nose - z w)
+    return n.dot(g.nose) - std::max(z0 * wn, z1 * wn);
+  };
+  switch (g.shape) {
+    case Shape::Cylinder: return axis_min(0.0, body.length) - R * across;
+    case Shape::HemiCylinder: return axis_min(R, body.length - R) - R;
+    case Shape::Sphere: return axis_min(R, R) - R;
+    case Shape::Box: break;
+  }
+  return n.dot(g.nose);
+}
+
 GeneratedBody generate_body(const BodyGeometry& g) {
   if (!(g.pitch > 0.0)) throw std::invalid_argument("body pitch must be > 0");
   if (!(g.mass > 0.0)) throw std::invalid_argument("body mass must be > 0");
@@ -82,7 +119,7 @@ GeneratedBody generate_body(const BodyGeometry& g) {
   if (g.shape != Shape::Box && g.diameter <= 0.0 && !(g.density > 0.0))
     throw std::invalid_argument("body needs a diameter or a density to be sized");
   GeneratedBody body;
-  size_body(g, body);
+  size_analytic_body(g, body);
 
   const Vec3 w = g.direction.normalized();
   if (g.shape == Shape::Box) {

@@ -43,4 +43,17 @@ GeneratedBody generate_body(const BodyGeometry& geometry);
 
 const char* shape_name(Shape shape);
 
+/// The analytic shape's diameter, length and volume as generate_body
+/// sizes it, without filling it (GeneratedBody with no points).
+GeneratedBody size_body(const BodyGeometry& geometry);
+
+/// Particles generate_body would make: volume / pitch^3, known before any
+/// memory is allocated (a 1 um pitch on a 2 kg bird is 1e15 particles).
+double estimate_particle_count(const BodyGeometry& geometry);
+
+/// The smallest value of n . x over the analytic shape (its extreme point
+/// against the direction n); a body lies wholly on the positive side of a
+/// plane through p with normal n when this is >= n . p.
+double lowest_point_along(const BodyGeometry& geometry, const Vec3& n);
+
 }  // namespace foisph::sph

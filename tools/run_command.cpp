@@ -13,7 +13,10 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cases/output_error.h"
 #include "cases/restart_file.h"
+#include "cases/run_directory.h"
+#include "cases/run_estimate.h"
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
 #include "cases/scene_loader.h"
@@ -33,7 +36,29 @@ struct RunOptions {
   std::string restart;  ///< run directory to continue
   int threads = 0;
   bool quiet = false;
+  bool force_new = false;   ///< clear a directory that holds another scene's restart
+  double max_memory = 0.0;  ///< bytes a run may take; 0: the machine's available memory
 };
+
+/// "8G", "512M", "1e9": bytes, with an optional K/M/G/T suffix (powers of 1024).
+double parse_bytes(const std::string& text) {
+  std::size_t used = 0;
+  double v = -1.0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+  }
+  const std::string suffix = text.substr(std::min(used, text.size()));
+  const std::string units = "KMGT";
+  double scale = 1.0;
+  if (suffix.size() == 1 && units.find(suffix[0]) != std::string::npos)
+    scale = std::pow(1024.0, static_cast<double>(units.find(suffix[0]) + 1));
+  else if (!suffix.empty())
+    v = -1.0;
+  if (!(v > 0.0) || !std::isfinite(v))
+    throw std::invalid_argument("--max-memory " + text + ": must be a positive number of bytes (suffix K, M, G or T)");
+  return v * scale;
+}
 
 /// Throws std::invalid_argument naming the bad option.
 RunOptions parse_options(const std::vector<std::string>& args) {
@@ -63,6 +88,10 @@ RunOptions parse_options(const std::vector<std::string>& args) {
         throw std::invalid_argument("--threads " + v + ": must be a whole number in [1, 1024]");
     } else if (a == "--quiet")
       o.quiet = true;
+    else if (a == "--force-new")
+      o.force_new = true;
+    else if (a == "--max-memory")
+      o.max_memory = parse_bytes(value());
     else if (!a.empty() && a[0] == '-')
       throw std::invalid_argument("unknown option " + a);
     else if (o.scene.empty())
@@ -140,8 +169,64 @@ void print_summary(const nlohmann::json& s) {
   std::printf("\n");
 }
 
+// The signal that asked the run to stop (SIGINT, SIGTERM or SIGHUP), 0 while none has.
 std::sig_atomic_t volatile g_interrupted = 0;
-extern "C" void on_sigint(int) { g_interrupted = 1; }
+extern "C" void on_stop_signal(int signal) { g_interrupted = signal; }
+
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT"; }
+
+/// Refuses to start a new run in a directory whose restart file belongs to
+/// another scene (it would be continued by a later --restart, and the new
+/// run's outputs mixed with the old); --force-new removes that restart.
+void check_fresh_directory(const std::filesystem::path& dir, const cases::SceneIdentity& scene, bool force_new) {
+  const std::filesystem::path restart = dir / "restart.h5";
+  if (!std::filesystem::exists(restart)) return;
+  std::string other;
+  try {
+    const cases::SceneIdentity saved = cases::read_restart_scene(restart);
+    if (saved.hash() == scene.hash()) return;  // the same scene again: the new run replaces it
+    other = "another scene (first differing key: " + cases::first_changed_key(saved, scene) + ")";
+  } catch (const std::runtime_error& e) {
+    other = std::string("an unreadable restart (") + e.what() + ")";
+  }
+  if (!force_new)
+    throw std::invalid_argument(restart.string() + " holds " + other +
+                                "; give another --out, continue that run with --restart " + dir.string() +
+                                ", or clear it with --force-new");
+  std::error_code ec;
+  for (const char* name : {"restart.h5", "summary.json"}) std::filesystem::remove(dir / name, ec);
+}
+
+/// Refuses a scene whose estimated arrays exceed `limit` bytes (0: the
+/// machine's available memory), before any of them is allocated.
+void check_memory(const cases::Scene& scene, double limit) {
+  const cases::RunEstimate estimate = cases::estimate_run(scene);
+  const bool from_machine = !(limit > 0.0);
+  if (from_machine) limit = static_cast<double>(cases::available_memory_bytes());
+  if (!(limit > 0.0) || estimate.bytes <= limit) return;
+  char s[96];
+  std::snprintf(s, sizeof s, "%.3g GB", limit / 1e9);
+  throw std::invalid_argument(scene.path + ": the run would need " + cases::describe(estimate) + ", more than " + s +
+                              (from_machine ? " available on this machine" : " (--max-memory)") +
+                              "; use a larger pitch or element_size, or raise --max-memory");
+}
+
+/// On --restart only run.end_time and output.* may differ from the run
+/// that wrote the restart; throws SceneError naming the first other key.
+void check_restart_scene(const std::filesystem::path& restart, const cases::SceneIdentity& saved,
+                         const cases::SceneIdentity& now) {
+  const std::string key = cases::first_changed_key(saved, now);
+  if (key.empty()) return;
+  auto shown = [](const cases::SceneIdentity& id, const std::string& k) {
+    const auto it = id.entries.find(k);
+    return it == id.entries.end() ? std::string("(absent)") : cases::capped(it->second);
+  };
+  throw cases::SceneError(restart.string() + ": " + key + " = " + shown(now, key) + " differs from the run being " +
+                          "continued (" + shown(saved, key) + "); on --restart only run.end_time and output.* may " +
+                          "change (the scene file was edited, or --set changes the physics)");
+}
 
 }  // namespace
 
@@ -162,13 +247,19 @@ int scene_help_command() {
 int run_command(const std::vector<std::string>& args) {
   RunOptions options;
   std::unique_ptr<cases::Simulation> sim;
-  std::size_t resume_snapshots = 0;
+  std::unique_ptr<cases::RunDirectoryLock> lock;
+  std::unique_ptr<cases::RunOutput> output;
   std::vector<std::string> overrides;
+  cases::SceneIdentity identity;
+  for (int signal : kStopSignals) std::signal(signal, on_stop_signal);
+  cases::skip_hdf5_cleanup_at_exit();
   try {
     options = parse_options(args);
     overrides = options.overrides;
     std::optional<cases::RestartData> restart;
     if (!options.restart.empty()) {
+      // Locked before anything is read, so a live run cannot change the files under us.
+      lock = std::make_unique<cases::RunDirectoryLock>(options.restart);
       restart = cases::read_restart(std::filesystem::path(options.restart) / "restart.h5");
       options.scene = restart->scene_path;
       // The saved overrides first, then any given now (e.g. a later end time).
@@ -176,37 +267,41 @@ int run_command(const std::vector<std::string>& args) {
       options.out = options.restart;
     }
     const cases::Scene scene = cases::load_scene(options.scene, overrides);
+    identity = cases::scene_identity(options.scene, overrides);
+    if (restart) check_restart_scene(std::filesystem::path(options.restart) / "restart.h5", restart->scene, identity);
+    if (options.out.empty()) options.out = "runs/" + scene.run.name;
+    if (!lock) {
+      lock = std::make_unique<cases::RunDirectoryLock>(options.out);
+      check_fresh_directory(options.out, identity, options.force_new);
+    }
+    check_memory(scene, options.max_memory);
+    // Checks the snapshots a restart continues before anything is written.
+    output = std::make_unique<cases::RunOutput>(options.out, restart ? restart->snapshots : 0);
     if (options.threads > 0) omp_set_num_threads(options.threads);
     const bool quiet = options.quiet;
     sim = std::make_unique<cases::Simulation>(scene, [quiet](const std::string& line) {
       if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
     });
-    if (restart) {
+    if (restart)
       sim->restore(restart->particles, restart->state, restart->history, restart->neighbour_reference,
                    restart->neighbour_h_max, restart->neighbour_builds);
-      resume_snapshots = restart->snapshots;
-    }
   } catch (const cases::SceneError& e) {
     std::fprintf(stderr, "foisph: %s\n", e.what());
     return 2;
+  } catch (const cases::OutputFailed& e) {
+    std::fprintf(stderr, "foisph run: output failed: %s\n", e.what());
+    return 4;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
-  } catch (const std::runtime_error& e) {  // unreadable restart file
+  } catch (const std::runtime_error& e) {  // unreadable restart or snapshot file, busy or read-only directory
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
   }
-  if (options.out.empty()) options.out = "runs/" + sim->scene().run.name;
 
-  std::unique_ptr<cases::RunOutput> output;
-  try {
-    output = std::make_unique<cases::RunOutput>(options.out, resume_snapshots);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "foisph run: %s\n", e.what());
-    return 2;
-  }
   output->scene_path = std::filesystem::absolute(options.scene).string();
   output->scene_overrides = overrides;
+  output->scene_identity = identity;
   const double cutoff = sim->scene().output.filter_cutoff;
   const std::filesystem::path run_dir = output->directory();
   output->summary_hook = [cutoff, run_dir](nlohmann::json& summary, const cases::Simulation& s) {
@@ -214,7 +309,13 @@ int run_command(const std::vector<std::string>& args) {
 #ifdef FOISPH_HAVE_VERIFY
     const cases::History& H = s.history();
     if (cutoff > 0.0 && H.time.size() > 8) {
-      const auto filtered = verify::low_pass_filter(H.time, H.force, cutoff);
+      verify::UniformSeries filtered;
+      try {
+        filtered = verify::low_pass_filter(H.time, H.force, cutoff);
+      } catch (const std::invalid_argument& e) {  // e.g. a record that would resample to too many samples
+        summary["filter_skipped"] = e.what();
+        return;
+      }
       double peak = 0.0;
       for (double f : filtered.values) peak = std::max(peak, f);
       summary["peak_force_filtered_N"] = peak;
@@ -235,17 +336,21 @@ int run_command(const std::vector<std::string>& args) {
   ProgressBar progress(sim->scene().run.end_time);
   output->on_step = [&progress](const cases::Simulation& s) {
     progress.update(s);
-    if (g_interrupted) throw cases::RunInterrupted("interrupted by SIGINT");
+    if (g_interrupted) throw cases::RunInterrupted(std::string("interrupted by ") + signal_name(g_interrupted));
   };
-  std::signal(SIGINT, on_sigint);
   int code = 0;
   try {
     sim->run(output.get());
   } catch (const cases::RunAborted& e) {
     std::fprintf(stderr, "\nfoisph run: aborted: %s\n", e.what());
     code = 3;
+  } catch (const cases::OutputFailed& e) {
+    // The files written before stay complete (temporary files and renames).
+    progress.done();
+    std::fprintf(stderr, "\nfoisph run: output failed: %s\n", e.what());
+    return 4;
   }
-  std::signal(SIGINT, SIG_DFL);
+  for (int signal : kStopSignals) std::signal(signal, SIG_DFL);
   progress.done();
 
   std::ifstream in(output->directory() / "summary.json");

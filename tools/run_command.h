@@ -5,7 +5,9 @@
 namespace foisph::tools {
 
 /// `foisph run SCENE [--set k=v]... [--out DIR] [--threads N] [--quiet]`.
-/// Returns the exit code: 0 ok, 2 bad input, 3 aborted run.
+/// Returns the exit code: 0 ok, 2 bad input (scene, options, a run directory
+/// that is busy, read-only or holds another run), 3 aborted or interrupted
+/// (SIGINT, SIGTERM, SIGHUP), 4 output failed.
 int run_command(const std::vector<std::string>& args);
 
 /// `foisph help scene`: the reference of every scene key.

@@ -24,3 +24,12 @@ if(TARGET foisph)
   target_compile_definitions(test_restart PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
   add_dependencies(test_restart foisph)
 endif()
+
+if(TARGET foisph)
+  foisph_test(test_run_safety LABEL unit
+    SOURCES test_run_safety.cpp
+    LIBS nlohmann_json::nlohmann_json
+    TIMEOUT 300)
+  target_compile_definitions(test_run_safety PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
+  add_dependencies(test_run_safety foisph)
+endif()

@@ -19,18 +19,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "short_run.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-
-const std::string kScene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
-const std::vector<std::string> kShort = {"--set",     "body.bird.pitch=0.012",
-                                         "--set",     "run.end_time=0.0006",
-                                         "--set",     "output.snapshot_interval=0.0001",
-                                         "--set",     "output.plots=false",
-                                         "--threads", "2",
-                                         "--quiet"};
+using namespace foisph::test;
 
 /// Starts `foisph run ARGS` and returns its pid (stdout/stderr to /dev/null).
 pid_t spawn(std::vector<std::string> args) {
@@ -57,32 +52,11 @@ int wait_exit(pid_t pid) {
 
 int run(std::vector<std::string> args) { return wait_exit(spawn(std::move(args))); }
 
-json summary(const fs::path& dir) {
-  std::ifstream in(dir / "summary.json");
-  return json::parse(in);
-}
-
-void expect_same_figures(const json& a, const json& b) {
-  for (const char* key : {"impulse_Ns", "peak_force_N", "energy_error", "max_particle_pressure_Pa",
-                          "max_wall_pressure_Pa", "sim_time_s", "energy_error_max"}) {
-    const double x = a[key], y = b[key];
-    EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), 1e-300)) << key;
-  }
-  EXPECT_EQ(a["steps"], b["steps"]);
-  EXPECT_EQ(a["particles"], b["particles"]);
-  EXPECT_EQ(a["snapshots"], b["snapshots"]);
-}
-
 struct TempDir {
   fs::path path = fs::temp_directory_path() / ("foisph_restart_" + std::to_string(getpid()));
   TempDir() { fs::create_directories(path); }
   ~TempDir() { fs::remove_all(path); }
 };
-
-std::vector<std::string> with(std::vector<std::string> args, const std::vector<std::string>& more) {
-  args.insert(args.end(), more.begin(), more.end());
-  return args;
-}
 
 }  // namespace
 

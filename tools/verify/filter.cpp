@@ -75,7 +75,9 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
       std::clamp<std::size_t>(static_cast<std::size_t>(std::min(0.25 * samples_per_period, 1e9) + 0.5), 1, n / 4);
   const double first = median_of(u.values.begin(), u.values.begin() + static_cast<std::ptrdiff_t>(n_end));
   const double last = median_of(u.values.end() - static_cast<std::ptrdiff_t>(n_end), u.values.end());
-  const std::size_t n_pad = std::max(n, static_cast<std::size_t>(std::min(8.0 * samples_per_period, 1e9)));
+  check_sample_count(static_cast<double>(n) + std::max(static_cast<double>(n), 8.0 * samples_per_period),
+                     "low_pass_filter");
+  const std::size_t n_pad = std::max(n, static_cast<std::size_t>(8.0 * samples_per_period));
   const std::size_t m = n + n_pad;
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);

@@ -60,10 +60,18 @@ std::vector<double> interpolate_linear(std::span<const double> t, std::span<cons
   return out;
 }
 
+void check_sample_count(double samples, const char* what) {
+  if (!(samples <= static_cast<double>(kMaxUniformSamples)))
+    throw std::invalid_argument(std::string(what) + ": the record would need " + std::to_string(samples) +
+                                " uniform samples; at most " + std::to_string(kMaxUniformSamples) +
+                                " (use a larger resampling step or cut-off)");
+}
+
 UniformSeries resample_uniform(std::span<const double> t, std::span<const double> f, double dt) {
   check_history(t, f, 2, "resample_uniform");
   if (!(dt > 0.0)) dt = median_step(t);
   const double span = t.back() - t.front();
+  check_sample_count(span / dt + 1.0, "resample_uniform");
   // A small tolerance keeps the last sample when span/dt is an integer up to rounding.
   const auto n = static_cast<std::size_t>(std::floor(span / dt * (1.0 + 1e-12))) + 1;
   UniformSeries u{t.front(), dt, {}};

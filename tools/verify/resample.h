@@ -33,4 +33,13 @@ std::vector<double> interpolate_linear(std::span<const double> t, std::span<cons
 /// covering [t.front(), t.back()].
 UniformSeries resample_uniform(std::span<const double> t, std::span<const double> f, double dt = 0.0);
 
+/// Most samples a resampled or FFT-padded record may hold: 2^22 (32 MB a
+/// buffer). A 2 ms impact resampled at 1 ns is 2e6 samples; a record that
+/// would need more (a collapsed time step, `--dt 1e-12`) is refused with
+/// std::invalid_argument instead of filling the memory.
+inline constexpr std::size_t kMaxUniformSamples = std::size_t{1} << 22;
+
+/// Throws std::invalid_argument, naming `what`, when `samples` exceeds kMaxUniformSamples.
+void check_sample_count(double samples, const char* what);
+
 }  // namespace foisph::verify

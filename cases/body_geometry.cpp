@@ -1,0 +1,35 @@
+#include "cases/body_geometry.h"
+
+#include <stdexcept>
+
+namespace foisph::cases {
+
+namespace {
+sph::Vec3 to_vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
+}  // namespace
+
+sph::BodyGeometry body_geometry(const BodySpec& spec, double density) {
+  sph::Shape shape;
+  if (spec.shape == "cylinder")
+    shape = sph::Shape::Cylinder;
+  else if (spec.shape == "hemi_cylinder")
+    shape = sph::Shape::HemiCylinder;
+  else if (spec.shape == "sphere")
+    shape = sph::Shape::Sphere;
+  else if (spec.shape == "box")
+    shape = sph::Shape::Box;
+  else
+    throw std::invalid_argument("unknown body shape '" + spec.shape + "'");
+  return {.shape = shape,
+          .pitch = spec.pitch,
+          .mass = spec.mass,
+          .density = density,
+          .diameter = spec.diameter,
+          .length = spec.length,
+          .aspect_ratio = spec.aspect_ratio,
+          .box_size = to_vec(spec.box_size),
+          .nose = to_vec(spec.position),
+          .direction = to_vec(spec.direction)};
+}
+
+}  // namespace foisph::cases
