@@ -79,7 +79,15 @@ RunSettings read_run(const toml::table& t, const schema::SceneSource& src, const
   RunSettings s;
   const auto name = r.optional_string("name");
   s.name = name ? *name : std::filesystem::path(path).stem().string();
-  if (name) schema::check_name(r, "name", s.name, /*allow_dot=*/true);
+  if (name) {
+    schema::check_name(r, "name", s.name, /*allow_dot=*/true);
+    // The run directory is runs/<name>: "." and ".." would write the run into runs/ or the working directory.
+    if (s.name == "." || s.name == "..")
+      r.fail_value("name", "must not be \".\" or \"..\" (it names the run directory runs/<name>)");
+    if (s.name.size() > kMaxNameLength)
+      r.fail_value("name", "is " + std::to_string(s.name.size()) + " characters long; at most " +
+                               std::to_string(kMaxNameLength) + " are allowed");
+  }
   s.end_time = r.real("end_time");
   static_cast<sph::SphRunSettings&>(s) = sph::read_run_settings(r);
   static_cast<shells::ShellRunSettings&>(s) = shells::read_run_settings(r);

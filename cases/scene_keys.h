@@ -10,6 +10,9 @@
 
 namespace foisph::cases {
 
+/// Longest run.name: it becomes a directory name.
+inline constexpr std::size_t kMaxNameLength = 128;
+
 /// Every key of [run]: the run's own, then the SPH step's, the shells', and the time loop's.
 const schema::ParameterSchema& run_schema();
 const schema::ParameterSchema& output_schema();

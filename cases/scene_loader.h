@@ -27,6 +27,8 @@
 #include <vector>
 
 #include "cases/scene.h"
+#include "cases/scene_identity.h"
+#include "cases/scene_limits.h"
 #include "cases/schema/scene_error.h"
 
 namespace foisph::cases {
@@ -39,6 +41,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 /// The same from TOML text; `path` is used for messages and the default run name.
 Scene load_scene_from_string(std::string_view toml_text, const std::string& path,
                              const std::vector<std::string>& overrides = {});
+
+/// The scene after overrides, key by key (what a restart file records and
+/// compares). Throws SceneError as load_scene does for unreadable input.
+SceneIdentity scene_identity(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// A reference of every table and key a scene may hold: type, unit,
 /// default or required, range and doc (for `foisph help scene` and docs).

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 
@@ -13,5 +14,15 @@ class SceneError : public std::runtime_error {
  public:
   using std::runtime_error::runtime_error;
 };
+
+/// Longest value echoed in an error message (a message quoting a
+/// multi-million-element array would be megabytes long).
+inline constexpr std::size_t kMaxShownValue = 200;
+
+/// `value` cut to kMaxShownValue characters, with a note of its full length.
+inline std::string capped(const std::string& value) {
+  if (value.size() <= kMaxShownValue) return value;
+  return value.substr(0, kMaxShownValue) + "... (" + std::to_string(value.size()) + " characters)";
+}
 
 }  // namespace foisph::schema
