@@ -4,6 +4,7 @@ add_library(foisph_sph
   generators.cpp
   neighbour_list.cpp
   particles.cpp
+  periodic_box.cpp
   rates.cpp
   time_step.cpp
 )

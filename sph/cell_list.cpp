@@ -6,7 +6,7 @@
 
 namespace foisph::sph {
 
-void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size) {
+void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size, const PeriodicBox& box) {
   if (!(cell_size > 0.0)) throw std::invalid_argument("CellList: cell size must be > 0");
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(0.0), hi = lo;
   if (!x.empty()) {
@@ -16,18 +16,30 @@ void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size) {
       hi = hi.cwiseMax(p);
     }
   }
+  for (int k = 0; k < 3; ++k) {
+    periodic_[k] = box.periodic(k);
+    if (periodic_[k]) {
+      lo[k] = box.lo()[k];
+      hi[k] = box.hi()[k];
+    }
+  }
   // Cap the grid at a few cells per point (and at least 2^20), growing the
-  // cell until the box fits.
+  // cell until the box fits. A periodic axis has floor(L/s) cells of width
+  // L/floor(L/s) >= s, the others floor(extent/s) + 1 of width s.
   const double max_cells = std::max<double>(1 << 20, 4.0 * static_cast<double>(x.size()));
   const Eigen::Vector3d extent = hi - lo;
-  double size = cell_size;
-  auto count = [&](double s) {
-    return (std::floor(extent.x() / s) + 1) * (std::floor(extent.y() / s) + 1) * (std::floor(extent.z() / s) + 1);
+  auto axis_cells = [&](int k, double s) {
+    return periodic_[k] ? std::max(1.0, std::floor(extent[k] / s)) : std::floor(extent[k] / s) + 1;
   };
+  double size = cell_size;
+  auto count = [&](double s) { return axis_cells(0, s) * axis_cells(1, s) * axis_cells(2, s); };
   while (count(size) > max_cells) size *= 1.25;
   cell_size_ = size;
   origin_ = lo;
-  dims_ = (extent.array() / size).floor().cast<int>() + 1;
+  for (int k = 0; k < 3; ++k) {
+    dims_[k] = static_cast<int>(axis_cells(k, size));
+    width_[k] = periodic_[k] ? extent[k] / dims_[k] : size;
+  }
 
   const std::size_t n_cells = static_cast<std::size_t>(dims_.x()) * dims_.y() * dims_.z();
   std::vector<std::uint32_t> cell_of(x.size());

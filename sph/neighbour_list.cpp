@@ -20,8 +20,9 @@ void NeighbourList::build(ParticleSet& particles, double skin) {
   skin_ = skin;
   h_max_at_build_ = max_of(particles.h);
   const double radius = Kernel3D::kSupport * h_max_at_build_ + skin;
+  box_.check_width(radius);
 
-  cells_.build(particles.x, radius);
+  cells_.build(particles.x, radius, box_);
   particles.permute(cells_.order());
   list_pairs(particles, radius);
   x_at_build_ = particles.x;
@@ -32,13 +33,15 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
   skin_ = skin;
   h_max_at_build_ = h_max_at_build;
   n_builds_ = n_builds;
-  list_pairs(particles, Kernel3D::kSupport * std::max(h_max_at_build, max_of(particles.h)) + skin);
+  const double radius = Kernel3D::kSupport * std::max(h_max_at_build, max_of(particles.h)) + skin;
+  box_.check_width(radius);
+  list_pairs(particles, radius);
   x_at_build_ = x_at_build;
 }
 
 void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
   const std::size_t n = particles.size();
-  cells_.build(particles.x, radius);  // bins the particles in their current order
+  cells_.build(particles.x, radius, box_);  // bins the particles in their current order
   const double radius2 = radius * radius;
   // One pass over fixed blocks of particles, each filling its own buffer;
   // the blocks are joined in order, so the list does not depend on the
@@ -49,6 +52,7 @@ void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::uint32_t>> block_indices(n_blocks);
   std::vector<std::uint32_t> counts(n, 0);
+  const bool periodic = box_.any();
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::size_t b = 0; b < n_blocks; ++b) {
     std::vector<std::uint32_t>& out = block_indices[b];
@@ -57,7 +61,8 @@ void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
       const Vec3 xi = particles.x[i];
       const std::size_t before = out.size();
       cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-        if (j != i && (particles.x[j] - xi).squaredNorm() < radius2) out.push_back(j);
+        const Vec3 d = particles.x[j] - xi;
+        if (j != i && (periodic ? box_.minimum_image(d) : d).squaredNorm() < radius2) out.push_back(j);
       });
       counts[i] = static_cast<std::uint32_t>(out.size() - before);
     }
@@ -77,12 +82,26 @@ bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {
   // forcing rebuilds.
   const std::size_t n = particles.size();
   Vec3 mean = Vec3::Zero();
-  for (std::size_t i = 0; i < n; ++i) mean += particles.x[i] - x_at_build_[i];
+  for (std::size_t i = 0; i < n; ++i) mean += box_.minimum_image(particles.x[i] - x_at_build_[i]);
   if (n > 0) mean /= static_cast<double>(n);
   double max_rel2 = 0.0;
 #pragma omp parallel for reduction(max : max_rel2) schedule(static)
   for (std::size_t i = 0; i < n; ++i)
-    max_rel2 = std::max(max_rel2, (particles.x[i] - x_at_build_[i] - mean).squaredNorm());
+    max_rel2 = std::max(max_rel2, (box_.minimum_image(particles.x[i] - x_at_build_[i]) - mean).squaredNorm());
+  if (box_.any()) {
+    // Minimum image tells a displacement from its wrapped copy only below
+    // half the box: rebuild once a particle has moved a quarter box along
+    // a periodic axis (a body in rigid flight would otherwise never rebuild
+    // and its displacements would turn ambiguous).
+    double max_fraction = 0.0;
+#pragma omp parallel for reduction(max : max_fraction) schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 d = box_.minimum_image(particles.x[i] - x_at_build_[i]);
+      for (int k = 0; k < 3; ++k)
+        if (box_.periodic(k)) max_fraction = std::max(max_fraction, std::abs(d[k]) / box_.length()[k]);
+    }
+    if (max_fraction >= 0.25) return true;
+  }
   const double h_growth = std::max(0.0, max_of(particles.h) - h_max_at_build_);
   return 2.0 * std::sqrt(max_rel2) + Kernel3D::kSupport * h_growth >= skin_;
 }

@@ -5,6 +5,7 @@
 
 #include "sph/cell_list.h"
 #include "sph/particles.h"
+#include "sph/periodic_box.h"
 
 namespace foisph::sph {
 
@@ -14,6 +15,15 @@ namespace foisph::sph {
 /// loop over i writes only particle i (thread-count independent results).
 class NeighbourList {
  public:
+  /// The box whose periodic axes the search wraps across; takes effect at
+  /// the next build or restore, which throw std::invalid_argument if a
+  /// periodic axis is narrower than two neighbour radii (2 (2 h_max + skin)).
+  /// With periodic axes, pairs across a periodic face are listed too, and
+  /// the rate loops take their minimum-image separation from this box (the
+  /// list stores indices only).
+  void set_periodic_box(const PeriodicBox& box) { box_ = box; }
+  const PeriodicBox& periodic_box() const { return box_; }
+
   /// Sorts the particles by cell (permuting every array of `particles`),
   /// then lists all pairs closer than 2 h_max + skin.
   void build(ParticleSet& particles, double skin);
@@ -29,7 +39,11 @@ class NeighbourList {
 
   /// True when some pair may have come inside the kernel support without
   /// being listed: relative displacement since the build plus the growth
-  /// of h_max has used up the skin.
+  /// of h_max has used up the skin. Displacements are taken by minimum
+  /// image, so a particle wrapped across a periodic face has moved by its
+  /// step, not by the box length; a particle that has moved a quarter of the
+  /// box along a periodic axis forces a rebuild (beyond half the box a
+  /// minimum-image displacement would be ambiguous).
   bool needs_rebuild(const ParticleSet& particles) const;
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
@@ -43,6 +57,7 @@ class NeighbourList {
  private:
   void list_pairs(const ParticleSet& particles, double radius);
 
+  PeriodicBox box_;
   CellList cells_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;

@@ -25,11 +25,14 @@ struct PairConstants {
 /// Neighbour sources: the candidates of particle i.
 struct ListNeighbours {
   const NeighbourList& list;
+  const PeriodicBox& box() const { return list.periodic_box(); }
   std::span<const std::uint32_t> operator()(std::size_t i) const { return list.neighbours(i); }
 };
 
 struct AllNeighbours {  // brute force: every particle is a candidate (i == j has r = 0)
   std::vector<std::uint32_t> all;
+  PeriodicBox periodic;
+  const PeriodicBox& box() const { return periodic; }
   std::span<const std::uint32_t> operator()(std::size_t) const { return all; }
 };
 
@@ -106,12 +109,16 @@ inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K,
 /// next evaluation uses: the viscous stress lags one step, which keeps
 /// viscous scenes to a single pair pass (the bird's viscous stress,
 /// 2 mu |L| < 1 kPa, is below 1e-4 of its pressure). Viscous == false is a separate instantiation without
-/// any stress term, not a branch per pair.
-template <bool Viscous, class Neighbours>
+/// any stress term, not a branch per pair. Periodic == true takes x_i - x_j
+/// by minimum image across the periodic faces of the neighbours' box (a
+/// separate instantiation too, so a scene without periodic axes runs the
+/// plain difference).
+template <bool Viscous, bool Periodic, class Neighbours>
 void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours) {
   const std::size_t n = P.size();
   const double* pr2 = W.p_over_rho2.data();
   const double* volume = W.volume.data();
+  const PeriodicBox& box = neighbours.box();
 #pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
     Vec3 acc = Vec3::Zero();
@@ -121,7 +128,8 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
     const std::uint16_t mat_i = P.material[i];
     const Vec3 xi = P.x[i], vi = P.v[i];
     for (const std::uint32_t j : neighbours(i)) {
-      const Vec3 dx = xi - P.x[j];
+      Vec3 dx = xi - P.x[j];
+      if constexpr (Periodic) dx = box.minimum_image(dx);
       const double h = 0.5 * (hi + P.h[j]);
       const double f = gradient_factor(dx.squaredNorm(), h);
       if (f == 0.0) continue;
@@ -187,11 +195,17 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
     W.S_over_rho2.resize(n);
     W.S_next.resize(n);
     for (std::size_t i = 0; i < n; ++i) W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
-    force_pass<true>(P, K, W, neighbours);
+    if (neighbours.box().any())
+      force_pass<true, true>(P, K, W, neighbours);
+    else
+      force_pass<true, false>(P, K, W, neighbours);
     P.S.swap(W.S_next);
     ++counters.viscous_passes;
   } else {
-    force_pass<false>(P, K, W, neighbours);
+    if (neighbours.box().any())
+      force_pass<false, true>(P, K, W, neighbours);
+    else
+      force_pass<false, false>(P, K, W, neighbours);
     ++counters.inviscid_passes;
   }
 }
@@ -203,8 +217,8 @@ void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, cons
   run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours});
 }
 
-void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials) {
-  AllNeighbours all{std::vector<std::uint32_t>(particles.size())};
+void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials, const PeriodicBox& box) {
+  AllNeighbours all{std::vector<std::uint32_t>(particles.size()), box};
   std::iota(all.all.begin(), all.all.end(), 0u);
   RateWorkspace workspace;
   RateCounters counters;

@@ -5,6 +5,7 @@
 #include "sph/material.h"
 #include "sph/neighbour_list.h"
 #include "sph/particles.h"
+#include "sph/periodic_box.h"
 
 namespace foisph::sph {
 
@@ -30,12 +31,16 @@ struct RateWorkspace {
 /// across a density jump and conserves energy pair by pair. With a viscous
 /// material S is used from the particle set and replaced by the one from
 /// this evaluation's velocity gradient (one-step lag, one pair pass). Chooses the viscous kernel at compile time, once
-/// for the whole loop, when any material is viscous.
+/// for the whole loop, when any material is viscous. Separations
+/// x_i - x_j are minimum images across the periodic axes of
+/// neighbours.periodic_box().
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
                    RateWorkspace& workspace, RateCounters& counters);
 
 /// Same rates by brute force over all pairs, O(N^2): the reference for
-/// testing the neighbour-list loop.
-void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials);
+/// testing the neighbour-list loop. With periodic axes every pair is taken
+/// at its nearest image (the box must be at least two supports wide).
+void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials,
+                               const PeriodicBox& box = {});
 
 }  // namespace foisph::sph

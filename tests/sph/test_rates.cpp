@@ -131,12 +131,17 @@ ConservationSums conservation_sums(const ParticleSet& P) {
 }
 
 /// Runs both loops and compares every rate by id; returns the counters.
-RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed) {
+/// With periodic axes the converging flow is cut at the faces (particles
+/// there separate from their images), so the compression checks apply
+/// only without them.
+RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed,
+                                      const PeriodicBox& box = {}) {
   ParticleSet reference = make_particles(materials, seed);
   ParticleSet P = reference;
-  compute_rates_brute_force(reference, materials);
+  compute_rates_brute_force(reference, materials, box);
 
   NeighbourList list;
+  list.set_periodic_box(box);
   list.build(P, 0.2 * 1.2 * 2e-3);
   RateWorkspace workspace;
   RateCounters counters;
@@ -194,8 +199,10 @@ RateCounters compare_with_brute_force(const std::vector<Material>& materials, st
     compressing += P.drho[k] > 0.0;
     heating += P.m[k] * P.de[k];
   }
-  EXPECT_GT(compressing, 9 * n / 10);
-  EXPECT_GT(heating, 0.0);
+  if (!box.any()) {
+    EXPECT_GT(compressing, 9 * n / 10);
+    EXPECT_GT(heating, 0.0);
+  }
   return counters;
 }
 
@@ -211,6 +218,16 @@ TEST(Rates, NeighbourListMatchesBruteForceInviscid) {
   const RateCounters c = compare_with_brute_force(materials, 12);
   EXPECT_EQ(c.viscous_passes, 0u);
   EXPECT_EQ(c.inviscid_passes, 1u);
+}
+
+TEST(Rates, NeighbourListMatchesBruteForcePeriodic) {
+  // The particle box (x, y in [-12, 12] mm, z in [0, 20] mm) periodic on
+  // all three axes, and on x and y only: the particles next to a face pair
+  // with the images of those at the opposite face.
+  const PeriodicBox all_axes(Vec3(-12e-3, -12e-3, 0.0), Vec3(12e-3, 12e-3, 20e-3), {true, true, true});
+  const PeriodicBox x_and_y(Vec3(-12e-3, -12e-3, 0.0), Vec3(12e-3, 12e-3, 20e-3), {true, true, false});
+  EXPECT_EQ(compare_with_brute_force({water_like(0.0)}, 15, all_axes).inviscid_passes, 1u);
+  EXPECT_EQ(compare_with_brute_force({water_like(4e-3)}, 16, x_and_y).viscous_passes, 1u);
 }
 
 TEST(Rates, NeighbourListMatchesBruteForceTwoMaterials) {
