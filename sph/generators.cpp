@@ -12,6 +12,21 @@ namespace foisph::sph {
 namespace {
 constexpr double pi = std::numbers::pi;
 
+/// The lateral axes u, t of a body along unit w (w, u, t right-handed).
+void lateral_axes(const Vec3& w, Vec3& u, Vec3& t) {
+  const Vec3 helper = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
+  u = w.cross(helper).normalized();
+  t = w.cross(u);
+}
+
+/// Edges of a box divided into whole cells of about one pitch.
+Eigen::Array3i box_cells(const Vec3& size, double pitch) { return (size.array() / pitch).round().cast<int>().max(1); }
+
+void check_wall(double pitch, double h_max) {
+  if (!(pitch > 0.0)) throw std::invalid_argument("wall pitch must be > 0");
+  if (!(h_max > 0.0)) throw std::invalid_argument("wall smoothing length must be > 0");
+}
+
 /// Fills in D and L of the analytic shape from mass/density when not given.
 void size_body(const BodyGeometry& g, GeneratedBody& out) {
   const double volume_from_mass = g.density > 0.0 ? g.mass / g.density : 0.0;
@@ -90,7 +105,7 @@ GeneratedBody generate_body(const BodyGeometry& g) {
     // its face towards the direction of flight is centred on the nose.
     const Vec3 half = 0.5 * g.box_size;
     const Vec3 centre = g.nose - w.cwiseAbs().dot(half) * w;
-    const Eigen::Array3i n = (g.box_size.array() / g.pitch).round().cast<int>().max(1);
+    const Eigen::Array3i n = box_cells(g.box_size, g.pitch);
     const Vec3 step = g.box_size.array() / n.cast<double>();
     for (int k = 0; k < n.z(); ++k)
       for (int j = 0; j < n.y(); ++j)
@@ -98,9 +113,8 @@ GeneratedBody generate_body(const BodyGeometry& g) {
           body.x.push_back(centre - half + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z()));
   } else {
     // Local frame: w along the direction (nose first), u and t across it.
-    const Vec3 helper = std::abs(w.x()) < 0.9 ? Vec3::UnitX() : Vec3::UnitY();
-    const Vec3 u = w.cross(helper).normalized();
-    const Vec3 t = w.cross(u);
+    Vec3 u, t;
+    lateral_axes(w, u, t);
     const double half_width = 0.5 * body.diameter;
     const int n_lateral = static_cast<int>(std::ceil(half_width / g.pitch));
     const int n_depth = static_cast<int>(std::ceil(body.length / g.pitch));
@@ -118,6 +132,73 @@ GeneratedBody generate_body(const BodyGeometry& g) {
   if (body.x.empty()) throw std::invalid_argument("body is smaller than one pitch: no particle fits");
   body.particle_mass = g.mass / static_cast<double>(body.x.size());
   return body;
+}
+
+int wall_layers(double h_max, double pitch) {
+  check_wall(pitch, h_max);
+  return static_cast<int>(std::ceil(2.0 * h_max / pitch));
+}
+
+GeneratedWall generate_wall_plane(const Vec3& corner, const Vec3& normal, const Vec3& u_axis, double extent_u,
+                                  double extent_v, double pitch, double h_max) {
+  if (!(extent_u > 0.0 && extent_v > 0.0)) throw std::invalid_argument("wall plane extents must be > 0");
+  const Vec3 n = normal.normalized(), u = u_axis.normalized();
+  if (!(std::abs(n.dot(u)) < 1e-9)) throw std::invalid_argument("wall plane edge u must lie in the plane");
+  const Vec3 v = n.cross(u);
+  GeneratedWall wall;
+  wall.layers = wall_layers(h_max, pitch);
+  const int nu = std::max(1, static_cast<int>(std::round(extent_u / pitch)));
+  const int nv = std::max(1, static_cast<int>(std::round(extent_v / pitch)));
+  const double du = extent_u / nu, dv = extent_v / nv;
+  wall.particle_volume = du * dv * pitch;
+  for (int k = 0; k < wall.layers; ++k)
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i)
+        wall.x.push_back(corner + (i + 0.5) * du * u + (j + 0.5) * dv * v - (k + 0.5) * pitch * n);
+  return wall;
+}
+
+GeneratedWall generate_wall_box(const Vec3& lo, const Vec3& hi, double pitch, double h_max) {
+  const Vec3 size = hi - lo;
+  if (!(size.minCoeff() > 0.0)) throw std::invalid_argument("wall box needs hi > lo in every direction");
+  GeneratedWall wall;
+  wall.layers = wall_layers(h_max, pitch);
+  const Eigen::Array3i n = box_cells(size, pitch);
+  const Vec3 step = size.array() / n.cast<double>();
+  wall.particle_volume = step.prod();
+  const int L = wall.layers;
+  for (int k = -L; k < n.z() + L; ++k)
+    for (int j = -L; j < n.y() + L; ++j)
+      for (int i = -L; i < n.x() + L; ++i) {
+        const bool inside = i >= 0 && i < n.x() && j >= 0 && j < n.y() && k >= 0 && k < n.z();
+        if (!inside) wall.x.push_back(lo + Vec3((i + 0.5) * step.x(), (j + 0.5) * step.y(), (k + 0.5) * step.z()));
+      }
+  return wall;
+}
+
+GeneratedWall generate_wall_tube(const Vec3& nose, const Vec3& direction, double length, double diameter, double pitch,
+                                 double h_max) {
+  if (!(length > 0.0 && diameter > 0.0)) throw std::invalid_argument("wall tube length and diameter must be > 0");
+  GeneratedWall wall;
+  wall.layers = wall_layers(h_max, pitch);
+  wall.particle_volume = pitch * pitch * pitch;
+  const Vec3 w = direction.normalized();
+  Vec3 u, t;
+  lateral_axes(w, u, t);
+  const double R = 0.5 * diameter, R_out = R + wall.layers * pitch;
+  const int n_lateral = static_cast<int>(std::ceil(R_out / pitch));
+  const int n_depth = static_cast<int>(std::ceil(length / pitch));
+  for (int k = 0; k < n_depth; ++k) {
+    const double z = (k + 0.5) * pitch;
+    for (int j = -n_lateral; j < n_lateral; ++j) {
+      const double b = (j + 0.5) * pitch;
+      for (int i = -n_lateral; i < n_lateral; ++i) {
+        const double a = (i + 0.5) * pitch, r2 = a * a + b * b;
+        if (r2 > R * R && r2 <= R_out * R_out) wall.x.push_back(nose - z * w + a * u + b * t);
+      }
+    }
+  }
+  return wall;
 }
 
 }  // namespace foisph::sph

@@ -43,4 +43,37 @@ GeneratedBody generate_body(const BodyGeometry& geometry);
 
 const char* shape_name(Shape shape);
 
+/// Boundary-particle wall layers (Adami, Hu & Adams 2012, J. Comput. Phys.
+/// 231, 7057-7075, Sec. 2.3): fixed particles on the fluid's lattice,
+/// continued beyond the wall surface for as many layers as fill the kernel
+/// support of a fluid particle at the wall.
+struct GeneratedWall {
+  std::vector<Vec3> x;
+  double particle_volume = 0.0;  ///< m^3, the lattice cell (wall mass = rho0 x this)
+  int layers = 0;
+};
+
+/// Layers that fill the kernel support 2 h_max beside a wall: ceil(2 h_max / pitch).
+int wall_layers(double h_max, double pitch);
+
+/// A plane wall: the rectangle with corner `corner` and edges extent_u
+/// along unit u and extent_v along v = normal x u, each divided into whole
+/// cells of about one pitch (as a box body's faces); the fluid is on the
+/// +normal side and layer k lies (k + 1/2) pitch below the surface.
+GeneratedWall generate_wall_plane(const Vec3& corner, const Vec3& normal, const Vec3& u, double extent_u,
+                                  double extent_v, double pitch, double h_max);
+
+/// A closed box wall around the inner box [lo, hi], on the lattice of a box
+/// body of that size (edges in whole cells of about one pitch): every
+/// lattice point within `layers` cells outside the box, edges and corners
+/// included.
+GeneratedWall generate_wall_box(const Vec3& lo, const Vec3& hi, double pitch, double h_max);
+
+/// A tube of circular cross-section (inner diameter `diameter`) around the
+/// lattice of a cylinder body with the same nose, direction and pitch: the
+/// lattice points with R < r <= R + layers pitch over the cylinder's depth
+/// cells (open ends).
+GeneratedWall generate_wall_tube(const Vec3& nose, const Vec3& direction, double length, double diameter, double pitch,
+                                 double h_max);
+
 }  // namespace foisph::sph

@@ -39,40 +39,73 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
   x_at_build_ = x_at_build;
 }
 
-void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
-  const std::size_t n = particles.size();
-  cells_.build(particles.x, radius, box_);  // bins the particles in their current order
+namespace {
+/// Compressed-row lists, for each query point, of the points `from` within
+/// radius (cells: a cell list binned over `from` with cells at least radius
+/// wide); exclude_self drops j == i when queries and from are one set.
+/// One pass over fixed blocks of query points, each filling its own
+/// buffer; the blocks are joined in order, so the list does not depend on
+/// the thread count. The 27 cells are visited in increasing cell index and
+/// sorted points are sorted by cell, so each point's neighbours come out in
+/// increasing index (memory order) without a sort.
+void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, const CellList& cells,
+                 const PeriodicBox& box, double radius, bool exclude_self, std::vector<std::size_t>& offsets,
+                 std::vector<std::uint32_t>& indices) {
+  const std::size_t n = queries.size();
   const double radius2 = radius * radius;
-  // One pass over fixed blocks of particles, each filling its own buffer;
-  // the blocks are joined in order, so the list does not depend on the
-  // thread count. The 27 cells are visited in increasing cell index and
-  // the particles are sorted by cell, so each particle's neighbours come
-  // out in increasing index (memory order) without a sort.
   constexpr std::size_t kBlock = 512;
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
   std::vector<std::vector<std::uint32_t>> block_indices(n_blocks);
   std::vector<std::uint32_t> counts(n, 0);
-  const bool periodic = box_.any();
+  const bool periodic = box.any();
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::size_t b = 0; b < n_blocks; ++b) {
     std::vector<std::uint32_t>& out = block_indices[b];
     out.reserve(kBlock * 96);
     for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-      const Vec3 xi = particles.x[i];
+      const Vec3 xi = queries[i];
       const std::size_t before = out.size();
-      cells_.for_each_candidate(xi, [&](std::uint32_t j) {
-        const Vec3 d = particles.x[j] - xi;
-        if (j != i && (periodic ? box_.minimum_image(d) : d).squaredNorm() < radius2) out.push_back(j);
+      cells.for_each_candidate(xi, [&](std::uint32_t j) {
+        const Vec3 d = from[j] - xi;
+        if ((!exclude_self || j != i) && (periodic ? box.minimum_image(d) : d).squaredNorm() < radius2)
+          out.push_back(j);
       });
       counts[i] = static_cast<std::uint32_t>(out.size() - before);
     }
   }
-  offsets_.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) offsets_[i + 1] = offsets_[i] + counts[i];
-  indices_.resize(offsets_[n]);
+  offsets.assign(n + 1, 0);
+  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + counts[i];
+  indices.resize(offsets[n]);
 #pragma omp parallel for schedule(static)
   for (std::size_t b = 0; b < n_blocks; ++b)
-    std::copy(block_indices[b].begin(), block_indices[b].end(), indices_.begin() + offsets_[b * kBlock]);
+    std::copy(block_indices[b].begin(), block_indices[b].end(), indices.begin() + offsets[b * kBlock]);
+}
+}  // namespace
+
+void NeighbourList::set_walls(std::span<const Vec3> x, double h_max) {
+  wall_x_.assign(x.begin(), x.end());
+  wall_h_max_ = h_max;
+  offsets_.clear();  // the next needs_rebuild asks for a build
+}
+
+void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
+  cells_.build(particles.x, radius, box_);  // bins the particles in their current order
+  list_within(particles.x, particles.x, cells_, box_, radius, true, offsets_, indices_);
+  wall_offsets_.clear();
+  wall_indices_.clear();
+  fluid_offsets_.clear();
+  fluid_indices_.clear();
+  if (wall_x_.empty()) return;
+  // A fluid-wall pair has h = (h_f + h_w)/2 <= max(h_f, h_w).
+  const double wall_radius = std::max(radius, Kernel3D::kSupport * wall_h_max_ + skin_);
+  box_.check_width(wall_radius);
+  CellList wall_cells;
+  wall_cells.build(wall_x_, wall_radius, box_);
+  list_within(particles.x, wall_x_, wall_cells, box_, wall_radius, false, wall_offsets_, wall_indices_);
+  CellList wider_fluid_cells;
+  if (wall_radius > radius) wider_fluid_cells.build(particles.x, wall_radius, box_);
+  list_within(wall_x_, particles.x, wall_radius > radius ? wider_fluid_cells : cells_, box_, wall_radius, false,
+              fluid_offsets_, fluid_indices_);
 }
 
 bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {
@@ -103,6 +136,15 @@ bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {
     if (max_fraction >= 0.25) return true;
   }
   const double h_growth = std::max(0.0, max_of(particles.h) - h_max_at_build_);
+  if (!wall_x_.empty()) {
+    // Walls never move: a fluid-wall pair closes by the fluid particle's
+    // own displacement, rigid flight included.
+    double max_abs2 = 0.0;
+#pragma omp parallel for reduction(max : max_abs2) schedule(static)
+    for (std::size_t i = 0; i < n; ++i)
+      max_abs2 = std::max(max_abs2, box_.minimum_image(particles.x[i] - x_at_build_[i]).squaredNorm());
+    if (std::sqrt(max_abs2) + Kernel3D::kSupport * h_growth >= skin_) return true;
+  }
   return 2.0 * std::sqrt(max_rel2) + Kernel3D::kSupport * h_growth >= skin_;
 }
 

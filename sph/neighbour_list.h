@@ -46,6 +46,26 @@ class NeighbourList {
   /// minimum-image displacement would be ambiguous).
   bool needs_rebuild(const ParticleSet& particles) const;
 
+  /// Fixed boundary particles (sph/wall_particles.h) to list beside the
+  /// fluid pairs: each build or restore also lists, for every fluid
+  /// particle, the wall particles within its radius, and for every wall
+  /// particle the fluid particles within it (the radius covers
+  /// 2 max(h_max, wall h_max) + skin); needs_rebuild then also watches each
+  /// particle's own displacement. Takes effect at the next build.
+  void set_walls(std::span<const Vec3> x, double h_max);
+
+  /// Wall particles near fluid particle i (empty without walls).
+  std::span<const std::uint32_t> walls_near(std::size_t i) const {
+    if (wall_offsets_.empty()) return {};
+    return {wall_indices_.data() + wall_offsets_[i], wall_indices_.data() + wall_offsets_[i + 1]};
+  }
+  /// Fluid particles near wall particle w.
+  std::span<const std::uint32_t> fluid_near_wall(std::size_t w) const {
+    if (fluid_offsets_.empty()) return {};
+    return {fluid_indices_.data() + fluid_offsets_[w], fluid_indices_.data() + fluid_offsets_[w + 1]};
+  }
+  std::size_t n_wall_particles() const { return wall_x_.size(); }
+
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
   }
@@ -62,6 +82,10 @@ class NeighbourList {
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;
   std::vector<Vec3> x_at_build_;
+  std::vector<Vec3> wall_x_;
+  double wall_h_max_ = 0.0;
+  std::vector<std::size_t> wall_offsets_, fluid_offsets_;  // fluid -> walls, walls -> fluid
+  std::vector<std::uint32_t> wall_indices_, fluid_indices_;
   double h_max_at_build_ = 0.0;
   double skin_ = 0.0;
   std::size_t n_builds_ = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <stdexcept>
 
 #include "sph/kernel.h"
 
@@ -26,13 +27,17 @@ struct PairConstants {
 struct ListNeighbours {
   const NeighbourList& list;
   const PeriodicBox& box() const { return list.periodic_box(); }
+  std::span<const std::uint32_t> walls(std::size_t i) const { return list.walls_near(i); }
+  std::span<const std::uint32_t> fluid(std::size_t w) const { return list.fluid_near_wall(w); }
   std::span<const std::uint32_t> operator()(std::size_t i) const { return list.neighbours(i); }
 };
 
 struct AllNeighbours {  // brute force: every particle is a candidate (i == j has r = 0)
-  std::vector<std::uint32_t> all;
+  std::vector<std::uint32_t> all, all_walls;
   PeriodicBox periodic;
   const PeriodicBox& box() const { return periodic; }
+  std::span<const std::uint32_t> walls(std::size_t) const { return all_walls; }
+  std::span<const std::uint32_t> fluid(std::size_t) const { return all; }
   std::span<const std::uint32_t> operator()(std::size_t) const { return all; }
 };
 
@@ -47,17 +52,58 @@ inline double gradient_factor(double r2, double h) {
 }
 
 /// Monaghan artificial viscosity Pi_ij (Eq. 54; 0.01 h^2 regulariser, the
-/// standard value the spec adopts), active only for approaching pairs.
-inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K, std::size_t i, std::size_t j,
-                                   const Vec3& dx, const Vec3& dv, double h) {
+/// standard value the spec adopts), active only for approaching pairs; a,
+/// b, c and rho are the pair's means.
+inline double monaghan_viscosity(double a, double b, double c_mean, double rho_mean, const Vec3& dx, const Vec3& dv,
+                                 double h) {
   const double vr = dv.dot(dx);
   if (vr >= 0.0) return 0.0;
   const double mu = h * vr / (dx.squaredNorm() + 0.01 * h * h);
+  return (-a * c_mean * mu + b * mu * mu) / rho_mean;
+}
+
+inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K, std::size_t i, std::size_t j,
+                                   const Vec3& dx, const Vec3& dv, double h) {
+  if (dv.dot(dx) >= 0.0) return 0.0;
   const double a = 0.5 * (K.av_a[P.material[i]] + K.av_a[P.material[j]]);
   const double b = 0.5 * (K.av_b[P.material[i]] + K.av_b[P.material[j]]);
-  const double c_mean = 0.5 * (P.c[i] + P.c[j]);
-  const double rho_mean = 0.5 * (P.rho[i] + P.rho[j]);
-  return (-a * c_mean * mu + b * mu * mu) / rho_mean;
+  return monaghan_viscosity(a, b, 0.5 * (P.c[i] + P.c[j]), 0.5 * (P.rho[i] + P.rho[j]), dx, dv, h);
+}
+
+/// One fluid-wall pair (fluid i, wall particle w), Adami et al. 2012: the
+/// wall particle enters the same-material form of Eq. 53 with its
+/// extrapolated p_w and rho_w (update_wall_state),
+///   T_iw g = -(p_i/rho_i^2 + p_w/rho_w^2 + Pi_iw) grad_i W_iw,
+/// Pi_iw from v_i - v_w with the no-slip velocity v_w and the fluid's
+/// Monaghan coefficients; a free-slip wall has no viscous term (Pi = 0, no
+/// viscous stress). The viscous stress of a no-slip pair takes the wall's
+/// stress equal to the fluid particle's (S_w = S_i, no stress jump across
+/// the wall surface): (S_i/rho_i^2 + S_i/rho_w^2) g.
+struct WallPair {
+  Vec3 grad, dv_viscous, Tg;
+};
+
+template <bool Viscous, bool Periodic>
+inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W, const WallParticles& B,
+                      const PeriodicBox& box, std::size_t i, std::size_t w, WallPair& out) {
+  Vec3 dx = P.x[i] - B.x[w];
+  if constexpr (Periodic) dx = box.minimum_image(dx);
+  const double h = 0.5 * (P.h[i] + B.h[w]);
+  const double f = gradient_factor(dx.squaredNorm(), h);
+  if (f == 0.0) return false;
+  out.grad = f * dx;
+  out.dv_viscous = P.v[i] - B.v_viscous[w];
+  double Pi = 0.0;
+  if (B.no_slip[w]) {
+    const std::uint16_t mat = P.material[i];
+    Pi = monaghan_viscosity(K.av_a[mat], K.av_b[mat], 0.5 * (P.c[i] + B.c[w]), 0.5 * (P.rho[i] + B.rho[w]), dx,
+                            out.dv_viscous, h);
+  }
+  out.Tg = -(W.p_over_rho2[i] + W.wall_p_over_rho2[w] + Pi) * out.grad;
+  if constexpr (Viscous) {
+    if (B.no_slip[w]) out.Tg.noalias() += (W.S_over_rho2[i] + P.S[i] / (B.rho[w] * B.rho[w])) * out.grad;
+  }
+  return true;
 }
 
 /// Momentum, energy and continuity in one pass (Eq. 52, Eq. 53 and its
@@ -113,8 +159,17 @@ inline double artificial_viscosity(const ParticleSet& P, const PairConstants& K,
 /// by minimum image across the periodic faces of the neighbours' box (a
 /// separate instantiation too, so a scene without periodic axes runs the
 /// plain difference).
+///
+/// Wall pairs (wall_pair above) add m_w T_iw g to dv_i; to drho_i
+/// rho_i (m_w/rho_w) (v_i - v_wall) . g, the wall's prescribed velocity: the
+/// surface moves with the wall (Adami et al. 2012 use the no-slip velocity
+/// in the viscous terms only); and to de_i -m_w (v_i - v_wall) . T_iw g, so
+/// that the fluid's energy changes by exactly the work of the wall's force
+/// at the wall's velocity (zero for a fixed wall), and a no-slip pair adds
+/// -(m_w/rho_w) (v_i - v_w) (x) g to the velocity gradient of S_i only.
 template <bool Viscous, bool Periodic, class Neighbours>
-void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours) {
+void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours,
+                const WallParticles* walls) {
   const std::size_t n = P.size();
   const double* pr2 = W.p_over_rho2.data();
   const double* volume = W.volume.data();
@@ -166,22 +221,72 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
         div_interface += (2.0 * share - 1.0) * volume[j] * vg;
       }
     }
+    double div_wall = 0.0;
+    Mat3 L_wall = Mat3::Zero();
+    if (walls) {
+      const WallParticles& B = *walls;
+      for (const std::uint32_t w : neighbours.walls(i)) {
+        WallPair q;
+        if (!wall_pair<Viscous, Periodic>(P, K, W, B, box, i, w, q)) continue;
+        const Vec3 dv_wall = vi - B.v_wall[w];
+        acc += B.m[w] * q.Tg;
+        de -= B.m[w] * dv_wall.dot(q.Tg);
+        div_wall += W.wall_volume[w] * dv_wall.dot(q.grad);
+        if constexpr (Viscous) {
+          if (B.no_slip[w]) L_wall.noalias() -= (W.wall_volume[w] * q.dv_viscous) * q.grad.transpose();
+        }
+      }
+    }
     P.a[i] = acc;
     P.de[i] = de;
     if constexpr (Viscous) {
       P.drho[i] = P.rho[i] * (div_interface - L.trace());
+      if (walls) {
+        P.drho[i] += P.rho[i] * div_wall;
+        L += L_wall;
+      }
       const double mu = K.viscosity[P.material[i]];
       const Mat3 D = 0.5 * (L + L.transpose());
       W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
     } else {
       P.drho[i] = P.rho[i] * (div + div_interface);
+      if (walls) P.drho[i] += P.rho[i] * div_wall;
     }
   }
 }
 
+/// The fluid's force on each wall particle, -sum_f m_f m_w T_fw g (the
+/// pair forces of force_pass with the opposite sign), and its sum per wall
+/// in wall-particle order. Runs before S is replaced, with the stress the
+/// force pass used.
+template <bool Viscous, bool Periodic, class Neighbours>
+void wall_force_pass(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W, const Neighbours& neighbours,
+                     WallParticles& B) {
+  const std::size_t n = B.size();
+  const PeriodicBox& box = neighbours.box();
+#pragma omp parallel for schedule(static)
+  for (std::size_t w = 0; w < n; ++w) {
+    Vec3 force = Vec3::Zero();
+    for (const std::uint32_t f : neighbours.fluid(w)) {
+      WallPair q;
+      if (wall_pair<Viscous, Periodic>(P, K, W, B, box, f, w, q)) force -= P.m[f] * q.Tg;
+    }
+    B.force[w] = B.m[w] * force;
+  }
+  B.wall_force.assign(B.walls.size(), Vec3::Zero());
+  for (std::size_t w = 0; w < n; ++w) B.wall_force[B.wall[w]] += B.force[w];
+}
+
+template <bool Viscous, bool Periodic, class Neighbours>
+void pair_passes(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours,
+                 WallParticles* walls) {
+  force_pass<Viscous, Periodic>(P, K, W, neighbours, walls);
+  if (walls) wall_force_pass<Viscous, Periodic>(P, K, W, neighbours, *walls);
+}
+
 template <class Neighbours>
 void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWorkspace& W, RateCounters& counters,
-                 const Neighbours& neighbours) {
+                 const Neighbours& neighbours, WallParticles* walls) {
   const PairConstants K(materials);
   const std::size_t n = P.size();
   W.p_over_rho2.resize(n);
@@ -190,22 +295,33 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
     W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
     W.volume[i] = P.m[i] / P.rho[i];
   }
+  if (walls && walls->empty()) walls = nullptr;
+  if (walls) {
+    const WallParticles& B = *walls;
+    W.wall_p_over_rho2.resize(B.size());
+    W.wall_volume.resize(B.size());
+    for (std::size_t w = 0; w < B.size(); ++w) {
+      W.wall_p_over_rho2[w] = B.p[w] / (B.rho[w] * B.rho[w]);
+      W.wall_volume[w] = B.m[w] / B.rho[w];
+    }
+  }
   const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
+  const bool periodic = neighbours.box().any();
   if (viscous) {
     W.S_over_rho2.resize(n);
     W.S_next.resize(n);
     for (std::size_t i = 0; i < n; ++i) W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
-    if (neighbours.box().any())
-      force_pass<true, true>(P, K, W, neighbours);
+    if (periodic)
+      pair_passes<true, true>(P, K, W, neighbours, walls);
     else
-      force_pass<true, false>(P, K, W, neighbours);
+      pair_passes<true, false>(P, K, W, neighbours, walls);
     P.S.swap(W.S_next);
     ++counters.viscous_passes;
   } else {
-    if (neighbours.box().any())
-      force_pass<false, true>(P, K, W, neighbours);
+    if (periodic)
+      pair_passes<false, true>(P, K, W, neighbours, walls);
     else
-      force_pass<false, false>(P, K, W, neighbours);
+      pair_passes<false, false>(P, K, W, neighbours, walls);
     ++counters.inviscid_passes;
   }
 }
@@ -214,15 +330,25 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
 
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
                    RateWorkspace& workspace, RateCounters& counters) {
-  run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours});
+  run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours}, nullptr);
 }
 
-void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials, const PeriodicBox& box) {
-  AllNeighbours all{std::vector<std::uint32_t>(particles.size()), box};
+void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
+                   RateWorkspace& workspace, RateCounters& counters, WallParticles& walls) {
+  if (neighbours.n_wall_particles() != walls.size())
+    throw std::invalid_argument("compute_rates: the neighbour list was given other walls (set_walls)");
+  run_kernels(particles, materials, workspace, counters, ListNeighbours{neighbours}, &walls);
+}
+
+void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials, const PeriodicBox& box,
+                               WallParticles* walls) {
+  AllNeighbours all{std::vector<std::uint32_t>(particles.size()), std::vector<std::uint32_t>(walls ? walls->size() : 0),
+                    box};
   std::iota(all.all.begin(), all.all.end(), 0u);
+  std::iota(all.all_walls.begin(), all.all_walls.end(), 0u);
   RateWorkspace workspace;
   RateCounters counters;
-  run_kernels(particles, materials, workspace, counters, all);
+  run_kernels(particles, materials, workspace, counters, all, walls);
 }
 
 }  // namespace foisph::sph

@@ -6,6 +6,7 @@
 #include "sph/neighbour_list.h"
 #include "sph/particles.h"
 #include "sph/periodic_box.h"
+#include "sph/wall_particles.h"
 
 namespace foisph::sph {
 
@@ -21,6 +22,7 @@ struct RateCounters {
 struct RateWorkspace {
   std::vector<double> p_over_rho2, volume;
   std::vector<Mat3> S_over_rho2, S_next;
+  std::vector<double> wall_p_over_rho2, wall_volume;  ///< p_w/rho_w^2, m_w/rho_w
 };
 
 /// Fills drho, a and de of every particle: continuity density (Eq. 52),
@@ -37,10 +39,20 @@ struct RateWorkspace {
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
                    RateWorkspace& workspace, RateCounters& counters);
 
+/// The same with boundary-particle walls (Adami, Hu & Adams 2012): the
+/// fluid also sees the wall particles listed by neighbours (set_walls)
+/// with the state update_wall_state extrapolated this evaluation (pair
+/// forms in rates.cpp), and walls.force / walls.wall_force receive the
+/// fluid's force on each wall particle and on each wall (minus the sum of
+/// the wall-pair forces on the fluid). Throws std::invalid_argument if the
+/// list holds a different number of wall particles.
+void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
+                   RateWorkspace& workspace, RateCounters& counters, WallParticles& walls);
+
 /// Same rates by brute force over all pairs, O(N^2): the reference for
 /// testing the neighbour-list loop. With periodic axes every pair is taken
 /// at its nearest image (the box must be at least two supports wide).
 void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials,
-                               const PeriodicBox& box = {});
+                               const PeriodicBox& box = {}, WallParticles* walls = nullptr);
 
 }  // namespace foisph::sph
