@@ -18,8 +18,12 @@
 // - no-slip against free-slip (Adami Sec. 2.3): a fluid sliding at U past a
 //   no-slip wall sees v_w = -U and is dragged (Monaghan viscosity active),
 //   past a free-slip wall it feels no tangential force (1e-12 of the
-//   normal force).
+//   normal force);
+// - Eq. 27's body-force term: a hydrostatic profile is continued linearly
+//   into the wall (exact for a linear field, 1e-12);
+// - results independent of the thread count (bit for bit).
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -250,6 +254,49 @@ TEST(Walls, BlockAtRestPressesOnTheWallWithPressureTimesArea) {
     EXPECT_LE((s.P.a[k] - reference.a[i]).norm(), tol_a) << "particle id " << i;
   }
   EXPECT_LE((brute_walls.wall_force[0] - F).norm(), 1e-12 * F.norm());
+}
+
+TEST(Walls, WallPressureContinuesTheHydrostaticProfile) {
+  // Adami Eq. 27 with gravity g = -9.81 z: for the hydrostatic fluid
+  // p_f = p0 + rho g (H - z_f) the extrapolated wall pressure is the same
+  // linear profile at the wall particle, p0 + rho g (H - z_w) (exact for a
+  // linear field: 1e-12 of p0).
+  const std::vector<Material> materials{air()};
+  BlockOnWall s(WallSlip::NoSlip, Vec3::Zero());
+  const double g = 9.81, H = 8 * kPitch;
+  for (std::size_t i = 0; i < s.P.size(); ++i)
+    s.P.e[i] = (kP + kRho * g * (H - s.P.x[i].z())) / ((kGamma - 1.0) * kRho);
+  s.list.build(s.P, kSkin);
+  EosCounters eos_counters;
+  update_pressure(s.P, materials, eos_counters);
+  update_wall_state(s.walls, s.P, s.list, materials, Vec3(0.0, 0.0, -g));
+  std::size_t checked = 0;
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    if (s.list.fluid_near_wall(w).empty()) continue;
+    EXPECT_NEAR(s.walls.p[w], kP + kRho * g * (H - s.walls.x[w].z()), 1e-12 * kP) << "wall particle " << w;
+    ++checked;
+  }
+  EXPECT_GT(checked, 0u);
+}
+
+TEST(Walls, RatesDoNotDependOnTheThreadCount) {
+  // The sliding block on a no-slip floor with 1 and 3 threads: every rate
+  // and the wall force bit for bit (each particle and wall particle is
+  // written by one gather, the per-wall sum runs in particle order).
+  const std::vector<Material> materials{air()};
+  BlockOnWall one(WallSlip::NoSlip, Vec3(10.0, 0.0, -2.0)), three(WallSlip::NoSlip, Vec3(10.0, 0.0, -2.0));
+  RateWorkspace w1, w3;
+  evaluate(one.P, one.list, one.walls, materials, w1);
+  const int threads = omp_get_max_threads();
+  omp_set_num_threads(3);
+  evaluate(three.P, three.list, three.walls, materials, w3);
+  omp_set_num_threads(threads);
+  for (std::size_t i = 0; i < one.P.size(); ++i) {
+    ASSERT_EQ(one.P.a[i], three.P.a[i]);
+    ASSERT_EQ(one.P.drho[i], three.P.drho[i]);
+    ASSERT_EQ(one.P.de[i], three.P.de[i]);
+  }
+  EXPECT_EQ(one.walls.wall_force[0], three.walls.wall_force[0]);
 }
 
 TEST(Walls, NoSlipDragsAndFreeSlipDoesNot) {
