@@ -5,6 +5,7 @@
 
 #include "sph/cell_list.h"
 #include "sph/particles.h"
+#include "sph/periodic_box.h"
 
 namespace foisph::sph {
 
@@ -14,6 +15,15 @@ namespace foisph::sph {
 /// loop over i writes only particle i (thread-count independent results).
 class NeighbourList {
  public:
+  /// The box whose periodic axes the search wraps across; takes effect at
+  /// the next build or restore, which throw std::invalid_argument if a
+  /// periodic axis is narrower than two neighbour radii (2 (2 h_max + skin)).
+  /// With periodic axes, pairs across a periodic face are listed too, and
+  /// the rate loops take their minimum-image separation from this box (the
+  /// list stores indices only).
+  void set_periodic_box(const PeriodicBox& box) { box_ = box; }
+  const PeriodicBox& periodic_box() const { return box_; }
+
   /// Sorts the particles by cell (permuting every array of `particles`),
   /// then lists all pairs closer than 2 h_max + skin.
   void build(ParticleSet& particles, double skin);
@@ -29,8 +39,32 @@ class NeighbourList {
 
   /// True when some pair may have come inside the kernel support without
   /// being listed: relative displacement since the build plus the growth
-  /// of h_max has used up the skin.
+  /// of h_max has used up the skin. Displacements are taken by minimum
+  /// image, so a particle wrapped across a periodic face has moved by its
+  /// step, not by the box length; a particle that has moved a quarter of the
+  /// box along a periodic axis forces a rebuild (beyond half the box a
+  /// minimum-image displacement would be ambiguous).
   bool needs_rebuild(const ParticleSet& particles) const;
+
+  /// Fixed boundary particles (sph/wall_particles.h) to list beside the
+  /// fluid pairs: each build or restore also lists, for every fluid
+  /// particle, the wall particles within its radius, and for every wall
+  /// particle the fluid particles within it (the radius covers
+  /// 2 max(h_max, wall h_max) + skin); needs_rebuild then also watches each
+  /// particle's own displacement. Takes effect at the next build.
+  void set_walls(std::span<const Vec3> x, double h_max);
+
+  /// Wall particles near fluid particle i (empty without walls).
+  std::span<const std::uint32_t> walls_near(std::size_t i) const {
+    if (wall_offsets_.empty()) return {};
+    return {wall_indices_.data() + wall_offsets_[i], wall_indices_.data() + wall_offsets_[i + 1]};
+  }
+  /// Fluid particles near wall particle w.
+  std::span<const std::uint32_t> fluid_near_wall(std::size_t w) const {
+    if (fluid_offsets_.empty()) return {};
+    return {fluid_indices_.data() + fluid_offsets_[w], fluid_indices_.data() + fluid_offsets_[w + 1]};
+  }
+  std::size_t n_wall_particles() const { return wall_x_.size(); }
 
   std::span<const std::uint32_t> neighbours(std::size_t i) const {
     return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
@@ -43,10 +77,15 @@ class NeighbourList {
  private:
   void list_pairs(const ParticleSet& particles, double radius);
 
+  PeriodicBox box_;
   CellList cells_;
   std::vector<std::size_t> offsets_;
   std::vector<std::uint32_t> indices_;
   std::vector<Vec3> x_at_build_;
+  std::vector<Vec3> wall_x_;
+  double wall_h_max_ = 0.0;
+  std::vector<std::size_t> wall_offsets_, fluid_offsets_;  // fluid -> walls, walls -> fluid
+  std::vector<std::uint32_t> wall_indices_, fluid_indices_;
   double h_max_at_build_ = 0.0;
   double skin_ = 0.0;
   std::size_t n_builds_ = 0;
