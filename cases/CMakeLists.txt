@@ -12,6 +12,11 @@ target_link_libraries(foisph_scene PUBLIC foisph_schema foisph_eos_keys foisph_s
   foisph_shells_keys foisph_ingestion_keys foisph_sph)
 target_include_directories(foisph_scene PUBLIC ${PROJECT_SOURCE_DIR})
 
+# The typed summary.json record, also read by the tools (nlohmann_json only).
+add_library(foisph_run_summary run_summary.cpp)
+target_include_directories(foisph_run_summary PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(foisph_run_summary PUBLIC nlohmann_json::nlohmann_json)
+
 add_library(foisph_cases
   particle_snapshots.cpp
   preload_file.cpp
@@ -25,5 +30,5 @@ add_library(foisph_cases
   simulation.cpp
 )
 target_include_directories(foisph_cases PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(foisph_cases PUBLIC foisph_scene foisph_contact foisph_sph foisph_ingestion
+target_link_libraries(foisph_cases PUBLIC foisph_run_summary foisph_scene foisph_contact foisph_sph foisph_ingestion
   nlohmann_json::nlohmann_json PRIVATE HDF5::HDF5)

@@ -126,12 +126,12 @@ void RunOutput::finish(const Simulation& sim, const std::string& status, const s
     sim.probes()[k].write_history_csv((dir_ / (name + "_ingestion.csv")).string());
     sim.probes()[k].grid().write((dir_ / (name + "_ingestion.vdb")).string(), {{"units", "kg"}, {"probe", name}});
   }
-  nlohmann::json summary = sim.summary();
-  summary["status"] = status;
-  if (!reason.empty()) summary["reason"] = reason;
-  summary["snapshots"] = snapshots_ ? snapshots_->count() : 0;
+  RunSummary summary = sim.run_summary();
+  summary.status = status;
+  if (!reason.empty()) summary.reason = reason;
+  summary.snapshots = snapshots_ ? snapshots_->count() : 0;
   if (summary_hook) summary_hook(summary, sim);
-  write_json_atomically(dir_ / "summary.json", summary);
+  write_json_atomically(dir_ / "summary.json", to_json(summary));
 }
 
 }  // namespace foisph::cases

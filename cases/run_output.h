@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/run_summary.h"
+
 #include "cases/scene_identity.h"
 
 namespace foisph::cases {
@@ -43,7 +45,7 @@ class RunOutput {
 
   /// Called with the summary before it is written, to add figures
   /// computed outside cases/ (e.g. the filtered peak force).
-  std::function<void(nlohmann::json&, const Simulation&)> summary_hook;
+  std::function<void(RunSummary&, const Simulation&)> summary_hook;
   /// Called after every step (progress display, interrupt checks); may
   /// throw RunAborted to stop the run cleanly.
   std::function<void(const Simulation&)> on_step;

@@ -27,7 +27,6 @@ namespace {
 
 Vec3 to_vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-
 template <class T>
 std::size_t index_of(const std::vector<T>& items, const std::string& name, const char* what) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -193,7 +192,8 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     if (shells && shells->find(c.master) >= 0) continue;  // particle-shell: the shell contact stage's
     const std::size_t wi = index_of(walls, c.master, "wall");
-    wall_contacts.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
+    wall_contacts.push_back(
+        {wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
   }
 
   neighbours_ = add(std::make_unique<NeighbourSearchStage>(scene_.run.neighbour_skin * h0_max));
@@ -343,41 +343,47 @@ void Simulation::run(RunOutput* output) {
   if (output) timed(output_seconds_, [&] { output->finish(*this, "ok", ""); });
 }
 
-nlohmann::json Simulation::summary() const {
-  nlohmann::json j;
+RunSummary Simulation::run_summary() const {
+  RunSummary s;
   const History& H = history_;
-  j["scene"] = scene_.path;
-  j["name"] = scene_.run.name;
-  j["particles"] = particles_.size();
-  j["steps"] = state_.steps;
-  j["wall_s"] = state_.wall_seconds;
+  s.scene = scene_.path;
+  s.name = scene_.run.name;
+  s.particles = particles_.size();
+  s.steps = state_.steps;
+  s.wall_s = state_.wall_seconds;
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
-  j["cpu_s"] = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
-               1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  s.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
+            1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
   const double particle_steps = static_cast<double>(state_.steps) * static_cast<double>(particles_.size());
-  j["ns_per_particle_step"] = particle_steps > 0 ? 1e9 * state_.wall_seconds / particle_steps : 0.0;
-  j["sim_time_s"] = state_.time;
-  j["mass_kg"] = state_.initial_mass;
-  j["momentum_Ns"] = state_.initial_momentum.norm();
-  j["impulse_Ns"] = impulse(H.force, H.dt);
-  j["peak_force_N"] = H.force.empty() ? 0.0 : *std::max_element(H.force.begin(), H.force.end());
-  j["peak_force_window_s"] = scene_.output.peak_window;
-  j["peak_force_windowed_N"] = peak_windowed_mean(H.force, H.dt, scene_.output.peak_window);
-  double p_wall = 0.0;
+  s.ns_per_particle_step = particle_steps > 0 ? 1e9 * state_.wall_seconds / particle_steps : 0.0;
+  for (std::size_t k = 0; k < stages_.size(); ++k) s.stage_seconds[stages_[k]->name()] = stage_seconds_[k];
+  s.stage_seconds["integration"] = integration_seconds_;
+  s.stage_seconds["output"] = output_seconds_;
+  s.sim_time_s = state_.time;
+  s.mass_kg = state_.initial_mass;
+  s.momentum_Ns = state_.initial_momentum.norm();
+  s.impulse_Ns = impulse(H.force, H.dt);
+  s.peak_force_N = H.force.empty() ? 0.0 : *std::max_element(H.force.begin(), H.force.end());
+  s.peak_force_window_s = scene_.output.peak_window;
+  s.peak_force_windowed_N = peak_windowed_mean(H.force, H.dt, scene_.output.peak_window);
   for (const auto& series : H.wall_disc_pressure)
-    for (double p : series) p_wall = std::max(p_wall, p);
-  j["max_wall_pressure_Pa"] = p_wall;
-  j["max_particle_pressure_Pa"] = state_.max_particle_pressure;
-  j["max_penetration_m"] = state_.max_penetration;
-  j["first_contact_s"] = state_.first_contact_time;
+    for (double p : series) s.max_wall_pressure_Pa = std::max(s.max_wall_pressure_Pa, p);
+  s.max_particle_pressure_Pa = state_.max_particle_pressure;
+  s.max_penetration_m = state_.max_penetration;
+  s.first_contact_s = state_.first_contact_time;
   if (state_.first_contact_time >= 0.0)
-    j["impulse_95_after_contact_s"] = time_to_impulse_fraction(H.time, H.force, H.dt, 0.95, state_.first_contact_time);
-  j["energy_initial_J"] = state_.initial_energy;
-  j["energy_error"] = state_.initial_energy > 0.0 && !H.total.empty()
-                          ? std::abs(H.total.back() - state_.initial_energy) / state_.initial_energy
-                          : 0.0;
-  j["energy_error_max"] = state_.max_energy_error;
+    s.impulse_95_after_contact_s = time_to_impulse_fraction(H.time, H.force, H.dt, 0.95, state_.first_contact_time);
+  s.energy_initial_J = state_.initial_energy;
+  s.energy_error = state_.initial_energy > 0.0 && !H.total.empty()
+                       ? std::abs(H.total.back() - state_.initial_energy) / state_.initial_energy
+                       : 0.0;
+  s.energy_error_max = state_.max_energy_error;
+  for (const BodyInfo& b : bodies_) {
+    s.bodies.push_back({b.name, b.count, b.pitch, b.particle_mass, b.diameter, b.length, b.volume, b.cross_section});
+    s.pitch_m = s.pitch_m > 0.0 ? std::min(s.pitch_m, b.pitch) : b.pitch;
+  }
+  nlohmann::json& j = s.figures;
   if (!H.total.empty()) {
     j["energy_final_J"] = {{"kinetic", H.kinetic.back()},
                            {"internal", H.internal.back()},
@@ -389,24 +395,10 @@ nlohmann::json Simulation::summary() const {
   j["removed_energy_J"] = state_.removed_energy;
   j["removed_momentum_Ns"] = state_.removed_momentum.norm();
   j["shell_bytes"] = shell_bytes();
-  for (const auto& s : stages_) s->summarise(j, state_);
-  nlohmann::json stages;
-  for (std::size_t k = 0; k < stages_.size(); ++k) stages[stages_[k]->name()] = stage_seconds_[k];
-  stages["integration"] = integration_seconds_;
-  stages["output"] = output_seconds_;
-  j["stage_seconds"] = stages;
-  nlohmann::json bodies = nlohmann::json::array();
-  for (const BodyInfo& b : bodies_)
-    bodies.push_back({{"name", b.name},
-                      {"particles", b.count},
-                      {"pitch_m", b.pitch},
-                      {"particle_mass_kg", b.particle_mass},
-                      {"diameter_m", b.diameter},
-                      {"length_m", b.length},
-                      {"volume_m3", b.volume},
-                      {"cross_section_m2", b.cross_section}});
-  j["bodies"] = bodies;
-  return j;
+  for (const auto& stage : stages_) stage->summarise(j, state_);
+  return s;
 }
+
+nlohmann::json Simulation::summary() const { return to_json(run_summary()); }
 
 }  // namespace foisph::cases

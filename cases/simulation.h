@@ -10,6 +10,7 @@
 #include "cases/ingestion/ingestion_probe.h"
 #include "cases/particle_integrator.h"
 #include "cases/run_state.h"
+#include "cases/run_summary.h"
 #include "cases/scene.h"
 #include "cases/stage.h"
 #include "contact/rigid_wall.h"
@@ -90,6 +91,8 @@ class Simulation {
   const ShellContactStage* shell_contact() const { return shell_contact_; }
 
   /// The figures of summary.json (status and reason set by the caller).
+  RunSummary run_summary() const;
+  /// run_summary() as JSON.
   nlohmann::json summary() const;
 
  private:

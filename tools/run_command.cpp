@@ -304,8 +304,8 @@ int run_command(const std::vector<std::string>& args) {
   output->scene_identity = identity;
   const double cutoff = sim->scene().output.filter_cutoff;
   const std::filesystem::path run_dir = output->directory();
-  output->summary_hook = [cutoff, run_dir](nlohmann::json& summary, const cases::Simulation& s) {
-    summary["threads"] = omp_get_max_threads();
+  output->summary_hook = [cutoff, run_dir](cases::RunSummary& summary, const cases::Simulation& s) {
+    summary.threads = omp_get_max_threads();
 #ifdef FOISPH_HAVE_VERIFY
     const cases::History& H = s.history();
     if (cutoff > 0.0 && H.time.size() > 8) {
@@ -313,13 +313,13 @@ int run_command(const std::vector<std::string>& args) {
       try {
         filtered = verify::low_pass_filter(H.time, H.force, cutoff);
       } catch (const std::invalid_argument& e) {  // e.g. a record that would resample to too many samples
-        summary["filter_skipped"] = e.what();
+        summary.filter_skipped = e.what();
         return;
       }
       double peak = 0.0;
       for (double f : filtered.values) peak = std::max(peak, f);
-      summary["peak_force_filtered_N"] = peak;
-      summary["filter_cutoff_Hz"] = cutoff;
+      summary.peak_force_filtered_N = peak;
+      summary.filter_cutoff_Hz = cutoff;
       // The filtered series beside the raw one, for force.png and users.
       if (std::FILE* out = std::fopen((run_dir / "force_filtered.csv").c_str(), "w")) {
         std::fprintf(out, "# zero-phase low-pass of force_N at %.6g Hz\ntime_s,force_filtered_N\n", cutoff);

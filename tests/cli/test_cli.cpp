@@ -247,7 +247,7 @@ TEST_F(Cli, BadCommandLineExitsWithCode2AndWritesNothing) {
 const std::vector<std::string> kSummaryKeys{
     "scene",        "particles",   "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
     "mass_kg",      "momentum_Ns", "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
-    "stage_seconds"};
+    "stage_seconds", "schema_version", "pitch_m"};
 const std::vector<std::string> kStages{"neighbour_search", "eos",         "wall_contact", "sph_rates",
                                        "guards",           "integration", "output"};
 
@@ -294,6 +294,7 @@ TEST_F(Cli, ShortRunWritesSummaryHistoryAndSnapshots) {
   }
   EXPECT_EQ(s["scene"].get<std::string>(), kBirdScene);
   EXPECT_EQ(s["status"], "ok");
+  EXPECT_DOUBLE_EQ(s["pitch_m"].get<double>(), 16e-3);  // the --set pitch, for the tools that read the summary
   EXPECT_GT(s["particles"].get<std::size_t>(), 100u);
   EXPECT_GT(s["steps"].get<std::size_t>(), 5u);
   // The run ends within one step past end_time (no shortened last step).

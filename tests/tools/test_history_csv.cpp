@@ -41,3 +41,39 @@ TEST(HistoryCsv, ErrorsNameTheLine) {
 }
 
 TEST(SummaryJson, MissingFileIsNotOk) { EXPECT_FALSE(summary_is_ok("/nonexistent/summary.json")); }
+
+// The typed summary round-trips through its JSON: every typed field and the
+// stages' figures come back as written; the schema version is recorded, a
+// newer one is refused and a file without one reads as version 1.
+TEST(SummaryJson, TypedSummaryRoundTripsAndCarriesItsSchemaVersion) {
+  foisph::cases::RunSummary s;
+  s.scene = "cases/scenes/bird_plate.toml";
+  s.status = "aborted";
+  s.reason = "time step collapsed";
+  s.particles = 5400;
+  s.steps = 1274;
+  s.pitch_m = 8e-3;
+  s.impulse_Ns = 570.3;
+  s.peak_force_filtered_N = 3.7e6;
+  s.stage_seconds["sph_rates"] = 1.25;
+  s.bodies.push_back({"bird", 5400, 8e-3, 4.6e-4, 0.114, 0.228, 2.3e-3, 0.0102});
+  s.figures["shells"] = nlohmann::json::array({{{"name", "plate"}}});
+  const nlohmann::json j = foisph::cases::to_json(s);
+  EXPECT_EQ(j["schema_version"], foisph::cases::kSummarySchemaVersion);
+  EXPECT_FALSE(j.contains("filter_skipped"));  // optional fields only when set
+  const foisph::cases::RunSummary r = foisph::cases::run_summary_from_json(j);
+  EXPECT_EQ(foisph::cases::to_json(r), j);
+  EXPECT_EQ(r.reason.value(), "time step collapsed");
+  EXPECT_EQ(r.bodies.at(0).particles, 5400u);
+  EXPECT_EQ(r.figures["shells"][0]["name"], "plate");
+
+  nlohmann::json newer = j;
+  newer["schema_version"] = foisph::cases::kSummarySchemaVersion + 1;
+  EXPECT_THROW(foisph::cases::run_summary_from_json(newer), std::runtime_error);
+  nlohmann::json older = j;
+  older.erase("schema_version");
+  EXPECT_EQ(foisph::cases::run_summary_from_json(older).schema_version, 1);
+  nlohmann::json wrong = j;
+  wrong["steps"] = "many";
+  EXPECT_THROW(foisph::cases::run_summary_from_json(wrong), std::runtime_error);
+}

@@ -17,6 +17,7 @@
 #include <openvdb/openvdb.h>
 #include <nlohmann/json.hpp>
 
+#include "cases/run_summary.h"
 #include "run_dir_writer.h"
 #include "tools/fragments/commands.h"
 
@@ -224,5 +225,21 @@ TEST(FragmentsCommand, BadInputReturnsTwo) {
   EXPECT_EQ(fragments_command({dir.string(), "--vdb", "0,7"}), 2);  // snapshot 7 does not exist
   EXPECT_EQ(fragments_command({dir.string(), dir.string()}), 2);
   EXPECT_EQ(fragments_command({"--help"}), 0);
+  fs::remove_all(dir);
+}
+
+// The pitch comes from the typed run summary (pitch_m) when the run wrote
+// one: here 1.3 mm, which no estimate from the 1 mm snapshots would give.
+TEST(FragmentsCommand, PitchComesFromTheRunSummary) {
+  const fs::path dir = make_run_dir("pitch");
+  foisph::cases::RunSummary summary;
+  summary.status = "ok";
+  summary.pitch_m = 1.3e-3;
+  std::ofstream(dir / "summary.json") << foisph::cases::to_json(summary).dump(2);
+  ASSERT_EQ(fragments_command({dir.string(), "--no-plot"}), 0);
+  std::ifstream in(dir / "fragments_summary.json");
+  const nlohmann::json j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["pitch_source"], "summary.json pitch_m");
+  EXPECT_DOUBLE_EQ(j["pitch_m"].get<double>(), 1.3e-3);
   fs::remove_all(dir);
 }

@@ -17,6 +17,7 @@
 
 #include "cases/ingestion/ingestion_probe.h"
 #include "cases/ingestion/mass_grid.h"
+#include "cases/run_summary.h"
 #include "sph/cell_list.h"
 #include "tools/fragments/fragments.h"
 #include "tools/fragments/trajectories.h"
@@ -138,20 +139,19 @@ Options parse(const std::vector<std::string>& args) {
   return o;
 }
 
-// Pitch from summary.json ("pitch_m") when the run wrote one, else from the
-// first non-empty snapshot: the median of (m/rho)^(1/3) (lattice spacing
-// of a particle's volume) or, without density, the median nearest-
-// neighbour distance.
+// Pitch from the run's summary (pitch_m, the finest body pitch) when it has
+// one, else from the first non-empty snapshot: the median of (m/rho)^(1/3)
+// (lattice spacing of a particle's volume) or, without density, the median
+// nearest-neighbour distance.
 double estimate_pitch(const fs::path& run_dir, const ParticleSnapshot& s, std::string& how) {
-  std::ifstream summary(run_dir / "summary.json");
-  if (summary) {
+  if (fs::exists(run_dir / "summary.json")) {
     try {
-      const nlohmann::json j = nlohmann::json::parse(summary);
-      if (j.contains("pitch_m") && j["pitch_m"].is_number() && j["pitch_m"].get<double>() > 0.0) {
+      const cases::RunSummary summary = cases::read_run_summary(run_dir / "summary.json");
+      if (summary.pitch_m > 0.0) {
         how = "summary.json pitch_m";
-        return j["pitch_m"].get<double>();
+        return summary.pitch_m;
       }
-    } catch (const nlohmann::json::exception&) {
+    } catch (const std::runtime_error&) {
       // an unreadable summary does not stop post-processing
     }
   }

@@ -31,7 +31,7 @@ add_library(foisph_verify
 )
 target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_verify
-  PUBLIC GSL::gsl PkgConfig::FFTW3
+  PUBLIC GSL::gsl PkgConfig::FFTW3 foisph_run_summary
   PRIVATE foisph_particles_h5 nlohmann_json::nlohmann_json)
 # converge runs the plot script from the source tree, with the system
 # interpreter first (Debian's matplotlib belongs to it).
