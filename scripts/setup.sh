@@ -7,7 +7,7 @@ packages=(
   cmake g++ make pkg-config git
   libeigen3-dev libfftw3-dev libhdf5-dev libopenvdb-dev libboost-iostreams-dev
   libtbb-dev libgsl-dev libtomlplusplus-dev libgtest-dev libgmock-dev
-  libbenchmark-dev nlohmann-json3-dev python3-matplotlib python3-h5py python3-numpy
+  libbenchmark-dev nlohmann-json3-dev libcli11-dev python3-matplotlib python3-h5py python3-numpy
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang libclang-rt-14-dev libomp-14-dev)

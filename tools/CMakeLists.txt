@@ -1,5 +1,6 @@
-# Libraries of the post-processing tools, each in its own folder, then the
-# `foisph` command that dispatches to them.
+# The command-line parser, the libraries of the post-processing tools, each
+# in its own folder, then the `foisph` command that dispatches to them.
+add_subdirectory(command_line)
 set(FOISPH_TOOL_PARTS "verify;fragments" CACHE STRING "tool libraries to build")
 foreach(part ${FOISPH_TOOL_PARTS})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
@@ -9,7 +10,7 @@ endforeach()
 
 add_executable(foisph foisph_main.cpp run_command.cpp)
 target_include_directories(foisph PRIVATE ${PROJECT_SOURCE_DIR})
-target_link_libraries(foisph PRIVATE foisph_cases)
+target_link_libraries(foisph PRIVATE foisph_cases foisph_command_line)
 # Debian's matplotlib belongs to the system interpreter; prefer it over any other python3 on PATH.
 find_program(FOISPH_PYTHON_EXE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 if(NOT FOISPH_PYTHON_EXE)

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <stdexcept>
 
@@ -18,6 +19,7 @@
 #include "cases/run_output.h"
 #include "cases/scene_loader.h"
 #include "cases/simulation.h"
+#include "tools/command_line/command_line.h"
 #ifdef FOISPH_HAVE_VERIFY
 #include "tools/verify/filter.h"
 #endif
@@ -35,53 +37,33 @@ struct RunOptions {
   bool quiet = false;
 };
 
-/// Throws std::invalid_argument naming the bad option.
-RunOptions parse_options(const std::vector<std::string>& args) {
-  RunOptions o;
-  for (std::size_t i = 0; i < args.size(); ++i) {
-    const std::string& a = args[i];
-    auto value = [&]() -> const std::string& {
-      if (i + 1 >= args.size()) throw std::invalid_argument("option " + a + " needs a value");
-      return args[++i];
-    };
-    if (a == "--set")
-      o.overrides.push_back(value());
-    else if (a.rfind("--set=", 0) == 0)
-      o.overrides.push_back(a.substr(6));
-    else if (a == "--out")
-      o.out = value();
-    else if (a == "--restart")
-      o.restart = value();
-    else if (a == "--threads") {
-      const std::string& v = value();
-      try {
-        o.threads = std::stoi(v);
-      } catch (const std::exception&) {
-        o.threads = -1;
-      }
-      if (o.threads < 1 || o.threads > 1024)
-        throw std::invalid_argument("--threads " + v + ": must be a whole number in [1, 1024]");
-    } else if (a == "--quiet")
-      o.quiet = true;
-    else if (!a.empty() && a[0] == '-')
-      throw std::invalid_argument("unknown option " + a);
-    else if (o.scene.empty())
-      o.scene = a;
-    else
-      throw std::invalid_argument("more than one scene given ('" + o.scene + "', '" + a + "')");
-  }
+constexpr const char* run_usage =
+    "usage: foisph run SCENE [--set key=value]... [--out DIR] [--threads N] [--quiet]\n"
+    "       foisph run --restart RUNDIR [--set key=value]... [--threads N] [--quiet]\n"
+    "  runs a scene file; DIR (default runs/<run.name>) gets summary.json, history.csv,\n"
+    "  particles.h5/.xdmf and force.png\n"
+    "  --set key=value   overrides a scene key (foisph help scene lists them); repeatable\n"
+    "  --out DIR         the run directory\n"
+    "  --restart RUNDIR  continues the run in RUNDIR from its restart.h5 (its scene and\n"
+    "                    overrides, then the --set given now, e.g. a later run.end_time)\n"
+    "  --threads N       OpenMP threads, a whole number in [1, 1024] (default: OpenMP's)\n"
+    "  --quiet           no progress lines and no summary table\n"
+    "  exit codes: 0 ok, 2 bad input, 3 run aborted by a guard or interrupted\n";
+
+/// What the parser cannot check alone; throws std::invalid_argument.
+void check_options(const RunOptions& o) {
   if (o.scene.empty() && o.restart.empty()) throw std::invalid_argument("no scene file given");
   if (!o.scene.empty() && !o.restart.empty())
     throw std::invalid_argument("give either a scene or --restart RUNDIR (the run knows its scene)");
-  return o;
 }
 
 /// Progress bar on stderr (step, simulated time, dt, ETA), shown once a
 /// run has taken 2 s; redrawn in place on a terminal, every 10% otherwise.
 class ProgressBar {
  public:
-  explicit ProgressBar(double end_time) : end_(end_time), start_(clock::now()), tty_(isatty(2)) {}
+  ProgressBar(double end_time, bool quiet) : end_(end_time), start_(clock::now()), tty_(isatty(2)), quiet_(quiet) {}
   void update(const cases::Simulation& sim) {
+    if (quiet_) return;
     const double elapsed = seconds_since(start_);
     if (elapsed < 2.0) return;
     const double fraction = std::min(1.0, sim.time() / end_);
@@ -109,6 +91,7 @@ class ProgressBar {
   double end_;
   clock::time_point start_, last_{};
   bool tty_;
+  bool quiet_;
   bool shown_ = false;
   double next_fraction_ = 0.0;
 };
@@ -159,13 +142,12 @@ int scene_help_command() {
   return 0;
 }
 
-int run_command(const std::vector<std::string>& args) {
-  RunOptions options;
+int run_command(RunOptions options) {
   std::unique_ptr<cases::Simulation> sim;
   std::size_t resume_snapshots = 0;
   std::vector<std::string> overrides;
   try {
-    options = parse_options(args);
+    check_options(options);
     overrides = options.overrides;
     std::optional<cases::RestartData> restart;
     if (!options.restart.empty()) {
@@ -232,7 +214,7 @@ int run_command(const std::vector<std::string>& args) {
     (void)cutoff;
 #endif
   };
-  ProgressBar progress(sim->scene().run.end_time);
+  ProgressBar progress(sim->scene().run.end_time, options.quiet);
   output->on_step = [&progress](const cases::Simulation& s) {
     progress.update(s);
     if (g_interrupted) throw cases::RunInterrupted("interrupted by SIGINT");
@@ -255,6 +237,17 @@ int run_command(const std::vector<std::string>& args) {
     run_plot_script("plot_force.py", "'" + output->directory().string() + "'");
   std::printf("  output            %s\n", output->directory().c_str());
   return code;
+}
+
+void add_run_command(cli::CommandLine& line) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App& app = line.add_command("run", run_usage, [o] { return run_command(*o); });
+  app.add_option("SCENE", o->scene);
+  app.add_option("--set", o->overrides)->allow_extra_args(false);
+  app.add_option("--out", o->out);
+  app.add_option("--restart", o->restart);
+  cli::whole_number(app.add_option("--threads", o->threads), 1, 1024);
+  app.add_flag("--quiet", o->quiet);
 }
 
 }  // namespace foisph::tools

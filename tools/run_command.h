@@ -1,12 +1,16 @@
 #pragma once
 #include <string>
-#include <vector>
+
+namespace foisph::cli {
+class CommandLine;
+}
 
 namespace foisph::tools {
 
-/// `foisph run SCENE [--set k=v]... [--out DIR] [--threads N] [--quiet]`.
-/// Returns the exit code: 0 ok, 2 bad input, 3 aborted run.
-int run_command(const std::vector<std::string>& args);
+/// Registers `foisph run SCENE [--set k=v]... [--out DIR] [--threads N]
+/// [--quiet]` (or `--restart RUNDIR`). Exit codes: 0 ok, 2 bad input,
+/// 3 aborted or interrupted run.
+void add_run_command(cli::CommandLine& line);
 
 /// `foisph help scene`: the reference of every scene key.
 int scene_help_command();

@@ -8,7 +8,7 @@ add_library(foisph_fragments
 )
 target_include_directories(foisph_fragments PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_fragments
-  PUBLIC foisph_sph foisph_ingestion Eigen3::Eigen
+  PUBLIC foisph_command_line foisph_sph foisph_ingestion Eigen3::Eigen
   PRIVATE HDF5::HDF5 nlohmann_json::nlohmann_json)
 # The plot runs with Debian's interpreter when present (its matplotlib belongs
 # to /usr/bin/python3), else with the first python3 on PATH.

@@ -1,13 +1,13 @@
 #include "tools/fragments/commands.h"
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -18,6 +18,7 @@
 #include "cases/ingestion/ingestion_probe.h"
 #include "cases/ingestion/mass_grid.h"
 #include "sph/cell_list.h"
+#include "tools/command_line/command_line.h"
 #include "tools/fragments/fragments.h"
 #include "tools/fragments/particles_h5.h"
 #include "tools/fragments/trajectories.h"
@@ -36,34 +37,21 @@ namespace fs = std::filesystem;
 namespace {
 
 // Bad input: reported with exit code 2.
-struct InputError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
+using InputError = cli::UsageError;
+
+// OpenVDB's linear transform needs a voxel volume of at least 3e-15 m^3
+// (ScaleMap), that is a voxel of at least 1.44e-5 m; rounded up.
+constexpr double kMinVoxel = 1.5e-5;
 
 struct Options {
   fs::path run_dir;
   std::optional<double> link_length, pitch, voxel;
   std::size_t min_particles = 5;
   std::string vdb = "last";  // last | all | comma-separated snapshot indices
+  std::optional<std::string> probe_text;
   std::optional<ingestion::IngestionProbeParams> probe;
-  bool plot = true;
+  bool no_plot = false;
 };
-
-double parse_length(const std::string& option, const std::string& text) {
-  double v = 0.0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || !std::isfinite(v) || !(v > 0.0))
-    throw InputError(option + " '" + text + "': expected a length in m, finite and > 0");
-  return v;
-}
-
-std::size_t parse_count(const std::string& option, const std::string& text) {
-  unsigned long long v = 0;
-  const auto r = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (r.ec != std::errc() || r.ptr != text.data() + text.size() || v < 1)
-    throw InputError(option + " '" + text + "': expected an integer >= 1");
-  return static_cast<std::size_t>(v);
-}
 
 // --probe X,Y,Z,NX,NY,NZ,R_SPLITTER,R_OUTER (m): an ingestion plane.
 ingestion::IngestionProbeParams parse_probe(const std::string& text) {
@@ -71,12 +59,10 @@ ingestion::IngestionProbeParams parse_probe(const std::string& text) {
                            "': expected X,Y,Z,NX,NY,NZ,R_SPLITTER,R_OUTER (point and normal of the plane, "
                            "0 <= splitter radius <= outer radius, in m)";
   std::vector<double> v;
-  std::stringstream ss(text);
-  for (std::string item; std::getline(ss, item, ',');) {
-    double d = 0.0;
-    const auto r = std::from_chars(item.data(), item.data() + item.size(), d);
-    if (r.ec != std::errc() || r.ptr != item.data() + item.size() || !std::isfinite(d)) throw InputError(what);
-    v.push_back(d);
+  try {
+    v = cli::parse_numbers(text, "--probe");
+  } catch (const cli::UsageError&) {
+    throw InputError(what);
   }
   if (v.size() != 8) throw InputError(what);
   ingestion::IngestionProbeParams p;
@@ -89,51 +75,13 @@ ingestion::IngestionProbeParams parse_probe(const std::string& text) {
   return p;
 }
 
-Options parse(const std::vector<std::string>& args) {
-  Options o;
-  bool have_dir = false;
-  for (std::size_t k = 0; k < args.size(); ++k) {
-    std::string a = args[k], value;
-    const bool is_option = a.size() > 2 && a.compare(0, 2, "--") == 0;
-    bool has_inline = false;
-    if (is_option && a.find('=') != std::string::npos) {
-      value = a.substr(a.find('=') + 1);
-      a = a.substr(0, a.find('='));
-      has_inline = true;
-    }
-    auto next = [&]() -> std::string {
-      if (has_inline) return value;
-      if (k + 1 >= args.size()) throw InputError(a + ": missing value");
-      return args[++k];
-    };
-    if (a == "--link-length")
-      o.link_length = parse_length(a, next());
-    else if (a == "--pitch")
-      o.pitch = parse_length(a, next());
-    else if (a == "--voxel")
-      o.voxel = parse_length(a, next());
-    else if (a == "--min-particles")
-      o.min_particles = parse_count(a, next());
-    else if (a == "--probe")
-      o.probe = parse_probe(next());
-    else if (a == "--vdb") {
-      o.vdb = next();
-      if (o.vdb != "last" && o.vdb != "all" &&
-          (o.vdb.empty() || o.vdb.find_first_not_of("0123456789,") != std::string::npos))
-        throw InputError("--vdb '" + o.vdb + "': expected last, all or comma-separated snapshot indices");
-    } else if (a == "--no-plot" && !has_inline)
-      o.plot = false;
-    else if (is_option || (a.size() > 1 && a[0] == '-'))
-      throw InputError("unknown option '" + args[k] + "'");
-    else if (have_dir)
-      throw InputError("more than one RUNDIR given ('" + a + "')");
-    else {
-      o.run_dir = a;
-      have_dir = true;
-    }
-  }
-  if (!have_dir) throw InputError("RUNDIR missing");
-  return o;
+// The checks of the words CLI11 has bound that need more than a range.
+void complete_options(Options& o) {
+  if (o.run_dir.empty()) throw InputError("RUNDIR missing");
+  if (o.vdb != "last" && o.vdb != "all" &&
+      (o.vdb.empty() || o.vdb.find_first_not_of("0123456789,") != std::string::npos))
+    throw InputError("--vdb '" + o.vdb + "': expected last, all or comma-separated snapshot indices");
+  if (o.probe_text) o.probe = parse_probe(*o.probe_text);
 }
 
 // Pitch from summary.json ("pitch_m") when the run wrote one, else from the
@@ -195,7 +143,8 @@ std::string shell_quote(const std::string& s) {
   return q + "'";
 }
 
-int run(const Options& o) {
+int run(Options& o) {
+  complete_options(o);
   if (!fs::is_directory(o.run_dir)) throw InputError("RUNDIR '" + o.run_dir.string() + "' is not a directory");
   const fs::path h5 = o.run_dir / "particles.h5";
   if (!fs::is_regular_file(h5)) throw InputError("'" + h5.string() + "' not found");
@@ -234,6 +183,9 @@ int run(const Options& o) {
   fopt.link_length = o.link_length.value_or(1.5 * pitch);
   fopt.min_particles = o.min_particles;
   const double voxel = o.voxel.value_or(pitch);
+  if (voxel < kMinVoxel)
+    throw InputError("the voxel defaults to the pitch, " + fmt(pitch) + " m (" + pitch_how +
+                     "), below OpenVDB's smallest voxel; give --voxel V with V >= " + fmt(kMinVoxel));
 
   std::set<std::size_t> vdb_snapshots;
   const bool vdb_all = o.vdb == "all";
@@ -357,7 +309,7 @@ int run(const Options& o) {
 
   bool plotted = false;
   const std::string python = shell_quote(FOISPH_FRAGMENTS_PYTHON);
-  if (o.plot && std::system((python + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) {
+  if (!o.no_plot && std::system((python + " -c 'import matplotlib' >/dev/null 2>&1").c_str()) == 0) {
     const std::string cmd = python + " " + shell_quote(FOISPH_PLOT_FRAGMENTS_SCRIPT) + " " +
                             shell_quote(o.run_dir.string()) + " >/dev/null";
     plotted = std::system(cmd.c_str()) == 0;
@@ -388,7 +340,7 @@ int run(const Options& o) {
               << fmt(probe->outside_mass()) << " kg\n";
   std::cout << "  wrote";
   for (const std::string& w : written) std::cout << ' ' << w;
-  std::cout << (o.plot && !plotted ? " (no plot: matplotlib not available)" : "") << '\n';
+  std::cout << (!o.no_plot && !plotted ? " (no plot: matplotlib not available)" : "") << '\n';
   return 0;
 }
 
@@ -401,7 +353,7 @@ std::string fragments_usage() {
          "  --pitch P         particle spacing [m] for defaults (> 0; default from summary.json pitch_m,\n"
          "                    else median (m/rho)^(1/3) of the first snapshot)\n"
          "  --min-particles N smaller components count as spray (integer >= 1; default 5)\n"
-         "  --voxel V         voxel of the fragment mass-density .vdb [m] (> 0; default pitch)\n"
+         "  --voxel V         voxel of the fragment mass-density .vdb [m] (>= 1.5e-5; default pitch)\n"
          "  --vdb WHICH       snapshots written as fragments_NNNNNN.vdb (default last)\n"
          "  --probe ...       ingestion plane through (X,Y,Z) with normal (NX,NY,NZ); mass crossing it along\n"
          "                    the normal between snapshots counts as core inside radius RS of the axis,\n"
@@ -409,23 +361,33 @@ std::string fragments_usage() {
          "  --no-plot         skip fragments.png\n";
 }
 
+void add_fragments_command(cli::CommandLine& line) {
+  auto o = std::make_shared<Options>();
+  CLI::App& app = line.add_command("fragments", fragments_usage(), [o] {
+    try {
+      return run(*o);
+    } catch (const cli::UsageError&) {
+      throw;
+    } catch (const std::exception& e) {
+      std::cerr << "foisph fragments: " << e.what() << '\n';
+      return 1;
+    }
+  });
+  app.add_option("RUNDIR", o->run_dir);
+  cli::positive_number(app.add_option("--link-length", o->link_length), "a length in m");
+  cli::positive_number(app.add_option("--pitch", o->pitch), "a length in m");
+  cli::positive_number(app.add_option("--voxel", o->voxel), "a length in m", kMinVoxel,
+                       "OpenVDB's smallest voxel: voxel^3 >= 3e-15 m^3");
+  cli::whole_number(app.add_option("--min-particles", o->min_particles), 1);
+  app.add_option("--vdb", o->vdb);
+  app.add_option("--probe", o->probe_text);
+  app.add_flag("--no-plot", o->no_plot);
+}
+
 int fragments_command(const std::vector<std::string>& args) {
-  if (std::find(args.begin(), args.end(), "--help") != args.end() ||
-      std::find(args.begin(), args.end(), "-h") != args.end()) {
-    std::cout << fragments_usage();
-    return 0;
-  }
-  try {
-    return run(parse(args));
-  } catch (const InputError& e) {
-    const std::string usage = fragments_usage();
-    std::cerr << "foisph fragments: " << e.what() << "\n"
-              << usage.substr(0, usage.find('\n') + 1) << "(foisph fragments --help lists the options)\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "foisph fragments: " << e.what() << '\n';
-    return 1;
-  }
+  cli::CommandLine line;
+  add_fragments_command(line);
+  return line.run_command("fragments", args);
 }
 
 }  // namespace foisph::fragments

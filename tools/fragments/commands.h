@@ -2,6 +2,10 @@
 #include <string>
 #include <vector>
 
+namespace foisph::cli {
+class CommandLine;
+}
+
 namespace foisph::fragments {
 
 /// `foisph fragments RUNDIR [options]`: fragments, trajectories and
@@ -12,7 +16,10 @@ namespace foisph::fragments {
 /// ingestion.csv and ingestion.vdb, and, when matplotlib is present,
 /// fragments.png. Returns 0 on success, 2 on bad input (missing
 /// directory or file, bad option: the message names it and its allowed
-/// range), 1 when an output cannot be written.
+/// range), 1 when an output cannot be written. add_fragments_command
+/// registers it on the `foisph` command line; fragments_command runs it
+/// alone.
+void add_fragments_command(cli::CommandLine& line);
 int fragments_command(const std::vector<std::string>& args);
 
 /// The usage text of fragments_command.

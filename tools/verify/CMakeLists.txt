@@ -15,14 +15,13 @@ add_library(foisph_verify
   history_csv.cpp
   summary_json.cpp
   convergence_report.cpp
-  args.cpp
   gci_command.cpp
   filter_command.cpp
   converge_command.cpp
 )
 target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_verify
-  PUBLIC GSL::gsl PkgConfig::FFTW3
+  PUBLIC foisph_command_line GSL::gsl PkgConfig::FFTW3
   PRIVATE nlohmann_json::nlohmann_json)
 # converge runs the plot script from the source tree, with the system
 # interpreter first (Debian's matplotlib belongs to it).

@@ -12,9 +12,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 #include <optional>
 
-#include "tools/verify/args.h"
+#include "tools/command_line/command_line.h"
 #include "tools/verify/commands.h"
 #include "tools/verify/convergence.h"
 #include "tools/verify/convergence_report.h"
@@ -102,56 +103,40 @@ Sweep parse_sweep(const std::string& text) {
 
 struct Options {
   fs::path scene, out;
+  std::optional<std::string> sweep_text;
   Sweep sweep;
   std::vector<std::string> sets;
   std::optional<long> threads;
   std::optional<double> cutoff;
   std::string column = "force_N";
+  std::optional<std::string> production_text;
   std::optional<std::size_t> production;  // index into sweep values
 };
 
-Options parse_options(const std::vector<std::string>& args) {
-  const cli::Args a = cli::parse_args(args, "converge",
-                                      {{"set-sweep"},
-                                       {"set", true, true},
-                                       {"out"},
-                                       {"threads"},
-                                       {"cutoff"},
-                                       {"column"},
-                                       {"production"},
-                                       {"help", false}});
-  Options o;
-  if (a.positional.size() != 1)
-    throw cli::UsageError("need exactly one SCENE file (got " + std::to_string(a.positional.size()) + ")");
-  o.scene = a.positional.front();
+// The checks of the words CLI11 has bound: the scene exists, the sweep and
+// the --set values are well formed, --production is a sweep value.
+void complete_options(Options& o) {
+  if (o.scene.empty()) throw cli::UsageError("need exactly one SCENE file (got 0)");
   if (!fs::is_regular_file(o.scene)) throw cli::UsageError("SCENE: no such file '" + o.scene.string() + "'");
-  if (!a.has("set-sweep")) throw cli::UsageError("--set-sweep body.<name>.pitch=V1,V2,... is required");
-  o.sweep = parse_sweep(*a.get("set-sweep"));
-  for (const auto& s : a.all("set")) {
+  if (!o.sweep_text) throw cli::UsageError("--set-sweep body.<name>.pitch=V1,V2,... is required");
+  o.sweep = parse_sweep(*o.sweep_text);
+  for (const auto& s : o.sets) {
     const auto eq = s.find('=');
     if (eq == std::string::npos || eq == 0) throw cli::UsageError("--set: expected key=value, got '" + s + "'");
     if (s.substr(0, eq) == o.sweep.key) throw cli::UsageError("--set: '" + o.sweep.key + "' is the swept key");
-    o.sets.push_back(s);
   }
-  o.out = a.get("out").value_or("convergence_" + o.scene.stem().string());
-  if (a.has("threads")) o.threads = cli::parse_count(*a.get("threads"), "--threads");
-  if (a.has("cutoff")) {
-    o.cutoff = cli::parse_number(*a.get("cutoff"), "--cutoff");
-    if (!(*o.cutoff > 0.0)) throw cli::UsageError("--cutoff: must be a positive frequency in Hz");
-  }
-  if (a.has("column")) o.column = *a.get("column");
-  if (a.has("production")) {
-    const double v = cli::parse_number(*a.get("production"), "--production");
+  if (o.out.empty()) o.out = "convergence_" + o.scene.stem().string();
+  if (o.production_text) {
+    const double v = cli::parse_number(*o.production_text, "--production");
     for (std::size_t i = 0; i < o.sweep.values.size(); ++i)
       if (std::abs(o.sweep.values[i] - v) <= 1e-9 * v) o.production = i;
     if (!o.production) {
       std::string allowed;
       for (const auto& l : o.sweep.labels) allowed += (allowed.empty() ? "" : ", ") + l;
-      throw cli::UsageError("--production: '" + *a.get("production") + "' is not a sweep value (allowed: " + allowed +
+      throw cli::UsageError("--production: '" + *o.production_text + "' is not a sweep value (allowed: " + allowed +
                             ")");
     }
   }
-  return o;
 }
 
 // Summary and history of one finished run → a sweep row. Throws UsageError
@@ -198,21 +183,11 @@ SweepRun load_run(const Options& o, std::size_t i, const fs::path& dir) {
 
 bool have_matplotlib() { return run_process({FOISPH_VERIFY_PYTHON, "-c", "import matplotlib"}, "/dev/null") == 0; }
 
-}  // namespace
-
-int converge_command(const std::vector<std::string>& args, const std::string& foisph_exe) {
-  Options o;
+int run_converge(Options& o, const std::string& foisph_exe) {
+  complete_options(o);
+  if (foisph_exe.empty()) throw cli::UsageError("path of the foisph executable is empty");
   try {
-    if (std::find(args.begin(), args.end(), "--help") != args.end()) {
-      std::cout << converge_usage;
-      return 0;
-    }
-    o = parse_options(args);
-    if (foisph_exe.empty()) throw cli::UsageError("path of the foisph executable is empty");
     fs::create_directories(o.out);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "foisph converge: " << e.what() << '\n' << converge_usage;
-    return 2;
   } catch (const fs::filesystem_error& e) {
     std::cerr << "foisph converge: --out: " << e.what() << '\n';
     return 2;
@@ -270,9 +245,8 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
     std::vector<SweepRun> runs;
     for (std::size_t i : done) runs.push_back(load_run(o, i, o.out / run_name(o.sweep.labels[i])));
     table = analyse_sweep(std::move(runs));
-  } catch (const cli::UsageError& e) {
-    std::cerr << "foisph converge: " << e.what() << '\n';
-    return 2;
+  } catch (const cli::UsageError&) {
+    throw;
   } catch (const std::exception& e) {
     std::cerr << "foisph converge: reading the runs: " << e.what() << '\n';
     return 3;
@@ -311,6 +285,28 @@ int converge_command(const std::vector<std::string>& args, const std::string& fo
     return 3;
   }
   return 0;
+}
+
+}  // namespace
+
+void add_converge_command(cli::CommandLine& line, std::string foisph_exe) {
+  auto o = std::make_shared<Options>();
+  CLI::App& app =
+      line.add_command("converge", converge_usage, [o, foisph_exe] { return run_converge(*o, foisph_exe); });
+  app.add_option("SCENE", o->scene);
+  app.add_option("--set-sweep", o->sweep_text);
+  app.add_option("--set", o->sets)->allow_extra_args(false);
+  app.add_option("--out", o->out);
+  cli::whole_number(app.add_option("--threads", o->threads), 1, 1024);
+  cli::positive_number(app.add_option("--cutoff", o->cutoff), "a frequency in Hz");
+  app.add_option("--column", o->column);
+  app.add_option("--production", o->production_text);
+}
+
+int converge_command(const std::vector<std::string>& args, const std::string& foisph_exe) {
+  cli::CommandLine line;
+  add_converge_command(line, foisph_exe);
+  return line.run_command("converge", args);
 }
 
 }  // namespace foisph::verify

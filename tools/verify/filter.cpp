@@ -47,7 +47,19 @@ double median_of(It begin, It end) {
   return *mid;
 }
 
+// Pad after n samples: at least the record itself, at least 8 cut-off
+// periods (capped at 1e9 samples).
+std::size_t pad_length(std::size_t n, double samples_per_period) {
+  return std::max(n, static_cast<std::size_t>(std::min(8.0 * samples_per_period, 1e9)));
+}
+
 }  // namespace
+
+double low_pass_transform_size(double span_s, double dt, double cutoff_hz) {
+  const double n = uniform_sample_count(span_s, dt);
+  if (!(n <= kMaxTransformSamples)) return n;  // already past the limit, and maybe past size_t
+  return n + static_cast<double>(pad_length(static_cast<std::size_t>(n), 1.0 / (cutoff_hz * dt)));
+}
 
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options) {
@@ -75,7 +87,7 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
       std::clamp<std::size_t>(static_cast<std::size_t>(std::min(0.25 * samples_per_period, 1e9) + 0.5), 1, n / 4);
   const double first = median_of(u.values.begin(), u.values.begin() + static_cast<std::ptrdiff_t>(n_end));
   const double last = median_of(u.values.end() - static_cast<std::ptrdiff_t>(n_end), u.values.end());
-  const std::size_t n_pad = std::max(n, static_cast<std::size_t>(std::min(8.0 * samples_per_period, 1e9)));
+  const std::size_t n_pad = pad_length(n, samples_per_period);
   const std::size_t m = n + n_pad;
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);

@@ -27,6 +27,16 @@ struct LowPassOptions {
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options = {});
 
+/// Most samples low_pass_filter is asked to transform (record and pad):
+/// 2^26, about 1.5 GB of FFT buffers and resampled series. Callers check
+/// low_pass_transform_size against it before filtering.
+constexpr double kMaxTransformSamples = 67108864.0;
+
+/// Samples low_pass_filter transforms for a record spanning span_s at step
+/// dt: the uniform_sample_count resampled ones and the pad after them (as
+/// many again, and at least 8 cut-off periods).
+double low_pass_transform_size(double span_s, double dt, double cutoff_hz);
+
 struct Spectrum {
   std::vector<double> frequency_hz;  ///< 0 … Nyquist, step 1/(N·dt)
   std::vector<double> amplitude;     ///< one-sided: a sine of amplitude A on a bin reads A

@@ -60,12 +60,15 @@ std::vector<double> interpolate_linear(std::span<const double> t, std::span<cons
   return out;
 }
 
+double uniform_sample_count(double span, double dt) {
+  // A small tolerance keeps the last sample when span/dt is an integer up to rounding.
+  return std::floor(span / dt * (1.0 + 1e-12)) + 1.0;
+}
+
 UniformSeries resample_uniform(std::span<const double> t, std::span<const double> f, double dt) {
   check_history(t, f, 2, "resample_uniform");
   if (!(dt > 0.0)) dt = median_step(t);
-  const double span = t.back() - t.front();
-  // A small tolerance keeps the last sample when span/dt is an integer up to rounding.
-  const auto n = static_cast<std::size_t>(std::floor(span / dt * (1.0 + 1e-12))) + 1;
+  const auto n = static_cast<std::size_t>(uniform_sample_count(t.back() - t.front(), dt));
   UniformSeries u{t.front(), dt, {}};
   std::vector<double> times(n);
   for (std::size_t i = 0; i < n; ++i) times[i] = u.time(i);

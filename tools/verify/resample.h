@@ -29,6 +29,11 @@ double median_step(std::span<const double> t);
 /// [t.front(), t.back()]; values outside are clamped to the end values).
 std::vector<double> interpolate_linear(std::span<const double> t, std::span<const double> f, std::span<const double> x);
 
+/// Samples of a uniform base of step dt over a span: floor(span/dt) + 1,
+/// as a double so that an absurdly small step gives a large count, not an
+/// overflow.
+double uniform_sample_count(double span, double dt);
+
 /// Linear resampling onto t0 = t.front(), step dt (dt ≤ 0: median step),
 /// covering [t.front(), t.back()].
 UniformSeries resample_uniform(std::span<const double> t, std::span<const double> f, double dt = 0.0);
