@@ -488,4 +488,70 @@ TEST_F(Cli, DefaultSceneOutputStaysUnder50MB) {
   EXPECT_LT(total, 50e6);
 }
 
+// ---------------------------------------------------------------------------
+// Options and help.
+
+// --threads takes a whole number in [1, 1024] only (issue 17 item 12:
+// "--threads 1.5" was accepted): exit 2, the message names the option, the
+// value and the range; nothing is written.
+TEST_F(Cli, ThreadsMustBeAWholeNumberInRange) {
+  const std::string out = (tmp_ / "out").string();
+  for (const std::string value : {"1.5", "0", "-1", "abc", "1025", "2x"}) {
+    SCOPED_TRACE(value);
+    const Result r = foisph({"run", kBirdScene, "--out", out, "--threads", value});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--threads " + value + ": must be a whole number in [1, 1024]"), std::string::npos) << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+}
+
+// `foisph help`: the command list on stdout (exit 0); `help scene` the scene
+// keys; `help COMMAND` and `COMMAND --help` that command's usage; an unknown
+// topic exits 2 naming the allowed ones (issue 17 item 12: "help foo" exited 0).
+TEST_F(Cli, HelpTopics) {
+  const Result all = foisph({"help"});
+  EXPECT_EQ(all.code, 0);
+  EXPECT_NE(all.out.find("usage: foisph <command>"), std::string::npos) << all.out;
+  EXPECT_EQ(foisph({"--help"}).out, all.out);
+
+  const Result scene = foisph({"help", "scene"});
+  EXPECT_EQ(scene.code, 0);
+  EXPECT_NE(scene.out.find("[[body]]"), std::string::npos) << scene.out.substr(0, 2000);
+  EXPECT_NE(scene.out.find("pitch"), std::string::npos) << scene.out.substr(0, 2000);
+
+  for (const std::string command : {"run", "gci", "filter", "converge", "fragments"}) {
+    SCOPED_TRACE(command);
+    const Result help = foisph({"help", command});
+    EXPECT_EQ(help.code, 0) << help.err;
+    EXPECT_EQ(help.out.rfind("usage: foisph " + command, 0), 0u) << help.out;
+    EXPECT_EQ(foisph({command, "--help"}).out, help.out);
+  }
+
+  const Result bad = foisph({"help", "foo"});
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_TRUE(bad.out.empty()) << bad.out;
+  EXPECT_NE(bad.err.find("unknown topic 'foo' (allowed: scene, run, converge, gci, filter, fragments)"),
+            std::string::npos)
+      << bad.err;
+}
+
+// --quiet prints no progress lines (issue 17 item 12). The progress bar
+// appears once a run has taken 2 s: the same run without --quiet must show
+// it, or the check says nothing (skipped on a machine that fast).
+TEST_F(Cli, QuietPrintsNoProgress) {
+  const std::vector<std::string> overrides{"run.end_time=\"0.3 ms\""};
+  const Result loud = run(kBirdScene, tmp_ / "loud", overrides);
+  ASSERT_EQ(loud.code, 0) << loud.err;
+  if (loud.err.find("ETA") == std::string::npos) GTEST_SKIP() << "the run took under 2 s: no progress to silence";
+
+  std::vector<std::string> args{"run", kBirdScene, "--out", (tmp_ / "quiet").string(), "--threads",
+                                "1",   "--quiet",  "--set", "output.plots=false"};
+  for (const auto& o : overrides) args.insert(args.end(), {"--set", o});
+  const Result quiet = foisph(args);
+  ASSERT_EQ(quiet.code, 0) << quiet.err;
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  EXPECT_EQ(quiet.out.find("ETA"), std::string::npos) << quiet.out;
+  EXPECT_EQ(read_summary(tmp_ / "quiet")["steps"], read_summary(tmp_ / "loud")["steps"]);
+}
+
 }  // namespace

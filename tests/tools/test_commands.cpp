@@ -91,6 +91,27 @@ TEST(GciCommand, FromCsv) {
   testing::internal::GetCapturedStderr();
 }
 
+// gci --csv with a value that is not a number in the column it uses: exit 2
+// like --phi (issue 17 item 12: it exited 0). NaN in other columns (p, GCI of
+// the coarse rows in convergence.csv) is fine.
+TEST(GciCommand, CsvWithNaNReturns2) {
+  const auto dir = scratch_dir("gci_csv_nan");
+  std::ofstream(dir / "nan.csv") << "pitch_m,particles,peak_force_N,p\n"
+                                    "0.004,42381,nan,nan\n0.008,5261,784335,nan\n0.002,339809,572502,3.5\n";
+  std::ofstream(dir / "ok.csv") << "pitch_m,particles,peak_force_N,p\n"
+                                   "0.004,42381,552574,nan\n0.008,5261,784335,nan\n0.002,339809,572502,3.5\n";
+  testing::internal::CaptureStdout();
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(gci_command({"--csv", (dir / "nan.csv").string()}), 2);
+  testing::internal::GetCapturedStdout();
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("peak_force_N is nan, not a finite number"), std::string::npos) << err;
+  EXPECT_NE(err.find("data row 1"), std::string::npos) << err;
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(gci_command({"--csv", (dir / "ok.csv").string()}), 0);
+  testing::internal::GetCapturedStdout();
+}
+
 // filter on a 2 kHz + 40 kHz history: both files written, the filtered peak
 // within 1% of the 2 kHz amplitude, 2 kHz and 40 kHz among the dominant
 // frequencies printed.
@@ -148,4 +169,48 @@ TEST(FilterCommand, BadArgumentsReturn2) {
     EXPECT_EQ(filter_command(args), 2) << args.size();
     testing::internal::GetCapturedStderr();
   }
+}
+
+// The resampling step must suit the record and the cut-off (issue 17 items 7
+// and 12: "--dt 1" returned 0 with a meaningless result, "--dt 1e-12" hung):
+// exit 2, naming --dt, when it cannot resolve the cut-off (dt >= 1/(2 fc),
+// Nyquist), gives fewer than 4 samples over the record, or needs more than
+// 2^26 samples with the filter's padding (the estimate in the message, at
+// once: nothing is allocated). A cut-off above the Nyquist frequency of the
+// history's own median step is refused the same way.
+TEST(FilterCommand, ResamplingStepMustSuitTheRecord) {
+  const auto dir = scratch_dir("filter_dt");
+  {
+    std::ofstream h(dir / "h.csv");
+    h << "time_s,force_N\n";
+    for (int i = 0; i < 1000; ++i) h << i * 1e-6 << ',' << std::sin(2 * std::numbers::pi * 2e3 * i * 1e-6) << '\n';
+  }
+  const std::string h = (dir / "h.csv").string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> bad{
+      {{h, "--cutoff", "10e3", "--dt", "1"}, "--dt 1: must be < 5e-05 s, half the period of the cut-off"},
+      {{h, "--cutoff", "10e3", "--dt", "5e-5"}, "Nyquist"},
+      {{h, "--cutoff", "100", "--dt", "4e-4"}, "gives 3 sample(s) at this step; the filter needs at least 4"},
+      {{h, "--cutoff", "10e3", "--dt", "1e-12"}, "needs about 9.99e+08 samples"},
+      {{h, "--cutoff", "10e3", "--dt", "1e-12"}, "more than the limit 2^26 = 67108864; use dt >= 2.977"},
+      {{h, "--cutoff", "1e6"}, "the history's median step 1e-06 s: must be < 5e-07 s"},
+  };
+  for (const Case& c : bad) {
+    SCOPED_TRACE(c.args.back());
+    testing::internal::CaptureStdout();
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(filter_command(c.args), 2);
+    testing::internal::GetCapturedStdout();
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "h_filtered.csv"));
+  // A step of 2.5 us (4x coarser than the record, well inside Nyquist at 10 kHz) is fine.
+  testing::internal::CaptureStdout();
+  EXPECT_EQ(filter_command({h, "--cutoff", "10e3", "--dt", "2.5e-6"}), 0);
+  testing::internal::GetCapturedStdout();
+  EXPECT_EQ(read_csv(dir / "h_filtered.csv").rows(), 400u);
 }

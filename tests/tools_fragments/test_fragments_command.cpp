@@ -226,3 +226,22 @@ TEST(FragmentsCommand, BadInputReturnsTwo) {
   EXPECT_EQ(fragments_command({"--help"}), 0);
   fs::remove_all(dir);
 }
+
+// A voxel finer than OpenVDB's smallest (voxel^3 >= 3e-15 m^3, rounded up
+// to 1.5e-5 m) exits 2 naming --voxel and the bound (issue 17 item 12: exit 1
+// with OpenVDB's "Non-zero scale values required"), given or defaulted to
+// the pitch.
+TEST(FragmentsCommand, VoxelBelowOpenVdbsSmallestReturnsTwo) {
+  const fs::path dir = make_run_dir("voxel");
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(fragments_command({dir.string(), "--voxel", "1e-5", "--no-plot"}), 2);
+  const std::string given = testing::internal::GetCapturedStderr();
+  EXPECT_NE(given.find("--voxel 1e-5: must be a length in m, finite and >= 1.5e-05"), std::string::npos) << given;
+  testing::internal::CaptureStderr();
+  EXPECT_EQ(fragments_command({dir.string(), "--pitch", "1e-5", "--link-length", "1.5e-3", "--no-plot"}), 2);
+  const std::string defaulted = testing::internal::GetCapturedStderr();
+  EXPECT_NE(defaulted.find("give --voxel V with V >= 1.5e-05"), std::string::npos) << defaulted;
+  EXPECT_FALSE(fs::exists(dir / "fragments.csv"));
+  EXPECT_EQ(fragments_command({dir.string(), "--voxel", "1.5e-5", "--no-plot"}), 0);
+  fs::remove_all(dir);
+}
