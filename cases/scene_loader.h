@@ -1,7 +1,8 @@
 #pragma once
 // Reads a TOML scene file into a validated Scene (cases/scene.h).
 //
-// Every table declares its keys (cases/parameters.h); an undeclared key, a
+// Every table declares its keys (cases/schema/parameters.h) in the module
+// that owns it (<module>/scene_keys.h); an undeclared key, a
 // missing required key, a value of the wrong type, a unit of the wrong
 // dimension or a value out of its range stops the load with a SceneError
 // that names the file, the line, the key path and what is allowed:
@@ -26,9 +27,13 @@
 #include <vector>
 
 #include "cases/scene.h"
-#include "cases/scene_error.h"
+#include "cases/scene_identity.h"
+#include "cases/scene_limits.h"
+#include "cases/schema/scene_error.h"
 
 namespace foisph::cases {
+
+using schema::SceneError;
 
 /// Loads, overrides and validates a scene file. Throws SceneError.
 Scene load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
@@ -36,6 +41,10 @@ Scene load_scene(const std::string& path, const std::vector<std::string>& overri
 /// The same from TOML text; `path` is used for messages and the default run name.
 Scene load_scene_from_string(std::string_view toml_text, const std::string& path,
                              const std::vector<std::string>& overrides = {});
+
+/// The scene after overrides, key by key (what a restart file records and
+/// compares). Throws SceneError as load_scene does for unreadable input.
+SceneIdentity scene_identity(const std::string& path, const std::vector<std::string>& overrides = {});
 
 /// A reference of every table and key a scene may hold: type, unit,
 /// default or required, range and doc (for `foisph help scene` and docs).

@@ -2,6 +2,7 @@
 
 #include "cases/hdf5_io.h"
 #include "cases/preload_file.h"
+#include "cases/run_guard.h"
 #include "shells/mesh.h"
 
 #include <Eigen/Geometry>
@@ -19,8 +20,6 @@
 namespace foisph::cases {
 
 namespace {
-
-Eigen::Vector3d to_eigen(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
 template <class T>
 std::size_t capacity_bytes(const std::vector<T>& v) {
@@ -137,64 +136,7 @@ void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) cons
   std::filesystem::rename(tmp, xdmf_path_);
 }
 
-shells::ShellPartSpec to_part_spec(const ShellSpec& s) {
-  shells::ShellPartSpec p;
-  p.name = s.name;
-  if (s.generator == "plate") {
-    p.geometry = shells::RectangularPlate{.length = s.length,
-                                          .width = s.width,
-                                          .element_size = s.element_size,
-                                          .origin = to_eigen(s.origin),
-                                          .e_length = to_eigen(s.e_length),
-                                          .e_width = to_eigen(s.e_width)};
-  } else {
-    p.geometry = shells::FanBlade{.r_root = s.r_root,
-                                  .r_tip = s.r_tip,
-                                  .chord_root = s.chord_root,
-                                  .chord_tip = s.chord_tip,
-                                  .twist_root_deg = s.twist_root_deg,
-                                  .twist_tip_deg = s.twist_tip_deg,
-                                  .element_size = s.element_size,
-                                  .hub_centre = to_eigen(s.hub_centre),
-                                  .e_axis = to_eigen(s.axis),
-                                  .e_radial = to_eigen(s.radial)};
-    if (s.omega != 0.0)
-      p.rotation = shells::RigidRotationBoundary{.nodes = shells::NodeSelection{.set = "root", .box = {}, .ids = {}},
-                                                 .axis_point = to_eigen(s.hub_centre),
-                                                 .axis = to_eigen(s.axis),
-                                                 .omega = s.omega};
-  }
-  p.formulation.kind =
-      s.formulation == "full_2x2" ? shells::ElementFormulation::full_2x2 : shells::ElementFormulation::reduced_bt;
-  p.formulation.hourglass =
-      s.hourglass == "stiffness" ? shells::HourglassControl::stiffness : shells::HourglassControl::viscous;
-  p.formulation.hourglass_coefficient = s.hourglass_coefficient;
-  if (!s.layup_deg.empty()) {
-    shells::LayupSection lay;
-    for (double a : s.layup_deg)
-      lay.plies.push_back(shells::PlySpec{.angle_deg = a, .thickness_m = s.ply_thickness, .material = s.material});
-    p.section = lay;
-  } else {
-    p.section =
-        shells::IsotropicSection{.thickness_m = s.thickness, .material = s.material, .n_points = s.thickness_points};
-  }
-  if (s.leading_edge_width > 0.0)
-    p.leading_edge =
-        shells::LeadingEdgeStrip{.width = s.leading_edge_width,
-                                 .section = shells::IsotropicSection{.thickness_m = s.leading_edge_thickness,
-                                                                     .material = s.leading_edge_material,
-                                                                     .n_points = s.leading_edge_thickness_points},
-                                 .strain_limit = s.leading_edge_strain_limit};
-  for (const std::string& set : s.clamp)
-    p.fixed.push_back(shells::FixedBoundary{.nodes = shells::NodeSelection{.set = set, .box = {}, .ids = {}}});
-  p.erosion = shells::ErosionSpec{.failed_layers = s.erosion_failed_layers,
-                                  .strain_limit = s.erosion_strain_limit,
-                                  .time_step_ratio = s.erosion_time_step_ratio};
-  p.mass_damping = s.mass_damping;
-  return p;
-}
-
-ShellStage::ShellStage(const Scene& scene, const Log& log) {
+ShellStage::ShellStage(const Scene& scene, const Log& log) : Stage("shells"), dt_factor_(scene.run.shell_dt_factor) {
   auto say = [&log](const std::string& line) {
     if (log) log(line);
   };
@@ -205,16 +147,16 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     bool from_file = false;  ///< read from the preload file, not relaxed in this run
   };
   std::map<std::string, GroupPreload> group_preload;
-  auto build = [&](const ShellSpec& s, const shells::ShellPartSpec& spec) {
+  auto build = [&](const shells::ScenePart& s, const shells::ShellPartSpec& spec) {
     try {
       return shells::build_shell_model(spec, library);
     } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': " + e.what());
+      throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name + "': " + e.what());
     }
   };
-  for (const ShellSpec& s : scene.shells) {
-    shells::ShellPartSpec spec = to_part_spec(s);
-    const bool running_twist = s.twist_shape == "running";
+  for (const shells::ScenePart& s : scene.shells) {
+    shells::ShellPartSpec spec = s.part;
+    const bool running_twist = s.twist_shape == shells::TwistShape::running;
     auto twist_correction = [&spec]() -> std::vector<double>& {
       return std::get<shells::FanBlade>(spec.geometry).twist_correction_deg;
     };
@@ -222,17 +164,17 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
     if (const auto g = group_preload.find(s.group); running_twist && !s.group.empty() && g != group_preload.end())
       twist_correction() = g->second.state.twist_correction_deg;
     parts_.push_back(build(s, spec));
-    names_.push_back(s.name);
+    names_.push_back(s.part.name);
+    const shells::FanBlade* blade = std::get_if<shells::FanBlade>(&s.part.geometry);
+    const double omega = s.part.rotation ? s.part.rotation->omega : 0.0;  // blades only
     hubs_.push_back(
-        s.generator == "blade" && s.omega != 0.0
-            ? Hub{to_eigen(s.hub_centre), to_eigen(s.axis).normalized(), to_eigen(s.radial).normalized(), s.omega}
-            : Hub{});
-    initial_elements_.push_back(static_cast<std::size_t>(parts_.back().n_elements()));
+        omega != 0.0 ? contact::Hub{blade->hub_centre, blade->e_axis.normalized(), blade->e_radial.normalized(), omega}
+                     : contact::Hub{});
     shells::ShellModel& m = parts_.back();
-    if (s.generator == "blade" && s.omega != 0.0) {
-      // Rotating parts start from the steady centrifugal state (physics.md §6,
+    if (omega != 0.0) {
+      // Rotating parts start from the steady centrifugal state (docs/physics.md §6,
       // source §4.6); without it the stress oscillates and never damps.
-      if (s.preload) {
+      if (s.preload.enabled) {
         // The blades of a row are one blade turned about the axis: relax the
         // first and turn its steady state to the others (the point states
         // are in co-rotational element frames, unchanged by a rigid turn).
@@ -242,17 +184,15 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
           // material constants show (mass; stable step, from E / rho).
           std::ostringstream fingerprint;
           fingerprint.precision(17);
-          fingerprint << s.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
+          fingerprint << s.preload.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
                       << m.total_mass() << " dt " << m.stable_time_step();
           std::optional<shells::PreloadState> cached;
-          if (!s.preload_file.empty()) cached = read_preload(s.preload_file, fingerprint.str());
+          if (!s.preload.file.empty()) cached = read_preload(s.preload.file, fingerprint.str());
           const bool from_file = cached.has_value();
-          const std::string who = "[[shell]] '" + (s.group.empty() ? s.name : s.group) + "'";
-          if (from_file) say(who + ": preload read from " + s.preload_file);
+          const std::string who = "[[shell]] '" + (s.group.empty() ? s.part.name : s.group) + "'";
+          if (from_file) say(who + ": preload read from " + s.preload.file);
           if (!from_file) {
-            shells::RelaxationSettings relax;
-            relax.mass_damping = s.preload_damping;
-            relax.tolerance = s.preload_tolerance;
+            const shells::RelaxationSettings relax = s.preload.relaxation;
             shells::RunningTwist found;
             shells::RunningTwistSettings search;
             if (running_twist) {
@@ -270,42 +210,41 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
               cached = shells::centrifugal_preload(m, relax);
             }
             if (!cached->relaxation.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.name +
+              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
                                           "': centrifugal preload did not converge in " +
                                           std::to_string(cached->relaxation.steps) + " steps (kinetic energy ratio " +
                                           std::to_string(cached->relaxation.ke_ratio) + ")");
             if (running_twist && !found.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.name + "': twist_shape = \"running\": after " +
-                                          std::to_string(found.iterations) +
+              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
+                                          "': twist_shape = \"running\": after " + std::to_string(found.iterations) +
                                           " relaxations the running twist is still " +
                                           format_fixed(found.max_error_deg, 2) + " deg off (" +
                                           format_fixed(search.tolerance_deg, 2) + " deg allowed)");
-            if (!s.preload_file.empty()) write_preload(s.preload_file, fingerprint.str(), *cached);
+            if (!s.preload.file.empty()) write_preload(s.preload.file, fingerprint.str(), *cached);
           }
           if (running_twist) {
             if (cached->twist_correction_deg.empty())
-              throw std::runtime_error(s.preload_file +
+              throw std::runtime_error(s.preload.file +
                                        ": preload file holds no manufactured twist for a blade with "
                                        "twist_shape = \"running\" (remove it to relax again)");
             twist_correction() = cached->twist_correction_deg;
             m = build(s, spec);
           }
-          first =
-              group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), to_eigen(s.radial), from_file})
-                  .first;
+          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), blade->e_radial, from_file})
+                      .first;
         }
         shells::PreloadState pre = first->second.state;
-        const Eigen::Vector3d axis = to_eigen(s.axis), radial = to_eigen(s.radial), r1 = first->second.radial;
+        const Eigen::Vector3d axis = blade->e_axis, radial = blade->e_radial, r1 = first->second.radial;
         const double angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
         const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-        const Eigen::Vector3d c = to_eigen(s.hub_centre);
+        const Eigen::Vector3d c = blade->hub_centre;
         for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         shells::apply_preload(m, pre);
         running_twist_error_.push_back(max_twist_error(spec, pre.x));
         preload_steps_.push_back(first->second.from_file ? 0 : pre.relaxation.steps);
         preload_from_file_.push_back(first->second.from_file);
       } else {
-        m.set_rigid_rotation_velocity(to_eigen(s.hub_centre), to_eigen(s.axis), s.omega);
+        m.set_rigid_rotation_velocity(blade->hub_centre, blade->e_axis, omega);
         running_twist_error_.push_back(std::numeric_limits<double>::quiet_NaN());
         preload_steps_.push_back(0);
         preload_from_file_.push_back(false);
@@ -319,33 +258,14 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) {
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
   // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so
   // the mask is rebuilt here from the same node sets.
-  std::vector<std::vector<std::uint8_t>> fixed(parts_.size());
+  fixed_.resize(parts_.size());
   for (std::size_t k = 0; k < parts_.size(); ++k) {
-    fixed[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
-    for (const std::string& set : scene.shells[k].clamp)
-      for (int n : parts_[k].node_set(set)) fixed[k][static_cast<std::size_t>(n)] = 1;
-    if (scene.shells[k].omega != 0.0)  // the hub drives the root nodes
-      for (int n : parts_[k].node_set("root")) fixed[k][static_cast<std::size_t>(n)] = 1;
+    fixed_[k].assign(static_cast<std::size_t>(parts_[k].n_nodes()), 0);
+    for (const shells::FixedBoundary& clamp : scene.shells[k].part.fixed)
+      for (int n : parts_[k].node_set(clamp.nodes.set)) fixed_[k][static_cast<std::size_t>(n)] = 1;
+    if (scene.shells[k].part.rotation)  // the hub drives the root nodes
+      for (int n : parts_[k].node_set("root")) fixed_[k][static_cast<std::size_t>(n)] = 1;
   }
-  for (const ContactSpec& c : scene.contacts) {
-    const int k = find(c.master);
-    if (k < 0) continue;
-    std::size_t body = scene.bodies.size();
-    for (std::size_t b = 0; b < scene.bodies.size(); ++b)
-      if (scene.bodies[b].name == c.slave) body = b;
-    if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
-    contacts_.push_back(
-        {static_cast<std::size_t>(k), contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
-                                                                     .penalty_scale = c.penalty_scale,
-                                                                     .gap = c.offset_factor * scene.bodies[body].pitch,
-                                                                     .friction = c.friction,
-                                                                     .damping = c.damping})});
-    contacts_.back().contact.set_fixed_nodes(fixed[static_cast<std::size_t>(k)]);
-  }
-  loads_.resize(parts_.size());
-  records_.resize(parts_.size());
-  torques_.resize(parts_.size(), 0.0);
-  power_first_half_.resize(parts_.size(), 0.0);
 }
 
 int ShellStage::find(const std::string& name) const {
@@ -354,65 +274,50 @@ int ShellStage::find(const std::string& name) const {
   return -1;
 }
 
-void ShellStage::kick(double dt_half) {
-  for (auto& p : parts_) p.kick(dt_half);
+void ShellStage::kick(double dt) {
+  for (auto& p : parts_) p.kick(dt);
 }
 
 void ShellStage::drift(double dt) {
-  // Velocities are at the half step now: first half of the contact work,
-  // trapezoid rule, f_n . v_{n+1/2} (the second half in end_step).
-  std::fill(power_first_half_.begin(), power_first_half_.end(), 0.0);
-  for (const Contact& c : contacts_) {
-    const auto v = parts_[c.part].velocities();
-    const auto& f = c.contact.node_forces();
-    double p = 0.0;
-    for (std::size_t a = 0; a < f.size(); ++a) p += f[a].dot(v[a]);
-    power_first_half_[c.part] += p;
-  }
   for (auto& p : parts_) p.drift(dt);
 }
 
-void ShellStage::evaluate(sph::ParticleSet& particles, double dt) {
+void ShellStage::evaluate(sph::ParticleSet&, const RunState& state) {
   // The first evaluation (before any step) has no strain increment.
-  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? dt : 0.0);
+  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? state.dt : 0.0);
   forces_initialised_ = true;
-  std::fill(loads_.begin(), loads_.end(), contact::ShellLoad{});
-  for (Contact& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts_[c.part], dt);
-  std::fill(torques_.begin(), torques_.end(), 0.0);
-  for (const Contact& c : contacts_) {
-    const Hub& hub = hubs_[c.part];
-    if (hub.omega == 0.0) continue;
-    const auto x = parts_[c.part].positions();
-    const auto& f = c.contact.node_forces();
-    double t = 0.0;
-    for (std::size_t a = 0; a < f.size(); ++a) t += (x[a] - hub.centre).cross(f[a]).dot(hub.axis);
-    torques_[c.part] += t;
+}
+
+void ShellStage::check(sph::ParticleSet&, RunState& state) {
+  for (std::size_t k = 0; k < parts_.size(); ++k) {
+    const shells::ShellModel& m = parts_[k];
+    for (int n = 0; n < m.n_nodes(); ++n) {
+      if (!m.node_active(n)) continue;
+      const char* field = !m.positions()[n].allFinite()            ? "position"
+                          : !m.velocities()[n].allFinite()         ? "velocity"
+                          : !m.angular_velocities()[n].allFinite() ? "angular velocity"
+                                                                   : nullptr;
+      if (field) {
+        std::ostringstream msg;
+        msg << "non-finite " << field << " at step " << state.steps << ", t = " << state.time << " s, shell part '"
+            << names_[k] << "' node " << n << " at (" << m.positions()[n].transpose() << ")";
+        throw RunAborted(msg.str());
+      }
+    }
   }
 }
 
-void ShellStage::end_step(double dt, double time) {
-  for (std::size_t k = 0; k < parts_.size(); ++k) {
-    const contact::ShellLoad& L = loads_[k];
-    ShellPartRecord& R = records_[k];
-    R.impulse += L.force * dt;
-    R.normal_impulse += L.normal_force * dt;
-    R.contact_work += 0.5 * dt * (power_first_half_[k] + L.power);
-    R.peak_normal_force = std::max(R.peak_normal_force, L.normal_force);
-    if (L.max_penetration > R.max_penetration) {
-      R.max_penetration = L.max_penetration;
-      R.max_penetration_time = time;
-      R.max_penetration_point = L.deepest_point;
-    }
-    R.max_far_side = std::max(R.max_far_side, L.n_far_side);
-    const Hub& hub = hubs_[k];
-    if (hub.omega != 0.0) {
-      // The hub's angle at the evaluation (end of the step), from t = 0.
-      const sph::Vec3 e_r = Eigen::AngleAxisd(hub.omega * time, hub.axis) * hub.radial;
-      const sph::Vec3 e_t = hub.axis.cross(e_r);
-      R.spinning_frame_impulse += dt * sph::Vec3(L.force.dot(e_r), L.force.dot(e_t), L.force.dot(hub.axis));
-      R.angular_impulse += torques_[k] * dt;
-    }
-  }
+StageEnergy ShellStage::energy() const {
+  const shells::ShellEnergies e = energies();
+  return {e.kinetic, e.internal + e.hourglass + e.eroded(), 0.0};
+}
+
+void ShellStage::record(History& H, RunState&, double&) const {
+  const shells::ShellEnergies e = energies();
+  H.shell_kinetic.push_back(e.kinetic);
+  H.shell_internal.push_back(e.internal);
+  H.hourglass.push_back(e.hourglass);
+  H.eroded.push_back(e.eroded());
 }
 
 double ShellStage::stable_time_step() const {
@@ -432,12 +337,6 @@ shells::ShellEnergies ShellStage::energies() const {
     sum.eroded_kinetic += e.eroded_kinetic;
   }
   return sum;
-}
-
-double ShellStage::contact_work() const {
-  double w = 0.0;
-  for (const auto& r : records_) w += r.contact_work;
-  return w;
 }
 
 sph::Vec3 ShellStage::momentum() const {
@@ -461,8 +360,7 @@ std::size_t ShellStage::bytes() const {
                   sizeof(std::array<double, 5>) + sizeof(std::array<double, 6>));
     b += p.point_states().size() * sizeof(shells::PointState);
   }
-  for (const auto& c : contacts_) b += c.contact.bytes();
-  b += capacity_bytes(loads_) + capacity_bytes(records_) + capacity_bytes(hubs_) + capacity_bytes(torques_);
+  for (const auto& f : fixed_) b += capacity_bytes(f);
   return b;
 }
 
@@ -471,20 +369,25 @@ void ShellStage::write_snapshot(const std::filesystem::path& directory, double t
   writer_->write(names_, parts_, time, step);
 }
 
-nlohmann::json ShellStage::summary() const {
+void ShellStage::summarise(nlohmann::json& j, const RunState&) const {
   nlohmann::json parts = nlohmann::json::array();
+  std::size_t eroded_total = 0;
+  double eroded_mass = 0.0;
   for (std::size_t k = 0; k < parts_.size(); ++k) {
     const shells::ShellModel& p = parts_[k];
-    const ShellPartRecord& R = records_[k];
     const shells::ShellEnergies e = p.energies();
     std::size_t eroded = 0;
-    for (int el = 0; el < p.n_elements(); ++el) eroded += p.element_active(el) ? 0 : 1;
     double vm = 0.0, eps_p = 0.0;
     for (int el = 0; el < p.n_elements(); ++el) {
-      if (!p.element_active(el)) continue;
+      if (!p.element_active(el)) {
+        ++eroded;
+        continue;
+      }
       vm = std::max(vm, p.element_von_mises(el));
       eps_p = std::max(eps_p, p.element_plastic_strain(el));
     }
+    eroded_total += eroded;
+    eroded_mass += p.eroded_mass();
     parts.push_back(
         {{"name", names_[k]},
          {"nodes", p.n_nodes()},
@@ -494,15 +397,6 @@ nlohmann::json ShellStage::summary() const {
          {"preload_from_file", static_cast<bool>(preload_from_file_[k])},
          {"eroded_mass_kg", p.eroded_mass()},
          {"mass_kg", p.total_mass()},
-         {"impulse_Ns", R.normal_impulse},
-         {"impulse_vector_Ns", {R.impulse.x(), R.impulse.y(), R.impulse.z()}},
-         {"peak_force_N", R.peak_normal_force},
-         {"contact_work_J", R.contact_work},
-         {"max_penetration_m", R.max_penetration},
-         {"max_penetration_time_s", R.max_penetration_time},
-         {"max_penetration_point_m",
-          {R.max_penetration_point.x(), R.max_penetration_point.y(), R.max_penetration_point.z()}},
-         {"max_far_side_particles", R.max_far_side},
          {"max_von_mises_Pa", vm},
          {"max_plastic_strain", eps_p},
          {"energy_J",
@@ -510,13 +404,84 @@ nlohmann::json ShellStage::summary() const {
     // How far the turning blade's twist is from the twist keys: its untwist
     // for a manufactured shape, the residual for a running one.
     if (std::isfinite(running_twist_error_[k])) parts.back()["running_twist_error_deg"] = running_twist_error_[k];
-    if (spinning(k)) {
+  }
+  j["shells"] = parts;
+  j["eroded_elements"] = eroded_total;
+  j["eroded_mass_kg"] = eroded_mass;
+  const shells::ShellEnergies e = energies();
+  j["shell_energy_final_J"] = {
+      {"kinetic", e.kinetic}, {"internal", e.internal}, {"hourglass", e.hourglass}, {"eroded", e.eroded()}};
+}
+
+nlohmann::json ShellStage::summary() const {
+  nlohmann::json j;
+  summarise(j, RunState{});
+  return j["shells"];
+}
+
+ShellContactStage::ShellContactStage(const Scene& scene, ShellStage& shells)
+    : Stage("shell_contact"), shells_(shells), coupling_([&] {
+        std::vector<contact::ShellCoupling::Pair> pairs;
+        for (const ContactSpec& c : scene.contacts) {
+          const int k = shells.find(c.master);
+          if (k < 0) continue;
+          std::size_t body = scene.bodies.size();
+          for (std::size_t b = 0; b < scene.bodies.size(); ++b)
+            if (scene.bodies[b].name == c.slave) body = b;
+          if (body == scene.bodies.size()) throw std::invalid_argument("no body named '" + c.slave + "'");
+          pairs.push_back({static_cast<std::size_t>(k),
+                           contact::ParticleShellContact({.body = static_cast<std::uint16_t>(body),
+                                                          .penalty = c.penalty,
+                                                          .gap = c.offset_factor * scene.bodies[body].pitch})});
+          pairs.back().contact.set_fixed_nodes(shells.fixed_nodes(static_cast<std::size_t>(k)));
+        }
+        return contact::ShellCoupling(std::move(pairs), shells.hubs());
+      }()) {}
+
+void ShellContactStage::evaluate(sph::ParticleSet& P, const RunState& state) {
+  coupling_.apply(P, shells_.parts(), state.dt);
+}
+
+void ShellContactStage::end_step(sph::ParticleSet&, RunState& state) { coupling_.end_step(state.dt, state.time); }
+
+void ShellContactStage::record(History& H, RunState& state, double& total_force) const {
+  if (H.shell_force.size() != coupling_.n_parts()) {
+    H.shell_force.resize(coupling_.n_parts());
+    H.shell_torque.resize(coupling_.n_parts());
+  }
+  for (std::size_t k = 0; k < coupling_.n_parts(); ++k) {
+    const contact::ShellLoad& load = coupling_.loads()[k];
+    total_force += load.normal_force;
+    H.shell_force[k].push_back(load.normal_force);
+    if (coupling_.spinning(k)) H.shell_torque[k].push_back(coupling_.torque(k));
+    state.max_penetration = std::max(state.max_penetration, load.max_penetration);
+  }
+}
+
+void ShellContactStage::summarise(nlohmann::json& j, const RunState& state) const {
+  std::size_t far_side = 0;
+  for (std::size_t k = 0; k < coupling_.n_parts(); ++k) {
+    const contact::ShellPartRecord& R = coupling_.records()[k];
+    far_side = std::max(far_side, R.max_far_side);
+    nlohmann::json& part = j["shells"][k];
+    part["impulse_Ns"] = R.normal_impulse;
+    part["impulse_vector_Ns"] = {R.impulse.x(), R.impulse.y(), R.impulse.z()};
+    part["peak_force_N"] = R.peak_normal_force;
+    part["contact_work_J"] = R.contact_work;
+    part["max_penetration_m"] = R.max_penetration;
+    part["max_penetration_time_s"] = R.max_penetration_time;
+    part["max_penetration_point_m"] = {R.max_penetration_point.x(), R.max_penetration_point.y(),
+                                       R.max_penetration_point.z()};
+    part["max_far_side_particles"] = R.max_far_side;
+    if (coupling_.spinning(k)) {
       const sph::Vec3& I = R.spinning_frame_impulse;
-      parts.back()["angular_impulse_Nms"] = R.angular_impulse;
-      parts.back()["spinning_frame_impulse_Ns"] = {{"radial", I.x()}, {"tangential", I.y()}, {"axial", I.z()}};
+      part["angular_impulse_Nms"] = R.angular_impulse;
+      part["spinning_frame_impulse_Ns"] = {{"radial", I.x()}, {"tangential", I.y()}, {"axial", I.z()}};
     }
   }
-  return parts;
+  j["max_far_side_particles"] = far_side;
+  j["shell_contact_work_J"] = coupling_.contact_work();
+  j["particle_contact_work_J"] = state.external_work;
 }
 
 }  // namespace foisph::cases

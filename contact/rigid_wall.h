@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <string>
 
+#include "contact/penalty.h"
 #include "sph/particles.h"
 
 namespace foisph::contact {
@@ -18,11 +19,9 @@ struct RigidWall {
 
 /// Penalty parameters of one particle body against one wall.
 struct WallContact {
-  std::uint16_t body = 0;      ///< slave body index
-  double penalty_scale = 0.1;  ///< SF in k = SF m / dt^2 (physics.md §7)
-  double gap = 0.0;            ///< m; contact starts at this distance from the plane
-  double friction = 0.0;       ///< Coulomb coefficient
-  double damping = 0.0;        ///< fraction of critical damping of the normal spring, [0, 1]
+  std::uint16_t body = 0;  ///< slave body index
+  PenaltyParams penalty;
+  double gap = 0.0;  ///< m; contact starts at this distance from the plane
 };
 
 /// What one wall felt in one evaluation.
@@ -36,7 +35,7 @@ struct WallLoad {
   WallLoad& operator+=(const WallLoad& o);
 };
 
-/// Penalty contact of particles against a rigid plane (physics.md §7): a
+/// Penalty contact of particles against a rigid plane (docs/physics.md §7): a
 /// spring k = SF m_i / dt^2 along the wall normal, active only in
 /// compression, with optional viscous damping c = 2 zeta sqrt(k m) on the
 /// normal velocity (the force never pulls), plus optional Coulomb friction limited to what stops the
@@ -44,5 +43,12 @@ struct WallLoad {
 /// returns the equal and opposite load on the wall. The sums run in
 /// particle order, so the result does not depend on the thread count.
 WallLoad apply_wall_contact(sph::ParticleSet& particles, const RigidWall& wall, const WallContact& contact, double dt);
+
+/// The contact's own time-step limit: the spring k = SF m / dt^2 has the
+/// period 2 pi dt / sqrt(SF), so a particle approaching at speed u stops
+/// within u dt / sqrt(SF); keeping that under half the gap means a fast
+/// impact cannot pass through the wall: dt <= 0.5 sqrt(SF) gap / u over the
+/// body's approaching particles (infinity when none approaches).
+double wall_contact_time_step(const sph::ParticleSet& particles, const RigidWall& wall, const WallContact& contact);
 
 }  // namespace foisph::contact

@@ -9,7 +9,7 @@ namespace foisph::sph {
 enum class Shape { Cylinder, HemiCylinder, Sphere, Box };
 
 /// A body to fill on a cubic lattice. Dimensions left at 0 follow from
-/// mass, density and aspect ratio (physics.md §1: flat cylinder V = pi D^2 L/4,
+/// mass, density and aspect ratio (docs/physics.md §1: flat cylinder V = pi D^2 L/4,
 /// hemispherical-ended cylinder V = pi D^3/6 + pi D^2 (L - D)/4, sphere pi D^3/6).
 struct BodyGeometry {
   Shape shape = Shape::Cylinder;
@@ -42,5 +42,18 @@ struct GeneratedBody {
 GeneratedBody generate_body(const BodyGeometry& geometry);
 
 const char* shape_name(Shape shape);
+
+/// The analytic shape's diameter, length and volume as generate_body
+/// sizes it, without filling it (GeneratedBody with no points).
+GeneratedBody size_body(const BodyGeometry& geometry);
+
+/// Particles generate_body would make: volume / pitch^3, known before any
+/// memory is allocated (a 1 um pitch on a 2 kg bird is 1e15 particles).
+double estimate_particle_count(const BodyGeometry& geometry);
+
+/// The smallest value of n . x over the analytic shape (its extreme point
+/// against the direction n); a body lies wholly on the positive side of a
+/// plane through p with normal n when this is >= n . p.
+double lowest_point_along(const BodyGeometry& geometry, const Vec3& n);
 
 }  // namespace foisph::sph

@@ -1,6 +1,6 @@
 // The `foisph` command: run a scene, and the post-processing tools.
 //   foisph run SCENE [--set k=v]... [--out DIR] [--threads N] [--quiet]
-//   foisph converge | gci | filter | fragments ...   (see `foisph help`)
+//   foisph converge | gci | filter | compare | fragments ...   (see `foisph help`)
 // One parser (tools/command_line) holds every subcommand.
 // Exit codes: 0 ok, 2 bad input (scene, option, file), 3 run aborted by a guard.
 #include <string>
@@ -26,6 +26,8 @@ constexpr const char* usage =
     "                       pitch sweep: convergence.csv/.md/.png (L2, GCI, cost)\n"
     "  gci --phi F1,F2,F3 (--r R21,R32 | --n N1,N2,N3)   grid convergence index\n"
     "  filter HISTORY.csv --column force_N --cutoff HZ   zero-phase low-pass + spectrum\n"
+    "  compare RUNDIR --exact sod|noh|sedov|slab   last snapshot against an exact\n"
+    "                       solution: L1 of rho, u, p, compare.csv/.png\n"
     "  fragments RUNDIR     fragments, trajectories and mass grids of a finished run\n"
     "  help scene           every scene key with unit, range and default\n"
     "  help COMMAND         the options of a command (also: foisph COMMAND --help)\n"
@@ -41,6 +43,7 @@ int main(int argc, char** argv) {
   foisph::verify::add_converge_command(line, "/proc/self/exe");
   foisph::verify::add_gci_command(line);
   foisph::verify::add_filter_command(line);
+  foisph::verify::add_compare_command(line);
 #endif
 #ifdef FOISPH_HAVE_FRAGMENTS
   foisph::fragments::add_fragments_command(line);

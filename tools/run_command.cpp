@@ -14,7 +14,10 @@
 #include <optional>
 #include <stdexcept>
 
+#include "cases/output_error.h"
 #include "cases/restart_file.h"
+#include "cases/run_directory.h"
+#include "cases/run_estimate.h"
 #include "cases/run_guard.h"
 #include "cases/run_output.h"
 #include "cases/scene_loader.h"
@@ -35,11 +38,14 @@ struct RunOptions {
   std::string restart;  ///< run directory to continue
   int threads = 0;
   bool quiet = false;
+  bool force_new = false;   ///< clear a directory that holds another scene's restart
+  double max_memory = 0.0;  ///< bytes a run may take; 0: the machine's available memory
 };
 
 constexpr const char* run_usage =
-    "usage: foisph run SCENE [--set key=value]... [--out DIR] [--threads N] [--quiet]\n"
-    "       foisph run --restart RUNDIR [--set key=value]... [--threads N] [--quiet]\n"
+    "usage: foisph run SCENE [--set key=value]... [--out DIR] [--threads N] [--quiet] [--force-new]"
+    " [--max-memory BYTES]\n"
+    "       foisph run --restart RUNDIR [--set key=value]... [--threads N] [--quiet] [--max-memory BYTES]\n"
     "  runs a scene file; DIR (default runs/<run.name>) gets summary.json, history.csv,\n"
     "  particles.h5/.xdmf and force.png\n"
     "  --set key=value   overrides a scene key (foisph help scene lists them); repeatable\n"
@@ -48,7 +54,14 @@ constexpr const char* run_usage =
     "                    overrides, then the --set given now, e.g. a later run.end_time)\n"
     "  --threads N       OpenMP threads, a whole number in [1, 1024] (default: OpenMP's)\n"
     "  --quiet           no progress lines and no summary table\n"
-    "  exit codes: 0 ok, 2 bad input, 3 run aborted by a guard or interrupted\n";
+    "  --force-new       start afresh in a DIR whose restart.h5 belongs to another scene\n"
+    "                    (removes that restart.h5 and summary.json)\n"
+    "  --max-memory BYTES\n"
+    "                    bytes the run may take, > 0, with an optional suffix K, M, G or T\n"
+    "                    (powers of 1024, e.g. 8G; default: the machine's available memory);\n"
+    "                    a scene estimated to need more is refused before it starts\n"
+    "  exit codes: 0 ok, 2 bad input (also a busy or read-only DIR, or one holding another\n"
+    "  run), 3 run aborted by a guard or interrupted (SIGINT, SIGTERM, SIGHUP), 4 output failed\n";
 
 /// What the parser cannot check alone; throws std::invalid_argument.
 void check_options(const RunOptions& o) {
@@ -123,8 +136,64 @@ void print_summary(const nlohmann::json& s) {
   std::printf("\n");
 }
 
+// The signal that asked the run to stop (SIGINT, SIGTERM or SIGHUP), 0 while none has.
 std::sig_atomic_t volatile g_interrupted = 0;
-extern "C" void on_sigint(int) { g_interrupted = 1; }
+extern "C" void on_stop_signal(int signal) { g_interrupted = signal; }
+
+constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
+
+const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT"; }
+
+/// Refuses to start a new run in a directory whose restart file belongs to
+/// another scene (it would be continued by a later --restart, and the new
+/// run's outputs mixed with the old); --force-new removes that restart.
+void check_fresh_directory(const std::filesystem::path& dir, const cases::SceneIdentity& scene, bool force_new) {
+  const std::filesystem::path restart = dir / "restart.h5";
+  if (!std::filesystem::exists(restart)) return;
+  std::string other;
+  try {
+    const cases::SceneIdentity saved = cases::read_restart_scene(restart);
+    if (saved.hash() == scene.hash()) return;  // the same scene again: the new run replaces it
+    other = "another scene (first differing key: " + cases::first_changed_key(saved, scene) + ")";
+  } catch (const std::runtime_error& e) {
+    other = std::string("an unreadable restart (") + e.what() + ")";
+  }
+  if (!force_new)
+    throw std::invalid_argument(restart.string() + " holds " + other +
+                                "; give another --out, continue that run with --restart " + dir.string() +
+                                ", or clear it with --force-new");
+  std::error_code ec;
+  for (const char* name : {"restart.h5", "summary.json"}) std::filesystem::remove(dir / name, ec);
+}
+
+/// Refuses a scene whose estimated arrays exceed `limit` bytes (0: the
+/// machine's available memory), before any of them is allocated.
+void check_memory(const cases::Scene& scene, double limit) {
+  const cases::RunEstimate estimate = cases::estimate_run(scene);
+  const bool from_machine = !(limit > 0.0);
+  if (from_machine) limit = static_cast<double>(cases::available_memory_bytes());
+  if (!(limit > 0.0) || estimate.bytes <= limit) return;
+  char s[96];
+  std::snprintf(s, sizeof s, "%.3g GB", limit / 1e9);
+  throw std::invalid_argument(scene.path + ": the run would need " + cases::describe(estimate) + ", more than " + s +
+                              (from_machine ? " available on this machine" : " (--max-memory)") +
+                              "; use a larger pitch or element_size, or raise --max-memory");
+}
+
+/// On --restart only run.end_time and output.* may differ from the run
+/// that wrote the restart; throws SceneError naming the first other key.
+void check_restart_scene(const std::filesystem::path& restart, const cases::SceneIdentity& saved,
+                         const cases::SceneIdentity& now) {
+  const std::string key = cases::first_changed_key(saved, now);
+  if (key.empty()) return;
+  auto shown = [](const cases::SceneIdentity& id, const std::string& k) {
+    const auto it = id.entries.find(k);
+    return it == id.entries.end() ? std::string("(absent)") : cases::capped(it->second);
+  };
+  throw cases::SceneError(restart.string() + ": " + key + " = " + shown(now, key) + " differs from the run being " +
+                          "continued (" + shown(saved, key) + "); on --restart only run.end_time and output.* may " +
+                          "change (the scene file was edited, or --set changes the physics)");
+}
 
 }  // namespace
 
@@ -144,13 +213,19 @@ int scene_help_command() {
 
 int run_command(RunOptions options) {
   std::unique_ptr<cases::Simulation> sim;
-  std::size_t resume_snapshots = 0;
+  std::unique_ptr<cases::RunDirectoryLock> lock;
+  std::unique_ptr<cases::RunOutput> output;
   std::vector<std::string> overrides;
+  cases::SceneIdentity identity;
+  for (int signal : kStopSignals) std::signal(signal, on_stop_signal);
+  cases::skip_hdf5_cleanup_at_exit();
   try {
     check_options(options);
     overrides = options.overrides;
     std::optional<cases::RestartData> restart;
     if (!options.restart.empty()) {
+      // Locked before anything is read, so a live run cannot change the files under us.
+      lock = std::make_unique<cases::RunDirectoryLock>(options.restart);
       restart = cases::read_restart(std::filesystem::path(options.restart) / "restart.h5");
       options.scene = restart->scene_path;
       // The saved overrides first, then any given now (e.g. a later end time).
@@ -158,37 +233,41 @@ int run_command(RunOptions options) {
       options.out = options.restart;
     }
     const cases::Scene scene = cases::load_scene(options.scene, overrides);
+    identity = cases::scene_identity(options.scene, overrides);
+    if (restart) check_restart_scene(std::filesystem::path(options.restart) / "restart.h5", restart->scene, identity);
+    if (options.out.empty()) options.out = "runs/" + scene.run.name;
+    if (!lock) {
+      lock = std::make_unique<cases::RunDirectoryLock>(options.out);
+      check_fresh_directory(options.out, identity, options.force_new);
+    }
+    check_memory(scene, options.max_memory);
+    // Checks the snapshots a restart continues before anything is written.
+    output = std::make_unique<cases::RunOutput>(options.out, restart ? restart->snapshots : 0);
     if (options.threads > 0) omp_set_num_threads(options.threads);
     const bool quiet = options.quiet;
     sim = std::make_unique<cases::Simulation>(scene, [quiet](const std::string& line) {
       if (!quiet) std::fprintf(stderr, "%s\n", line.c_str());
     });
-    if (restart) {
+    if (restart)
       sim->restore(restart->particles, restart->state, restart->history, restart->neighbour_reference,
                    restart->neighbour_h_max, restart->neighbour_builds);
-      resume_snapshots = restart->snapshots;
-    }
   } catch (const cases::SceneError& e) {
     std::fprintf(stderr, "foisph: %s\n", e.what());
     return 2;
+  } catch (const cases::OutputFailed& e) {
+    std::fprintf(stderr, "foisph run: output failed: %s\n", e.what());
+    return 4;
   } catch (const std::invalid_argument& e) {
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
-  } catch (const std::runtime_error& e) {  // unreadable restart file
+  } catch (const std::runtime_error& e) {  // unreadable restart or snapshot file, busy or read-only directory
     std::fprintf(stderr, "foisph run: %s\n", e.what());
     return 2;
   }
-  if (options.out.empty()) options.out = "runs/" + sim->scene().run.name;
 
-  std::unique_ptr<cases::RunOutput> output;
-  try {
-    output = std::make_unique<cases::RunOutput>(options.out, resume_snapshots);
-  } catch (const std::exception& e) {
-    std::fprintf(stderr, "foisph run: %s\n", e.what());
-    return 2;
-  }
   output->scene_path = std::filesystem::absolute(options.scene).string();
   output->scene_overrides = overrides;
+  output->scene_identity = identity;
   const double cutoff = sim->scene().output.filter_cutoff;
   const std::filesystem::path run_dir = output->directory();
   output->summary_hook = [cutoff, run_dir](nlohmann::json& summary, const cases::Simulation& s) {
@@ -196,7 +275,13 @@ int run_command(RunOptions options) {
 #ifdef FOISPH_HAVE_VERIFY
     const cases::History& H = s.history();
     if (cutoff > 0.0 && H.time.size() > 8) {
-      const auto filtered = verify::low_pass_filter(H.time, H.force, cutoff);
+      verify::UniformSeries filtered;
+      try {
+        filtered = verify::low_pass_filter(H.time, H.force, cutoff);
+      } catch (const std::invalid_argument& e) {  // e.g. a record that would resample to too many samples
+        summary["filter_skipped"] = e.what();
+        return;
+      }
       double peak = 0.0;
       for (double f : filtered.values) peak = std::max(peak, f);
       summary["peak_force_filtered_N"] = peak;
@@ -217,17 +302,21 @@ int run_command(RunOptions options) {
   ProgressBar progress(sim->scene().run.end_time, options.quiet);
   output->on_step = [&progress](const cases::Simulation& s) {
     progress.update(s);
-    if (g_interrupted) throw cases::RunInterrupted("interrupted by SIGINT");
+    if (g_interrupted) throw cases::RunInterrupted(std::string("interrupted by ") + signal_name(g_interrupted));
   };
-  std::signal(SIGINT, on_sigint);
   int code = 0;
   try {
     sim->run(output.get());
   } catch (const cases::RunAborted& e) {
     std::fprintf(stderr, "\nfoisph run: aborted: %s\n", e.what());
     code = 3;
+  } catch (const cases::OutputFailed& e) {
+    // The files written before stay complete (temporary files and renames).
+    progress.done();
+    std::fprintf(stderr, "\nfoisph run: output failed: %s\n", e.what());
+    return 4;
   }
-  std::signal(SIGINT, SIG_DFL);
+  for (int signal : kStopSignals) std::signal(signal, SIG_DFL);
   progress.done();
 
   std::ifstream in(output->directory() / "summary.json");
@@ -248,6 +337,8 @@ void add_run_command(cli::CommandLine& line) {
   app.add_option("--restart", o->restart);
   cli::whole_number(app.add_option("--threads", o->threads), 1, 1024);
   app.add_flag("--quiet", o->quiet);
+  app.add_flag("--force-new", o->force_new);
+  cli::byte_count(app.add_option("--max-memory", o->max_memory));
 }
 
 }  // namespace foisph::tools

@@ -8,8 +8,10 @@ class CommandLine;
 namespace foisph::tools {
 
 /// Registers `foisph run SCENE [--set k=v]... [--out DIR] [--threads N]
-/// [--quiet]` (or `--restart RUNDIR`). Exit codes: 0 ok, 2 bad input,
-/// 3 aborted or interrupted run.
+/// [--quiet] [--force-new] [--max-memory BYTES]` (or `--restart RUNDIR`).
+/// Exit codes: 0 ok, 2 bad input (scene, options, a run directory that is
+/// busy, read-only or holds another run), 3 aborted or interrupted (SIGINT,
+/// SIGTERM, SIGHUP), 4 output failed.
 void add_run_command(cli::CommandLine& line);
 
 /// `foisph help scene`: the reference of every scene key.

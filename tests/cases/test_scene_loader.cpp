@@ -75,7 +75,7 @@ TEST(SceneLoader, EveryShippedSceneLoads) {
 }
 
 TEST(SceneLoader, DefaultSceneValues) {
-  // cases.md C1: 2.5 kg, 228 m/s, PC 50 MPa, pitch 8 mm, D/4 probe, 2 ms.
+  // docs/cases.md C1: 2.5 kg, 228 m/s, PC 50 MPa, pitch 8 mm, D/4 probe, 2 ms.
   const Scene s = load_scene(std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml");
   ASSERT_EQ(s.materials.size(), 1u);
   ASSERT_EQ(s.bodies.size(), 1u);
@@ -102,11 +102,11 @@ TEST(SceneLoader, DefaultSceneValues) {
   expect_rel(s.output.snapshot_interval, 1e-4);
   expect_rel(s.output.filter_cutoff, 1e4);
   expect_rel(s.output.peak_window, 1e-5);
-  expect_rel(s.contacts[0].penalty_scale, 0.1);
+  expect_rel(s.contacts[0].penalty.penalty_scale, 0.1);
 }
 
 TEST(SceneLoader, IceScenes) {
-  // cases.md C2, physics.md §3: Grüneisen Table A-3 and tabulated Table A-2.
+  // docs/cases.md C2, docs/physics.md §3: Grüneisen Table A-3 and tabulated Table A-2.
   const std::string dir = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/";
   const Scene g = load_scene(dir + "ice_plate_gruneisen_213.toml");
   const auto* mg = std::get_if<eos::MieGruneisen>(&g.materials[0].eos);
@@ -170,7 +170,7 @@ TEST(SceneLoader, OverridesReachTheirValues) {
   expect_rel(std::get<eos::MieGruneisen>(s.materials[0].eos).S1, 2.0);
   expect_rel(s.materials[0].pressure_cutoff, 50e6);
   EXPECT_EQ(s.output.snapshot_interval, 0.0);
-  expect_rel(s.contacts[0].penalty_scale, 0.2);
+  expect_rel(s.contacts[0].penalty.penalty_scale, 0.2);
   expect_rel(s.walls[0].point[2], -0.001);
   EXPECT_EQ(s.run.integrator, "velocity_verlet");
   expect_rel(s.materials[0].av.b, 1.5);
@@ -254,7 +254,7 @@ TEST(SceneLoader, OverrideOfAWholeSubTable) {
   const auto& gas = std::get<eos::Polynomial>(s.materials[0].eos);
   expect_rel(gas.C4, 0.4);
   EXPECT_EQ(s.output.fields, std::vector<std::string>{"energy"});
-  expect_rel(s.contacts[0].friction, 0.1);
+  expect_rel(s.contacts[0].penalty.friction, 0.1);
 }
 
 TEST(SceneLoader, OverrideErrorsNameTheCommandLine) {

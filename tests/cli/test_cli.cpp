@@ -248,7 +248,8 @@ const std::vector<std::string> kSummaryKeys{
     "scene",        "particles",   "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
     "mass_kg",      "momentum_Ns", "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
     "stage_seconds"};
-const std::vector<std::string> kStages{"neighbour_search", "eos", "sph_rates", "contact", "integration", "output"};
+const std::vector<std::string> kStages{"neighbour_search", "eos",         "wall_contact", "sph_rates",
+                                       "guards",           "integration", "output"};
 
 json read_summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
@@ -505,6 +506,32 @@ TEST_F(Cli, ThreadsMustBeAWholeNumberInRange) {
   }
 }
 
+// --max-memory takes a byte count > 0 with an optional K, M, G or T suffix
+// (powers of 1024): anything else exits 2 naming the option, the value and
+// what is allowed, before the scene is read. A well-formed limit reaches the
+// memory estimate (RunSafety covers the refusal of a run over it). Both run
+// options are in the run's usage.
+TEST_F(Cli, MaxMemoryTakesBytesWithAnOptionalSuffix) {
+  const std::string out = (tmp_ / "out").string();
+  for (const std::string value : {"0", "-1G", "8GB", "lots", "1e400", "G"}) {
+    SCOPED_TRACE(value);
+    const Result r = foisph({"run", kBirdScene, "--out", out, "--max-memory", value});
+    EXPECT_EQ(r.code, 2) << r.err;
+    EXPECT_NE(r.err.find("--max-memory " + value +
+                         ": must be a positive number of bytes, with an optional suffix K, M, G or T"),
+              std::string::npos)
+        << r.err;
+    EXPECT_FALSE(fs::exists(out));
+  }
+  const Result small = foisph({"run", kBirdScene, "--out", out, "--max-memory", "2K"});
+  EXPECT_EQ(small.code, 2) << small.err;
+  EXPECT_NE(small.err.find("more than 2.05e-06 GB (--max-memory)"), std::string::npos) << small.err;
+
+  const Result help = foisph({"help", "run"});
+  EXPECT_NE(help.out.find("--force-new"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("--max-memory BYTES"), std::string::npos) << help.out;
+}
+
 // `foisph help`: the command list on stdout (exit 0); `help scene` the scene
 // keys; `help COMMAND` and `COMMAND --help` that command's usage; an unknown
 // topic exits 2 naming the allowed ones (issue 17 item 12: "help foo" exited 0).
@@ -519,7 +546,7 @@ TEST_F(Cli, HelpTopics) {
   EXPECT_NE(scene.out.find("[[body]]"), std::string::npos) << scene.out.substr(0, 2000);
   EXPECT_NE(scene.out.find("pitch"), std::string::npos) << scene.out.substr(0, 2000);
 
-  for (const std::string command : {"run", "gci", "filter", "converge", "fragments"}) {
+  for (const std::string command : {"run", "gci", "filter", "converge", "compare", "fragments"}) {
     SCOPED_TRACE(command);
     const Result help = foisph({"help", command});
     EXPECT_EQ(help.code, 0) << help.err;
@@ -530,7 +557,7 @@ TEST_F(Cli, HelpTopics) {
   const Result bad = foisph({"help", "foo"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(bad.out.empty()) << bad.out;
-  EXPECT_NE(bad.err.find("unknown topic 'foo' (allowed: scene, run, converge, gci, filter, fragments)"),
+  EXPECT_NE(bad.err.find("unknown topic 'foo' (allowed: scene, run, converge, gci, filter, compare, fragments)"),
             std::string::npos)
       << bad.err;
 }

@@ -1,4 +1,4 @@
-// Particle-shell penalty contact (physics.md §7): one particle against one
+// Particle-shell penalty contact (docs/physics.md §7): one particle against one
 // quad, and a particle cluster against a free plate for the momentum balance.
 #include <gtest/gtest.h>
 
@@ -50,7 +50,8 @@ sph::ParticleSet particles(const std::vector<Vec3>& x, const Vec3& v, double mas
 }
 
 ShellContactParams params(double damping = 0.0) {
-  return ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.0, .damping = damping};
+  return ShellContactParams{
+      .body = 0, .penalty = {.penalty_scale = 0.1, .friction = 0.0, .damping = damping}, .gap = kGap};
 }
 
 void zero_forces(shells::ShellModel& m) {
@@ -61,7 +62,7 @@ void zero_forces(shells::ShellModel& m) {
 
 // One particle 0.1 mm inside the upper contact surface (offset t/2 + gap) of
 // a single flat quad, at rest: f = SF mu pen / dt^2 along +z (k = SF m / dt^2,
-// physics.md §7, m the reduced mass of particle and segment point,
+// docs/physics.md §7, m the reduced mass of particle and segment point,
 // 1/mu = 1/m_i + sum N_a^2/m_a); node forces are -N_a f (sum = -f), and the
 // moments of the pair about the origin cancel (force at the projection point).
 TEST(ParticleShellContact, SingleQuadNormalForceEqualOppositeMomentBalance) {
@@ -208,7 +209,7 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
 }
 
 // A blade with a thinner leading-edge strip: each segment's contact surface
-// is its own half-thickness plus the gap (physics.md §7), so a particle at
+// is its own half-thickness plus the gap (docs/physics.md §7), so a particle at
 // the same height over the strip and over the blade body sees the two
 // offsets; at a height between them only the body pushes.
 TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
@@ -326,8 +327,8 @@ TEST(ParticleShellContact, ThreadCountIndependent) {
     for (int i = 0; i < 12; ++i)
       for (int j = 0; j < 12; ++j) x.push_back(Vec3(0.02 + 0.005 * i + 0.0011, 0.02 + 0.005 * j + 0.0023, 0.0035));
     sph::ParticleSet P = particles(x, Vec3(3.0, 0, -60), 1e-3);
-    ParticleShellContact c(
-        ShellContactParams{.body = 0, .penalty_scale = 0.1, .gap = kGap, .friction = 0.3, .damping = 0.25});
+    ParticleShellContact c(ShellContactParams{
+        .body = 0, .penalty = {.penalty_scale = 0.1, .friction = 0.3, .damping = 0.25}, .gap = kGap});
     const double dt = 0.5 * m.stable_time_step();
     for (int step = 0; step < 300; ++step) {
       for (std::size_t i = 0; i < P.size(); ++i) {

@@ -8,23 +8,14 @@
 #include <string>
 #include <vector>
 
+#include "tests/tools/scratch_dir.h"
 #include "tools/verify/commands.h"
 #include "tools/verify/history_csv.h"
 
 using namespace foisph::verify;
+using foisph::test::scratch_dir;
 
-namespace {
-
-std::filesystem::path scratch_dir(const std::string& name) {
-  const auto dir = std::filesystem::path(FOISPH_BINARY_DIR) / "tests" / "tools" / "scratch" / name;
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-}  // namespace
-
-// physics.md §8 bird numbers with r = 2, 2: exit 0 and the table shows
+// docs/physics.md §8 bird numbers with r = 2, 2: exit 0 and the table shows
 // p = 3.540, GCI21 = 0.409%, GCI32 = 4.932% (hand values, 4 s.f.).
 TEST(GciCommand, BirdNumbers) {
   testing::internal::CaptureStdout();
@@ -175,7 +166,7 @@ TEST(FilterCommand, BadArgumentsReturn2) {
 // and 12: "--dt 1" returned 0 with a meaningless result, "--dt 1e-12" hung):
 // exit 2, naming --dt, when it cannot resolve the cut-off (dt >= 1/(2 fc),
 // Nyquist), gives fewer than 4 samples over the record, or needs more than
-// 2^26 samples with the filter's padding (the estimate in the message, at
+// 2^22 samples with the filter's padding (the estimate in the message, at
 // once: nothing is allocated). A cut-off above the Nyquist frequency of the
 // history's own median step is refused the same way.
 TEST(FilterCommand, ResamplingStepMustSuitTheRecord) {
@@ -195,7 +186,7 @@ TEST(FilterCommand, ResamplingStepMustSuitTheRecord) {
       {{h, "--cutoff", "10e3", "--dt", "5e-5"}, "Nyquist"},
       {{h, "--cutoff", "100", "--dt", "4e-4"}, "gives 3 sample(s) at this step; the filter needs at least 4"},
       {{h, "--cutoff", "10e3", "--dt", "1e-12"}, "needs about 9.99e+08 samples"},
-      {{h, "--cutoff", "10e3", "--dt", "1e-12"}, "more than the limit 2^26 = 67108864; use dt >= 2.977"},
+      {{h, "--cutoff", "10e3", "--dt", "1e-12"}, "more than the limit 2^22 = 4194304; use dt >= 4.76"},
       {{h, "--cutoff", "1e6"}, "the history's median step 1e-06 s: must be < 5e-07 s"},
   };
   for (const Case& c : bad) {

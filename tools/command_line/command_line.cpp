@@ -26,9 +26,9 @@ std::string synopsis(const std::string& usage) {
   return out;
 }
 
-std::string format_number(double v) {
+std::string format_number(double v, int digits = 6) {
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -144,6 +144,27 @@ CLI::Option* positive_number(CLI::Option* option, const std::string& what, doubl
     return {};
   };
   return option->check(CLI::Validator(check, ""));
+}
+
+CLI::Option* byte_count(CLI::Option* option) {
+  const std::string name = option->get_name();
+  // Rewrites the text to the plain byte count the option's value is read from.
+  auto to_bytes = [name](std::string& text) -> std::string {
+    char* end = nullptr;
+    double v = std::strtod(text.c_str(), &end);
+    const std::string suffix = text.empty() ? std::string() : std::string(end);
+    const std::string units = "KMGT";
+    if (suffix.size() == 1 && units.find(suffix[0]) != std::string::npos)
+      v *= std::pow(1024.0, static_cast<double>(units.find(suffix[0]) + 1));
+    else if (!suffix.empty() || text.empty())
+      v = -1.0;
+    if (!(v > 0.0) || !std::isfinite(v))
+      throw UsageError(name + " " + text +
+                       ": must be a positive number of bytes, with an optional suffix K, M, G or T (powers of 1024)");
+    text = format_number(v, 17);
+    return {};
+  };
+  return option->type_name("BYTES")->transform(CLI::Validator(to_bytes, ""));
 }
 
 double parse_number(const std::string& text, const std::string& what) {

@@ -71,6 +71,12 @@ CLI::Option* whole_number(CLI::Option* option, long long lo, long long hi = kNoU
 CLI::Option* positive_number(CLI::Option* option, const std::string& what, double minimum = 0.0,
                              const std::string& why = {});
 
+/// The option takes a number of bytes > 0 with an optional suffix K, M, G
+/// or T (powers of 1024): "8G", "512M", "1e9". The value it stores is the
+/// byte count; anything else ("0", "-1G", "8GB", "lots") is refused with
+/// "--name VALUE: must be a positive number of bytes ...".
+CLI::Option* byte_count(CLI::Option* option);
+
 /// Whole-string finite number (e.g. "10e3"); `what` names the argument in errors.
 double parse_number(const std::string& text, const std::string& what);
 /// "a,b,c" → finite numbers.

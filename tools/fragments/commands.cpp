@@ -20,8 +20,8 @@
 #include "sph/cell_list.h"
 #include "tools/command_line/command_line.h"
 #include "tools/fragments/fragments.h"
-#include "tools/fragments/particles_h5.h"
 #include "tools/fragments/trajectories.h"
+#include "tools/particles_h5.h"
 
 #ifndef FOISPH_PLOT_FRAGMENTS_SCRIPT
 #define FOISPH_PLOT_FRAGMENTS_SCRIPT "tools/plot_fragments.py"
@@ -33,6 +33,8 @@
 namespace foisph::fragments {
 
 namespace fs = std::filesystem;
+using tools::ParticleFile;
+using tools::ParticleSnapshot;
 
 namespace {
 

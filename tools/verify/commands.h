@@ -32,4 +32,11 @@ int filter_command(const std::vector<std::string>& args);
 void add_converge_command(cli::CommandLine& line, std::string foisph_exe);
 int converge_command(const std::vector<std::string>& args, const std::string& foisph_exe);
 
+/// `foisph compare RUNDIR --exact sod|noh|sedov|slab [options]`: bins the
+/// last snapshot of RUNDIR/particles.h5 along x or radially, prints the L1
+/// errors of rho, u, p against the exact solution at the snapshot time and
+/// writes compare.csv, compare_exact.csv and (with matplotlib) compare.png.
+void add_compare_command(cli::CommandLine& line);
+int compare_command(const std::vector<std::string>& args);
+
 }  // namespace foisph::verify

@@ -57,7 +57,7 @@ std::size_t pad_length(std::size_t n, double samples_per_period) {
 
 double low_pass_transform_size(double span_s, double dt, double cutoff_hz) {
   const double n = uniform_sample_count(span_s, dt);
-  if (!(n <= kMaxTransformSamples)) return n;  // already past the limit, and maybe past size_t
+  if (!(n <= static_cast<double>(kMaxUniformSamples))) return n;  // already past the limit, and maybe past size_t
   return n + static_cast<double>(pad_length(static_cast<std::size_t>(n), 1.0 / (cutoff_hz * dt)));
 }
 
@@ -88,6 +88,7 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   const double first = median_of(u.values.begin(), u.values.begin() + static_cast<std::ptrdiff_t>(n_end));
   const double last = median_of(u.values.end() - static_cast<std::ptrdiff_t>(n_end), u.values.end());
   const std::size_t n_pad = pad_length(n, samples_per_period);
+  check_sample_count(static_cast<double>(n + n_pad), "low_pass_filter");
   const std::size_t m = n + n_pad;
   auto y = fftw_buffer<double>(m);
   auto spec = fftw_buffer<fftw_complex>(m / 2 + 1);

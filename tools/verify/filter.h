@@ -1,6 +1,6 @@
 #pragma once
 // Zero-phase low-pass filtering of force histories and their amplitude
-// spectrum (physics.md §8: peaks are read from filtered histories; the
+// spectrum (docs/physics.md §8: peaks are read from filtered histories; the
 // cut-off is picked from the dominant frequencies of the raw signal).
 #include <cstddef>
 #include <span>
@@ -27,14 +27,11 @@ struct LowPassOptions {
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options = {});
 
-/// Most samples low_pass_filter is asked to transform (record and pad):
-/// 2^26, about 1.5 GB of FFT buffers and resampled series. Callers check
-/// low_pass_transform_size against it before filtering.
-constexpr double kMaxTransformSamples = 67108864.0;
-
 /// Samples low_pass_filter transforms for a record spanning span_s at step
 /// dt: the uniform_sample_count resampled ones and the pad after them (as
-/// many again, and at least 8 cut-off periods).
+/// many again, and at least 8 cut-off periods). low_pass_filter refuses a
+/// record whose transform exceeds kMaxUniformSamples (resample.h); callers
+/// that want to say why before reading anything check this size first.
 double low_pass_transform_size(double span_s, double dt, double cutoff_hz);
 
 struct Spectrum {

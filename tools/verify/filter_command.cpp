@@ -1,5 +1,6 @@
 // `foisph filter`: low-pass one column of a history and write its spectrum.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -8,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <span>
+#include <string>
 
 #include "tools/command_line/command_line.h"
 #include "tools/verify/commands.h"
@@ -17,14 +19,21 @@
 namespace foisph::verify {
 namespace {
 
-constexpr const char* filter_usage =
-    "usage: foisph filter HISTORY.csv --column force_N --cutoff HZ [--out PREFIX] [--dt S]\n"
-    "  writes PREFIX_filtered.csv (time_s, raw, filtered; uniform step) and\n"
-    "  PREFIX_spectrum.csv (frequency_Hz, amplitude) of the raw signal;\n"
-    "  PREFIX defaults to the history path without .csv. --dt: resampling step\n"
-    "  (default: median step of the history); it must resolve the cut-off\n"
-    "  (dt < 1/(2 HZ)), give at least 4 samples over the history and at most\n"
-    "  2^26 = 67108864 with the filter's padding.\n";
+// The sample limit as the messages state it: "2^22 = 4194304".
+std::string sample_limit_text() {
+  return "2^" + std::to_string(std::countr_zero(kMaxUniformSamples)) + " = " + std::to_string(kMaxUniformSamples);
+}
+
+std::string filter_usage() {
+  return "usage: foisph filter HISTORY.csv --column force_N --cutoff HZ [--out PREFIX] [--dt S]\n"
+         "  writes PREFIX_filtered.csv (time_s, raw, filtered; uniform step) and\n"
+         "  PREFIX_spectrum.csv (frequency_Hz, amplitude) of the raw signal;\n"
+         "  PREFIX defaults to the history path without .csv. --dt: resampling step\n"
+         "  (default: median step of the history); it must resolve the cut-off\n"
+         "  (dt < 1/(2 HZ)), give at least 4 samples over the history and at most\n"
+         "  " +
+         sample_limit_text() + " with the filter's padding.\n";
+}
 
 struct Options {
   std::filesystem::path history;
@@ -54,12 +63,13 @@ void check_resampling(std::span<const double> time, double dt, bool dt_given, do
     throw cli::UsageError(step + ": the history spans " + number(span) + " s, which gives " + number(samples) +
                           " sample(s) at this step; the filter needs at least 4 (dt <= " + number(span / 3.0) + " s)");
   const double transform = low_pass_transform_size(span, dt, cutoff);
-  if (transform > kMaxTransformSamples) {
+  const double limit = static_cast<double>(kMaxUniformSamples);
+  if (transform > limit) {
     // Record (span/dt) and pad (as long again, at least 8 cut-off periods): the smallest step within the limit.
-    const double dt_min = (span + std::max(span, 8.0 / cutoff)) / kMaxTransformSamples;
-    throw cli::UsageError(
-        step + ": resampling the " + number(span) + " s history needs about " + number(transform) +
-        " samples with the filter's padding, more than the limit 2^26 = 67108864; use dt >= " + number(dt_min) + " s");
+    const double dt_min = (span + std::max(span, 8.0 / cutoff)) / limit;
+    throw cli::UsageError(step + ": resampling the " + number(span) + " s history needs about " + number(transform) +
+                          " samples with the filter's padding, more than the limit " + sample_limit_text() +
+                          "; use dt >= " + number(dt_min) + " s");
   }
 }
 
@@ -141,7 +151,7 @@ int run_filter(const Options& o) {
 
 void add_filter_command(cli::CommandLine& line) {
   auto o = std::make_shared<Options>();
-  CLI::App& app = line.add_command("filter", filter_usage, [o] { return run_filter(*o); });
+  CLI::App& app = line.add_command("filter", filter_usage(), [o] { return run_filter(*o); });
   app.add_option("HISTORY", o->history);
   app.add_option("--column", o->column);
   cli::positive_number(app.add_option("--cutoff", o->cutoff), "a frequency in Hz");

@@ -65,10 +65,19 @@ double uniform_sample_count(double span, double dt) {
   return std::floor(span / dt * (1.0 + 1e-12)) + 1.0;
 }
 
+void check_sample_count(double samples, const char* what) {
+  if (!(samples <= static_cast<double>(kMaxUniformSamples)))
+    throw std::invalid_argument(std::string(what) + ": the record would need " + std::to_string(samples) +
+                                " uniform samples; at most " + std::to_string(kMaxUniformSamples) +
+                                " (use a larger resampling step or cut-off)");
+}
+
 UniformSeries resample_uniform(std::span<const double> t, std::span<const double> f, double dt) {
   check_history(t, f, 2, "resample_uniform");
   if (!(dt > 0.0)) dt = median_step(t);
-  const auto n = static_cast<std::size_t>(uniform_sample_count(t.back() - t.front(), dt));
+  const double samples = uniform_sample_count(t.back() - t.front(), dt);
+  check_sample_count(samples, "resample_uniform");
+  const auto n = static_cast<std::size_t>(samples);
   UniformSeries u{t.front(), dt, {}};
   std::vector<double> times(n);
   for (std::size_t i = 0; i < n; ++i) times[i] = u.time(i);
