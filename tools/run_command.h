@@ -1,14 +1,18 @@
 #pragma once
 #include <string>
-#include <vector>
+
+namespace foisph::cli {
+class CommandLine;
+}
 
 namespace foisph::tools {
 
-/// `foisph run SCENE [--set k=v]... [--out DIR] [--threads N] [--quiet]`.
-/// Returns the exit code: 0 ok, 2 bad input (scene, options, a run directory
-/// that is busy, read-only or holds another run), 3 aborted or interrupted
-/// (SIGINT, SIGTERM, SIGHUP), 4 output failed.
-int run_command(const std::vector<std::string>& args);
+/// Registers `foisph run SCENE [--set k=v]... [--out DIR] [--threads N]
+/// [--quiet] [--force-new] [--max-memory BYTES]` (or `--restart RUNDIR`).
+/// Exit codes: 0 ok, 2 bad input (scene, options, a run directory that is
+/// busy, read-only or holds another run), 3 aborted or interrupted (SIGINT,
+/// SIGTERM, SIGHUP), 4 output failed.
+void add_run_command(cli::CommandLine& line);
 
 /// `foisph help scene`: the reference of every scene key.
 int scene_help_command();

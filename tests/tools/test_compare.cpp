@@ -170,3 +170,29 @@ TEST(CompareCommand, BadInputReturns2) {
     EXPECT_FALSE(err.empty()) << joined;
   }
 }
+
+// The option ranges the parser checks, each refused with a message naming
+// the option, the value and what is allowed.
+TEST(CompareCommand, OptionRangesNameTheOption) {
+  const auto dir = scratch_dir("compare_ranges");
+  write_sod_run(dir, 100);
+  struct Case {
+    std::vector<std::string> args;
+    std::string expect;
+  };
+  const std::vector<Case> bad{
+      {{dir.string(), "--exact", "sod", "--bins", "0"}, "--bins 0: must be a whole number in [1, 1000000]"},
+      {{dir.string(), "--exact", "sod", "--bins", "2.5"}, "--bins 2.5: must be a whole number in [1, 1000000]"},
+      {{dir.string(), "--exact", "sod", "--snapshot", "-1"}, "--snapshot -1: must be a whole number >= 0"},
+      {{dir.string(), "--exact", "noh", "--rho0", "0"}, "--rho0 0: must be a density, finite and > 0"},
+      {{dir.string(), "--exact", "sod", "--gamma", "1"}, "--gamma: must be > 1, got '1'"},
+      {{dir.string(), "--exact", "slab", "--speed", "-200"}, "--speed -200: must be a speed, finite and > 0"},
+  };
+  for (const Case& c : bad) {
+    SCOPED_TRACE(c.expect);
+    testing::internal::CaptureStderr();
+    EXPECT_EQ(compare_command(c.args), 2);
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find(c.expect), std::string::npos) << err;
+  }
+}

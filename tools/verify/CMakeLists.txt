@@ -16,7 +16,6 @@ add_library(foisph_verify
   history_csv.cpp
   summary_json.cpp
   convergence_report.cpp
-  args.cpp
   gci_command.cpp
   filter_command.cpp
   converge_command.cpp
@@ -31,7 +30,7 @@ add_library(foisph_verify
 )
 target_include_directories(foisph_verify PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_verify
-  PUBLIC GSL::gsl PkgConfig::FFTW3 foisph_run_summary
+  PUBLIC foisph_command_line GSL::gsl PkgConfig::FFTW3 foisph_run_summary
   PRIVATE foisph_particles_h5 nlohmann_json::nlohmann_json)
 # converge runs the plot script from the source tree, with the system
 # interpreter first (Debian's matplotlib belongs to it).

@@ -15,8 +15,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "tools/command_line/command_line.h"
 #include "tools/particles_h5.h"
-#include "tools/verify/args.h"
 #include "tools/verify/commands.h"
 #include "tools/verify/exact_noh.h"
 #include "tools/verify/exact_riemann.h"
@@ -55,11 +55,19 @@ constexpr const char* compare_usage =
 enum class ExactKind { sod, noh, sedov, slab };
 
 struct CompareOptions {
-  fs::path run_dir, out;
-  ExactKind kind = ExactKind::sod;
-  std::string kind_name;
+  // As CLI11 binds them.
+  fs::path run_dir;
+  std::optional<fs::path> out_dir;
+  std::optional<std::string> exact, range_text, left_text, right_text, symmetry_text, centre_text;
+  std::optional<std::string> gamma_text, x0_text, u0_text, slope_text, contact_time_text;
+  std::optional<double> rho0_given, energy_given, speed_given, sound_speed_given;
   std::optional<std::size_t> snapshot;
   std::size_t bins = 100;
+  bool no_plot = false;
+  // Resolved by complete_compare_options.
+  fs::path out;
+  ExactKind kind = ExactKind::sod;
+  std::string kind_name;
   std::optional<std::array<double, 2>> range;
   bool plot = true;
   double gamma = 1.4;
@@ -72,33 +80,20 @@ struct CompareOptions {
   double speed = 200.0, contact_time = 0.0;
 };
 
-std::vector<double> numbers(const cli::Args& a, const std::string& name, std::size_t count) {
-  const auto v = cli::parse_numbers(*a.get(name), "--" + name);
+std::vector<double> numbers(const std::string& text, const std::string& name, std::size_t count) {
+  const auto v = cli::parse_numbers(text, name);
   if (v.size() != count)
-    throw cli::UsageError("--" + name + ": need " + std::to_string(count) + " comma-separated numbers, got '" +
-                          *a.get(name) + "'");
+    throw cli::UsageError(name + ": need " + std::to_string(count) + " comma-separated numbers, got '" + text + "'");
   return v;
 }
 
-double positive(const cli::Args& a, const std::string& name) {
-  const double v = cli::parse_number(*a.get(name), "--" + name);
-  if (!(v > 0.0) || !std::isfinite(v)) throw cli::UsageError("--" + name + ": must be > 0, got '" + *a.get(name) + "'");
-  return v;
-}
-
-// All of the command's parsing, kept in one place.
-CompareOptions parse_compare_options(const std::vector<std::string>& args) {
-  const std::vector<cli::OptionSpec> spec{{"exact"},          {"bins"},        {"range"},  {"snapshot"},    {"out"},
-                                          {"no-plot", false}, {"gamma"},       {"left"},   {"right"},       {"x0"},
-                                          {"rho0"},           {"u0"},          {"energy"}, {"symmetry"},    {"centre"},
-                                          {"speed"},          {"sound-speed"}, {"slope"},  {"contact-time"}};
-  const cli::Args a = cli::parse_args(args, "compare", spec);
-  if (a.positional.size() != 1) throw cli::UsageError("need exactly one RUNDIR");
-  if (!a.has("exact")) throw cli::UsageError("--exact is required (allowed: sod, noh, sedov, slab)");
-  CompareOptions o;
-  o.run_dir = a.positional[0];
-  o.out = a.has("out") ? fs::path(*a.get("out")) : o.run_dir;
-  o.kind_name = *a.get("exact");
+// The checks of the words CLI11 has bound: one RUNDIR, a known --exact, only
+// the options of that solution, and the values each solution allows.
+void complete_compare_options(CompareOptions& o) {
+  if (o.run_dir.empty()) throw cli::UsageError("need exactly one RUNDIR");
+  if (!o.exact) throw cli::UsageError("--exact is required (allowed: sod, noh, sedov, slab)");
+  o.out = o.out_dir.value_or(o.run_dir);
+  o.kind_name = *o.exact;
   const std::map<std::string, ExactKind> kinds{
       {"sod", ExactKind::sod}, {"noh", ExactKind::noh}, {"sedov", ExactKind::sedov}, {"slab", ExactKind::slab}};
   if (!kinds.count(o.kind_name))
@@ -110,65 +105,67 @@ CompareOptions parse_compare_options(const std::vector<std::string>& args) {
       {ExactKind::noh, {"gamma", "rho0", "u0", "symmetry", "centre"}},
       {ExactKind::sedov, {"gamma", "rho0", "energy", "symmetry", "centre"}},
       {ExactKind::slab, {"speed", "rho0", "sound-speed", "slope", "x0", "contact-time"}}};
-  const std::set<std::string> common{"exact", "bins", "range", "snapshot", "out", "no-plot"};
-  for (const auto& [name, values] : a.options)
-    if (!common.count(name) && !applies.at(o.kind).count(name))
+  const std::vector<std::pair<std::string, bool>> given{{"gamma", o.gamma_text.has_value()},
+                                                        {"left", o.left_text.has_value()},
+                                                        {"right", o.right_text.has_value()},
+                                                        {"x0", o.x0_text.has_value()},
+                                                        {"rho0", o.rho0_given.has_value()},
+                                                        {"u0", o.u0_text.has_value()},
+                                                        {"energy", o.energy_given.has_value()},
+                                                        {"symmetry", o.symmetry_text.has_value()},
+                                                        {"centre", o.centre_text.has_value()},
+                                                        {"speed", o.speed_given.has_value()},
+                                                        {"sound-speed", o.sound_speed_given.has_value()},
+                                                        {"slope", o.slope_text.has_value()},
+                                                        {"contact-time", o.contact_time_text.has_value()}};
+  for (const auto& [name, present] : given)
+    if (present && !applies.at(o.kind).count(name))
       throw cli::UsageError("--" + name + " does not apply to --exact " + o.kind_name);
 
-  if (a.has("bins")) o.bins = static_cast<std::size_t>(cli::parse_count(*a.get("bins"), "--bins"));
-  if (a.has("range")) {
-    const auto r = numbers(a, "range", 2);
-    if (!(r[1] > r[0])) throw cli::UsageError("--range: need LO < HI, got '" + *a.get("range") + "'");
+  if (o.range_text) {
+    const auto r = numbers(*o.range_text, "--range", 2);
+    if (!(r[1] > r[0])) throw cli::UsageError("--range: need LO < HI, got '" + *o.range_text + "'");
     o.range = {r[0], r[1]};
   }
-  if (a.has("snapshot")) {
-    const double k = cli::parse_number(*a.get("snapshot"), "--snapshot");
-    if (!(k >= 0.0) || k != std::floor(k))
-      throw cli::UsageError("--snapshot: a snapshot index >= 0, got '" + *a.get("snapshot") + "'");
-    o.snapshot = static_cast<std::size_t>(k);
-  }
-  o.plot = !a.has("no-plot");
+  o.plot = !o.no_plot;
 
   o.gamma = o.kind == ExactKind::noh ? 5.0 / 3.0 : 1.4;
-  if (a.has("gamma")) {
-    o.gamma = cli::parse_number(*a.get("gamma"), "--gamma");
-    if (!(o.gamma > 1.0)) throw cli::UsageError("--gamma: must be > 1, got '" + *a.get("gamma") + "'");
+  if (o.gamma_text) {
+    o.gamma = cli::parse_number(*o.gamma_text, "--gamma");
+    if (!(o.gamma > 1.0)) throw cli::UsageError("--gamma: must be > 1, got '" + *o.gamma_text + "'");
   }
-  auto gas_state = [&](const std::string& name, GasState& s) {
-    if (!a.has(name)) return;
-    const auto v = numbers(a, name, 3);
+  auto gas_state = [](const std::optional<std::string>& text, const std::string& name, GasState& s) {
+    if (!text) return;
+    const auto v = numbers(*text, name, 3);
     if (!(v[0] > 0.0) || !(v[2] > 0.0))
-      throw cli::UsageError("--" + name + ": RHO,U,P with RHO > 0 and P > 0, got '" + *a.get(name) + "'");
+      throw cli::UsageError(name + ": RHO,U,P with RHO > 0 and P > 0, got '" + *text + "'");
     s = {v[0], v[1], v[2]};
   };
-  gas_state("left", o.left);
-  gas_state("right", o.right);
-  o.x0 = o.kind == ExactKind::slab ? 0.0 : 0.5;
-  if (a.has("x0")) o.x0 = cli::parse_number(*a.get("x0"), "--x0");
-  o.rho0 = o.kind == ExactKind::slab ? 1000.0 : 1.0;
-  if (a.has("rho0")) o.rho0 = positive(a, "rho0");
+  gas_state(o.left_text, "--left", o.left);
+  gas_state(o.right_text, "--right", o.right);
+  o.x0 = o.x0_text ? cli::parse_number(*o.x0_text, "--x0") : o.kind == ExactKind::slab ? 0.0 : 0.5;
+  o.rho0 = o.rho0_given.value_or(o.kind == ExactKind::slab ? 1000.0 : 1.0);
   o.slab.rho0 = o.rho0;
-  if (a.has("u0")) {
-    o.u0 = cli::parse_number(*a.get("u0"), "--u0");
-    if (!(o.u0 < 0.0)) throw cli::UsageError("--u0: the inflow speed must be < 0, got '" + *a.get("u0") + "'");
+  if (o.u0_text) {
+    o.u0 = cli::parse_number(*o.u0_text, "--u0");
+    if (!(o.u0 < 0.0)) throw cli::UsageError("--u0: the inflow speed must be < 0, got '" + *o.u0_text + "'");
   }
-  if (a.has("energy")) o.energy = positive(a, "energy");
-  if (a.has("symmetry")) {
+  o.energy = o.energy_given.value_or(o.energy);
+  if (o.symmetry_text) {
     try {
-      o.symmetry = parse_symmetry(*a.get("symmetry"));
+      o.symmetry = parse_symmetry(*o.symmetry_text);
     } catch (const std::invalid_argument& e) {
       throw cli::UsageError(std::string("--symmetry: ") + e.what());
     }
   }
-  if (a.has("centre")) {
-    const auto c = numbers(a, "centre", 3);
+  if (o.centre_text) {
+    const auto c = numbers(*o.centre_text, "--centre", 3);
     o.centre = {c[0], c[1], c[2]};
   }
-  if (a.has("speed")) o.speed = positive(a, "speed");
-  if (a.has("sound-speed")) o.slab.C = positive(a, "sound-speed");
-  if (a.has("slope")) o.slab.S = cli::parse_number(*a.get("slope"), "--slope");
-  if (a.has("contact-time")) o.contact_time = cli::parse_number(*a.get("contact-time"), "--contact-time");
-  return o;
+  o.speed = o.speed_given.value_or(o.speed);
+  o.slab.C = o.sound_speed_given.value_or(o.slab.C);
+  if (o.slope_text) o.slab.S = cli::parse_number(*o.slope_text, "--slope");
+  if (o.contact_time_text) o.contact_time = cli::parse_number(*o.contact_time_text, "--contact-time");
 }
 
 // Bad input in the run directory: exit 2, the message names the file.
@@ -330,20 +327,8 @@ void write_csvs(const CompareOptions& o, const ProfileComparison& c, const std::
   }
 }
 
-}  // namespace
-
-int compare_command(const std::vector<std::string>& args) {
-  CompareOptions o;
-  try {
-    if (std::find(args.begin(), args.end(), "--help") != args.end()) {
-      std::cout << compare_usage;
-      return 0;
-    }
-    o = parse_compare_options(args);
-  } catch (const cli::UsageError& e) {
-    std::cerr << "foisph compare: " << e.what() << '\n' << compare_usage;
-    return 2;
-  }
+int run_compare(CompareOptions& o) {
+  complete_compare_options(o);
   try {
     const tools::ParticleSnapshot s = read_snapshot(o);
     std::array<double, 3> centre{0.0, 0.0, 0.0};
@@ -403,6 +388,39 @@ int compare_command(const std::vector<std::string>& args) {
     return 2;
   }
   return 0;
+}
+
+}  // namespace
+
+void add_compare_command(cli::CommandLine& line) {
+  auto o = std::make_shared<CompareOptions>();
+  CLI::App& app = line.add_command("compare", compare_usage, [o] { return run_compare(*o); });
+  app.add_option("RUNDIR", o->run_dir);
+  app.add_option("--exact", o->exact);
+  cli::whole_number(app.add_option("--bins", o->bins), 1, 1000000);
+  app.add_option("--range", o->range_text);
+  cli::whole_number(app.add_option("--snapshot", o->snapshot), 0);
+  app.add_option("--out", o->out_dir);
+  app.add_flag("--no-plot", o->no_plot);
+  app.add_option("--gamma", o->gamma_text);
+  app.add_option("--left", o->left_text);
+  app.add_option("--right", o->right_text);
+  app.add_option("--x0", o->x0_text);
+  cli::positive_number(app.add_option("--rho0", o->rho0_given), "a density");
+  app.add_option("--u0", o->u0_text);
+  cli::positive_number(app.add_option("--energy", o->energy_given), "an energy");
+  app.add_option("--symmetry", o->symmetry_text);
+  app.add_option("--centre", o->centre_text);
+  cli::positive_number(app.add_option("--speed", o->speed_given), "a speed");
+  cli::positive_number(app.add_option("--sound-speed", o->sound_speed_given), "a speed");
+  app.add_option("--slope", o->slope_text);
+  app.add_option("--contact-time", o->contact_time_text);
+}
+
+int compare_command(const std::vector<std::string>& args) {
+  cli::CommandLine line;
+  add_compare_command(line);
+  return line.run_command("compare", args);
 }
 
 }  // namespace foisph::verify

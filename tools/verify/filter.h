@@ -27,6 +27,13 @@ struct LowPassOptions {
 UniformSeries low_pass_filter(std::span<const double> t, std::span<const double> f, double cutoff_hz,
                               const LowPassOptions& options = {});
 
+/// Samples low_pass_filter transforms for a record spanning span_s at step
+/// dt: the uniform_sample_count resampled ones and the pad after them (as
+/// many again, and at least 8 cut-off periods). low_pass_filter refuses a
+/// record whose transform exceeds kMaxUniformSamples (resample.h); callers
+/// that want to say why before reading anything check this size first.
+double low_pass_transform_size(double span_s, double dt, double cutoff_hz);
+
 struct Spectrum {
   std::vector<double> frequency_hz;  ///< 0 … Nyquist, step 1/(N·dt)
   std::vector<double> amplitude;     ///< one-sided: a sine of amplitude A on a bin reads A
