@@ -23,6 +23,7 @@ add_library(foisph_cases
   restart_file.cpp
   run_directory.cpp
   run_output.cpp
+  snapshot_series.cpp
   particle_integrator.cpp
   shell_stage.cpp
   sph_stages.cpp

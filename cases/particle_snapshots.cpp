@@ -38,20 +38,28 @@ FieldInfo field_info(const std::string& field) {
   throw std::invalid_argument("unknown snapshot field '" + field + "'");
 }
 
-std::string snapshot_group(std::size_t k) {
-  char name[32];
-  std::snprintf(name, sizeof name, "snapshot_%06zu", k);
-  return name;
+/// The XDMF description of a particle snapshot of n particles.
+XdmfGrid particle_grid(std::size_t n, const std::vector<std::string>& fields) {
+  XdmfGrid g{"particles", "", n, 0, {{"id", 1, "UInt", 4}, {"mass"}, {"material", 1, "Int", 4}}};
+  for (const std::string& f : fields) {
+    const FieldInfo info = field_info(f);
+    g.attributes.push_back({info.name, info.vector ? 3 : 1});
+  }
+  return g;
 }
 
 }  // namespace
 
 ParticleSnapshotWriter::ParticleSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path,
                                                std::vector<std::string> fields, std::size_t resume_count)
-    : h5_path_(std::move(h5_path)), xdmf_path_(std::move(xdmf_path)), fields_(std::move(fields)) {
-  for (const std::string& f : fields_) field_info(f);  // validate early
-  if (resume_count > 0) snapshots_ = read_index(h5_path_, resume_count);
-}
+    : fields_(std::move(fields)), series_(h5_path, std::move(xdmf_path), "particles", [&] {
+        for (const std::string& f : fields_) field_info(f);  // validate early
+        std::vector<SnapshotEntry> kept;
+        if (resume_count > 0)
+          for (const Entry& e : read_index(h5_path, resume_count))
+            kept.push_back({e.group, e.time, {particle_grid(e.n, fields_)}});
+        return kept;
+      }()) {}
 
 std::vector<ParticleSnapshotWriter::Entry> ParticleSnapshotWriter::read_index(const std::filesystem::path& h5_path,
                                                                               std::size_t count) {
@@ -63,7 +71,7 @@ std::vector<ParticleSnapshotWriter::Entry> ParticleSnapshotWriter::read_index(co
   if (!file.valid()) throw std::runtime_error(where + ": not a readable HDF5 snapshot file (truncated or damaged)");
   std::vector<Entry> entries;
   for (std::size_t k = 0; k < count; ++k) {
-    const std::string name = snapshot_group(k);
+    const std::string name = SnapshotSeries::group_name(k);
     auto damaged = [&](const std::string& what) {
       return std::runtime_error(where + ": snapshot " + name + " " + what + " (the restart needs " +
                                 std::to_string(count) + " snapshots)");
@@ -83,26 +91,7 @@ std::vector<ParticleSnapshotWriter::Entry> ParticleSnapshotWriter::read_index(co
 }
 
 void ParticleSnapshotWriter::write(const sph::ParticleSet& P, double time, std::uint64_t step) {
-  h5::silence_errors();
-  const std::string name = snapshot_group(snapshots_.size());
-  const std::filesystem::path tmp = h5_path_.string() + ".tmp";
-  const bool first = snapshots_.empty();
-  if (!first) {
-    std::error_code ec;
-    std::filesystem::copy_file(h5_path_, tmp, std::filesystem::copy_options::overwrite_existing, ec);
-    if (ec) throw OutputFailed(tmp.string() + ": cannot copy " + h5_path_.string() + ": " + ec.message());
-  }
-  h5::Handle file(first ? H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT)
-                        : H5Fopen(tmp.c_str(), H5F_ACC_RDWR, H5P_DEFAULT),
-                  H5Fclose);
-  if (!file.valid()) throw OutputFailed(tmp.string() + ": cannot create the snapshot file: " + h5::error_reason());
-  // Snapshots after a restart point are written again by the continued run.
-  for (std::size_t k = snapshots_.size(); H5Lexists(file, snapshot_group(k).c_str(), H5P_DEFAULT) > 0; ++k)
-    if (H5Ldelete(file, snapshot_group(k).c_str(), H5P_DEFAULT) < 0) h5::fail(file, "cannot drop " + snapshot_group(k));
-  {
-    const h5::Handle group(h5::create_group(file, name), H5Gclose);
-    write_attribute(group, "time", H5T_NATIVE_DOUBLE, time);
-    write_attribute(group, "step", H5T_NATIVE_INT64, static_cast<std::int64_t>(step));
+  series_.append(time, step, [&](std::int64_t group) {
     const hsize_t n = P.size();
     write_dataset(group, "id", H5T_NATIVE_UINT32, P.id.data(), n, 1);
     write_vectors(group, "position", P.x);
@@ -125,40 +114,7 @@ void ParticleSnapshotWriter::write(const sph::ParticleSet& P, double time, std::
       else if (f == "sound_speed")
         write_scalars(group, "sound_speed", P.c);
     }
-  }
-  h5::close_file(file, tmp.string());
-  commit_file(tmp, h5_path_);
-  snapshots_.push_back({name, time, P.size()});
-  write_xdmf();
-}
-
-void ParticleSnapshotWriter::write_xdmf() const {
-  const std::string h5 = h5_path_.filename().string();
-  write_file_atomically(xdmf_path_, [&](std::ostream& out) {
-    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-        << "<Grid Name=\"particles\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const Entry& s : snapshots_) {
-      const std::string at = h5 + ":/" + s.group + "/";
-      out << "<Grid Name=\"" << s.group << "\" GridType=\"Uniform\">\n"
-          << "  <Time Value=\"" << s.time << "\"/>\n"
-          << "  <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << s.n << "\"/>\n"
-          << "  <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << s.n
-          << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
-      auto attribute = [&](const char* name, bool vector, const char* type, int precision) {
-        out << "  <Attribute Name=\"" << name << "\" AttributeType=\"" << (vector ? "Vector" : "Scalar")
-            << "\" Center=\"Node\"><DataItem Dimensions=\"" << s.n << (vector ? " 3" : "") << "\" NumberType=\"" << type
-            << "\" Precision=\"" << precision << "\" Format=\"HDF\">" << at << name << "</DataItem></Attribute>\n";
-      };
-      attribute("id", false, "UInt", 4);
-      attribute("mass", false, "Float", 8);
-      attribute("material", false, "Int", 4);
-      for (const std::string& f : fields_) {
-        const FieldInfo info = field_info(f);
-        attribute(info.name, info.vector, "Float", 8);
-      }
-      out << "</Grid>\n";
-    }
-    out << "</Grid>\n</Domain>\n</Xdmf>\n";
+    return std::vector<XdmfGrid>{particle_grid(P.size(), fields_)};
   });
 }
 

@@ -4,21 +4,15 @@
 #include <string>
 #include <vector>
 
+#include "cases/snapshot_series.h"
 #include "sph/particles.h"
 
 namespace foisph::cases {
 
-/// Particle snapshots in one HDF5 file, one group per snapshot
-/// (/snapshot_000000, ...; attributes time [s] and step), with an XDMF
-/// index ParaView opens as a time series of point clouds. Datasets:
-/// id, position, mass, material always; the scene's extra fields
-/// (velocity, density, pressure, energy, smoothing_length, sound_speed,
-/// acceleration) on request. Each snapshot is added to a copy of the file
-/// (particles.h5.tmp), which is synced and renamed over the old one, and
-/// the XDMF is replaced the same way: a run stopped at any point, or by a
-/// failed write, leaves the last complete file, never a truncated one.
-/// (The copy costs one file's worth of I/O per snapshot; a run directory
-/// stays at tens of MB for the scenes in cases/scenes.)
+/// Particle snapshots (a SnapshotSeries of point clouds). Datasets: id,
+/// position, mass, material always; the scene's extra fields (velocity,
+/// density, pressure, energy, smoothing_length, sound_speed, acceleration)
+/// on request.
 class ParticleSnapshotWriter {
  public:
   struct Entry {
@@ -40,14 +34,11 @@ class ParticleSnapshotWriter {
 
   /// Throws OutputFailed naming the file and the reason when a write fails.
   void write(const sph::ParticleSet& particles, double time, std::uint64_t step);
-  std::size_t count() const { return snapshots_.size(); }
+  std::size_t count() const { return series_.count(); }
 
  private:
-  void write_xdmf() const;
-
-  std::filesystem::path h5_path_, xdmf_path_;
   std::vector<std::string> fields_;
-  std::vector<Entry> snapshots_;
+  SnapshotSeries series_;
 };
 
 }  // namespace foisph::cases

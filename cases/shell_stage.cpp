@@ -50,92 +50,6 @@ double max_twist_error(const shells::ShellPartSpec& spec, std::span<const Eigen:
 
 }  // namespace
 
-ShellSnapshotWriter::ShellSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path)
-    : h5_path_(std::move(h5_path)), xdmf_path_(std::move(xdmf_path)) {
-  file_ = H5Fcreate(h5_path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
-  if (file_ < 0) throw std::runtime_error("cannot create " + h5_path_.string());
-}
-
-ShellSnapshotWriter::~ShellSnapshotWriter() {
-  if (file_ >= 0) H5Fclose(file_);
-}
-
-void ShellSnapshotWriter::write(const std::vector<std::string>& names, const std::vector<shells::ShellModel>& parts,
-                                double time, std::uint64_t step) {
-  char name[32];
-  std::snprintf(name, sizeof name, "snapshot_%06zu", snapshots_.size());
-  const hid_t group = H5Gcreate2(file_, name, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-  if (group < 0) throw std::runtime_error("HDF5: cannot create group " + std::string(name));
-  write_attribute(group, "time", H5T_NATIVE_DOUBLE, time);
-  write_attribute(group, "step", H5T_NATIVE_INT64, static_cast<std::int64_t>(step));
-  Entry entry{name, time, {}};
-  for (std::size_t k = 0; k < parts.size(); ++k) {
-    const shells::ShellModel& m = parts[k];
-    const hid_t pg = H5Gcreate2(group, names[k].c_str(), H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
-    const auto x = m.positions();
-    const hsize_t nn = static_cast<hsize_t>(m.n_nodes()), ne = static_cast<hsize_t>(m.n_elements());
-    write_dataset(pg, "position", H5T_NATIVE_DOUBLE, x.data(), nn, 3);  // Eigen::Vector3d: three packed doubles
-    std::vector<std::int32_t> conn;
-    conn.reserve(4 * ne);
-    for (const auto& q : m.connectivity())
-      for (int a : q) conn.push_back(a);
-    write_dataset(pg, "connectivity", H5T_NATIVE_INT32, conn.data(), ne, 4);
-    const shells::ShellFields f = shells::element_fields(m);
-    std::vector<std::int32_t> active(f.active.begin(), f.active.end());
-    write_dataset(pg, "active", H5T_NATIVE_INT32, active.data(), ne, 1);
-    std::vector<std::int32_t> section(ne);  // 0: the part's section, 1: a blade's leading-edge strip
-    for (int e = 0; e < m.n_elements(); ++e) section[e] = m.element_section(e);
-    write_dataset(pg, "section", H5T_NATIVE_INT32, section.data(), ne, 1);
-    write_dataset(pg, "von_mises", H5T_NATIVE_DOUBLE, f.von_mises.data(), ne, 1);
-    write_dataset(pg, "plastic_strain", H5T_NATIVE_DOUBLE, f.plastic_strain.data(), ne, 1);
-    for (int mode = 0; mode < 4; ++mode)
-      write_dataset(pg, kCellFields[2 + mode], H5T_NATIVE_DOUBLE, f.damage[mode].data(), ne, 1);
-    H5Gclose(pg);
-    entry.sizes.emplace_back(nn, ne);
-  }
-  H5Gclose(group);
-  H5Fflush(file_, H5F_SCOPE_GLOBAL);
-  snapshots_.push_back(std::move(entry));
-  write_xdmf(names);
-}
-
-void ShellSnapshotWriter::write_xdmf(const std::vector<std::string>& names) const {
-  const std::string h5 = h5_path_.filename().string();
-  const std::filesystem::path tmp = xdmf_path_.string() + ".tmp";
-  {
-    std::ofstream out(tmp);
-    out << "<?xml version=\"1.0\" ?>\n<Xdmf Version=\"3.0\">\n<Domain>\n"
-        << "<Grid Name=\"shells\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
-    for (const Entry& s : snapshots_) {
-      out << "<Grid Name=\"" << s.group << "\" GridType=\"Collection\" CollectionType=\"Spatial\">\n"
-          << "  <Time Value=\"" << s.time << "\"/>\n";
-      for (std::size_t k = 0; k < s.sizes.size(); ++k) {
-        const auto [nn, ne] = s.sizes[k];
-        const std::string at = h5 + ":/" + s.group + "/" + names[k] + "/";
-        out << "  <Grid Name=\"" << names[k] << "\" GridType=\"Uniform\">\n"
-            << "    <Topology TopologyType=\"Quadrilateral\" NumberOfElements=\"" << ne << "\"><DataItem Dimensions=\""
-            << ne << " 4\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at
-            << "connectivity</DataItem></Topology>\n"
-            << "    <Geometry GeometryType=\"XYZ\"><DataItem Dimensions=\"" << nn
-            << " 3\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << "position</DataItem></Geometry>\n";
-        for (const char* field : {"active", "section"})
-          out << "    <Attribute Name=\"" << field
-              << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
-              << "\" NumberType=\"Int\" Precision=\"4\" Format=\"HDF\">" << at << field << "</DataItem></Attribute>\n";
-        for (const char* field : kCellFields)
-          out << "    <Attribute Name=\"" << field
-              << "\" AttributeType=\"Scalar\" Center=\"Cell\"><DataItem Dimensions=\"" << ne
-              << "\" NumberType=\"Float\" Precision=\"8\" Format=\"HDF\">" << at << field
-              << "</DataItem></Attribute>\n";
-        out << "  </Grid>\n";
-      }
-      out << "</Grid>\n";
-    }
-    out << "</Grid>\n</Domain>\n</Xdmf>\n";
-  }
-  std::filesystem::rename(tmp, xdmf_path_);
-}
-
 ShellStage::ShellStage(const Scene& scene, const Log& log) : Stage("shells"), dt_factor_(scene.run.shell_dt_factor) {
   auto say = [&log](const std::string& line) {
     if (log) log(line);
@@ -365,8 +279,38 @@ std::size_t ShellStage::bytes() const {
 }
 
 void ShellStage::write_snapshot(const std::filesystem::path& directory, double time, std::uint64_t step) const {
-  if (!writer_) writer_ = std::make_unique<ShellSnapshotWriter>(directory / "shells.h5", directory / "shells.xdmf");
-  writer_->write(names_, parts_, time, step);
+  if (!snapshots_)
+    snapshots_ = std::make_unique<SnapshotSeries>(directory / "shells.h5", directory / "shells.xdmf", "shells");
+  snapshots_->append(time, step, [this](std::int64_t group) {
+    std::vector<XdmfGrid> grids;
+    for (std::size_t k = 0; k < parts_.size(); ++k) {
+      const shells::ShellModel& m = parts_[k];
+      const h5::Handle pg(h5::create_group(group, names_[k]), H5Gclose);
+      const auto x = m.positions();
+      const hsize_t nn = static_cast<hsize_t>(m.n_nodes()), ne = static_cast<hsize_t>(m.n_elements());
+      write_dataset(pg, "position", H5T_NATIVE_DOUBLE, x.data(), nn, 3);  // Eigen::Vector3d: three packed doubles
+      std::vector<std::int32_t> conn;
+      conn.reserve(4 * ne);
+      for (const auto& q : m.connectivity())
+        for (int a : q) conn.push_back(a);
+      write_dataset(pg, "connectivity", H5T_NATIVE_INT32, conn.data(), ne, 4);
+      const shells::ShellFields f = shells::element_fields(m);
+      std::vector<std::int32_t> active(f.active.begin(), f.active.end());
+      write_dataset(pg, "active", H5T_NATIVE_INT32, active.data(), ne, 1);
+      std::vector<std::int32_t> section(ne);  // 0: the part's section, 1: a blade's leading-edge strip
+      for (int e = 0; e < m.n_elements(); ++e) section[e] = m.element_section(e);
+      write_dataset(pg, "section", H5T_NATIVE_INT32, section.data(), ne, 1);
+      write_dataset(pg, "von_mises", H5T_NATIVE_DOUBLE, f.von_mises.data(), ne, 1);
+      write_dataset(pg, "plastic_strain", H5T_NATIVE_DOUBLE, f.plastic_strain.data(), ne, 1);
+      for (int mode = 0; mode < 4; ++mode)
+        write_dataset(pg, kCellFields[2 + mode], H5T_NATIVE_DOUBLE, f.damage[mode].data(), ne, 1);
+      XdmfGrid g{names_[k], names_[k], nn, ne, {}};
+      for (const char* field : {"active", "section"}) g.attributes.push_back({field, 1, "Int", 4, true});
+      for (const char* field : kCellFields) g.attributes.push_back({field, 1, "Float", 8, true});
+      grids.push_back(std::move(g));
+    }
+    return grids;
+  });
 }
 
 void ShellStage::summarise(nlohmann::json& j, const RunState&) const {

@@ -13,38 +13,13 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/scene.h"
+#include "cases/snapshot_series.h"
 #include "cases/stage.h"
 #include "contact/shell_coupling.h"
 #include "shells/shells.h"
 #include "sph/particles.h"
 
 namespace foisph::cases {
-
-/// Shell snapshots in one HDF5 file (/snapshot_000000/<part>/: position,
-/// connectivity, active, von_mises, plastic_strain, damage_ft, damage_fc,
-/// damage_mt, damage_mc; attributes time and step) with an XDMF index
-/// ParaView opens as a time series of quad meshes (cell data).
-class ShellSnapshotWriter {
- public:
-  ShellSnapshotWriter(std::filesystem::path h5_path, std::filesystem::path xdmf_path);
-  ~ShellSnapshotWriter();
-  ShellSnapshotWriter(const ShellSnapshotWriter&) = delete;
-  ShellSnapshotWriter& operator=(const ShellSnapshotWriter&) = delete;
-  void write(const std::vector<std::string>& names, const std::vector<shells::ShellModel>& parts, double time,
-             std::uint64_t step);
-  std::size_t count() const { return snapshots_.size(); }
-
- private:
-  struct Entry {
-    std::string group;
-    double time;
-    std::vector<std::pair<std::size_t, std::size_t>> sizes;  ///< nodes, elements per part
-  };
-  void write_xdmf(const std::vector<std::string>& names) const;
-  std::filesystem::path h5_path_, xdmf_path_;
-  long long file_ = -1;  // hid_t
-  std::vector<Entry> snapshots_;
-};
 
 /// The scene's [[shell]] parts (stage 4 of the step): built, preloaded
 /// where they spin, and stepped kick-drift-kick with the particles. Their
@@ -95,8 +70,10 @@ class ShellStage : public Stage {
   shells::ShellEnergies energies() const;
   /// Total momentum of the shell nodes, N s.
   sph::Vec3 momentum() const;
-  /// Appends a snapshot of every part to <directory>/shells.h5 (+ shells.xdmf),
-  /// creating the files on the first call.
+  /// Appends a snapshot of every part to <directory>/shells.h5 (+ shells.xdmf,
+  /// a spatial collection of quad meshes, cell data: active, section,
+  /// von_mises, plastic_strain, damage_ft/fc/mt/mc), creating the files on the
+  /// first call.
   void write_snapshot(const std::filesystem::path& directory, double time, std::uint64_t step) const;
 
  private:
@@ -111,7 +88,7 @@ class ShellStage : public Stage {
   /// when turning and the twist keys, degrees (NaN: not a preloaded blade).
   std::vector<double> running_twist_error_;
   bool forces_initialised_ = false;
-  mutable std::unique_ptr<ShellSnapshotWriter> writer_;  // output only, created on the first snapshot
+  mutable std::unique_ptr<SnapshotSeries> snapshots_;  // output only, created on the first snapshot
 };
 
 /// The particle-shell contacts of the scene (stage 5 of the step, for
