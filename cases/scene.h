@@ -17,12 +17,12 @@ namespace foisph::cases {
 /// [run]: the keys of the run and its time loop, composed with the [run]
 /// keys the modules declare (sph/scene_keys.h, shells/scene_keys.h).
 struct RunSettings : sph::SphRunSettings, shells::ShellRunSettings {
-  std::string name;                                       ///< run name (default: scene file stem)
-  double end_time = 0.0;                                  ///< s, > 0
-  std::string integrator = "leapfrog";                    ///< "leapfrog" (kick-drift-kick) | "velocity_verlet"
-  double first_step_factor = 0.5;                         ///< first dt = factor * CFL estimate, (0, 1]
-  double max_dt_growth = 1.2;                             ///< dt_{n+1} <= growth * dt_n, (1, 2]
-  double min_dt_fraction = 1e-4;                          ///< abort when dt < fraction * first dt (issue 7 guard)
+  std::string name;                     ///< run name (default: scene file stem)
+  double end_time = 0.0;                ///< s, > 0
+  std::string integrator = "leapfrog";  ///< "leapfrog" (drift-kick-drift) | "velocity_verlet" (kick-drift-kick)
+  double first_step_factor = 0.5;       ///< first dt = factor * CFL estimate, (0, 1]
+  double max_dt_growth = 1.2;           ///< dt_{n+1} <= growth * dt_n, (1, 2]
+  double min_dt_fraction = 1e-4;        ///< abort when dt < fraction * first dt (issue 7 guard)
   std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
   std::array<double, 3> domain_max{1e30, 1e30, 1e30};
 };

@@ -1,7 +1,7 @@
 #pragma once
 // One Lagrangian shell part: nodes (x, v, f, m and rotational DOFs),
 // 4-node quads with per-element, per-point state, an explicit
-// kick-drift-kick step compatible with the SPH leapfrog.
+// kick-drift-kick step, the one the coupled velocity-Verlet step uses.
 //
 // One coupled step (dt from min(sph, shells.stable_time_step() * TSSFAC)):
 //   shells.kick(dt / 2);            // v += dt/2 f/m, boundary conditions
