@@ -48,7 +48,11 @@ void RunOutput::begin(const Simulation& sim) {
   commit_file(tmp, dir_ / "history.csv");
   if (resume_snapshots_ > 0) {  // continuing: next snapshot after the restart time
     last_snapshot_time_ = sim.time();
-    next_snapshot_time_ = out.snapshot_interval * static_cast<double>(resume_snapshots_);
+    // The sum after_step makes, interval by interval (not interval times a
+    // count, which may round the other way), so snapshots fall on the steps
+    // of the uninterrupted run.
+    next_snapshot_time_ = out.snapshot_interval;
+    if (out.snapshot_interval > 0.0) schedule_snapshot_after(sim.time(), out.snapshot_interval);
     return;
   }
   if (out.snapshot_interval > 0.0) {
@@ -102,6 +106,10 @@ void RunOutput::write_snapshot(const Simulation& sim) {
   last_snapshot_time_ = sim.time();
 }
 
+void RunOutput::schedule_snapshot_after(double time, double interval) {
+  while (next_snapshot_time_ <= time * (1.0 + 1e-9)) next_snapshot_time_ += interval;
+}
+
 void RunOutput::after_step(const Simulation& sim) {
   if (on_step) on_step(sim);
   write_history_rows(sim);
@@ -109,7 +117,7 @@ void RunOutput::after_step(const Simulation& sim) {
   const double interval = sim.scene().output.snapshot_interval;
   if (interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9)) {
     write_snapshot(sim);
-    while (next_snapshot_time_ <= sim.time() * (1.0 + 1e-9)) next_snapshot_time_ += interval;
+    schedule_snapshot_after(sim.time(), interval);
     flush_history();
     write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, scene_identity, snapshots_->count());
   }

@@ -62,6 +62,8 @@ class RunOutput {
   void write_history_rows(const Simulation& sim);
   void write_snapshot(const Simulation& sim);
   void flush_history();
+  /// Moves the next snapshot time past `time`, one interval at a time.
+  void schedule_snapshot_after(double time, double interval);
 
   std::filesystem::path dir_;
   std::FILE* history_ = nullptr;

@@ -24,8 +24,8 @@ void NeighbourList::build(ParticleSet& particles, double skin) {
 
   cells_.build(particles.x, radius, box_);
   particles.permute(cells_.order());
-  list_pairs(particles, radius);
   x_at_build_ = particles.x;
+  list_pairs(x_at_build_, radius);
 }
 
 void NeighbourList::restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build,
@@ -33,10 +33,20 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
   skin_ = skin;
   h_max_at_build_ = h_max_at_build;
   n_builds_ = n_builds;
-  const double radius = Kernel3D::kSupport * std::max(h_max_at_build, max_of(particles.h)) + skin;
-  box_.check_width(radius);
-  list_pairs(particles, radius);
   x_at_build_ = x_at_build;
+  if (x_at_build.size() != particles.size()) {
+    // Particles were removed since the build: the next needs_rebuild asks
+    // for a build, as it did in the uninterrupted run.
+    offsets_.clear();
+    indices_.clear();
+    return;
+  }
+  // The pairs listed from the reference positions and radius, as the last
+  // build listed them: the same pairs in the same order, so every pair sum
+  // of the continued run adds in the order of the uninterrupted one.
+  const double radius = Kernel3D::kSupport * h_max_at_build + skin;
+  box_.check_width(radius);
+  list_pairs(x_at_build_, radius);
 }
 
 namespace {
@@ -88,9 +98,9 @@ void NeighbourList::set_walls(std::span<const Vec3> x, double h_max) {
   offsets_.clear();  // the next needs_rebuild asks for a build
 }
 
-void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
-  cells_.build(particles.x, radius, box_);  // bins the particles in their current order
-  list_within(particles.x, particles.x, cells_, box_, radius, true, offsets_, indices_);
+void NeighbourList::list_pairs(const std::vector<Vec3>& x, double radius) {
+  cells_.build(x, radius, box_);  // bins the particles in their current order
+  list_within(x, x, cells_, box_, radius, true, offsets_, indices_);
   wall_offsets_.clear();
   wall_indices_.clear();
   fluid_offsets_.clear();
@@ -101,11 +111,11 @@ void NeighbourList::list_pairs(const ParticleSet& particles, double radius) {
   box_.check_width(wall_radius);
   CellList wall_cells;
   wall_cells.build(wall_x_, wall_radius, box_);
-  list_within(particles.x, wall_x_, wall_cells, box_, wall_radius, false, wall_offsets_, wall_indices_);
+  list_within(x, wall_x_, wall_cells, box_, wall_radius, false, wall_offsets_, wall_indices_);
   CellList wider_fluid_cells;
-  if (wall_radius > radius) wider_fluid_cells.build(particles.x, wall_radius, box_);
-  list_within(wall_x_, particles.x, wall_radius > radius ? wider_fluid_cells : cells_, box_, wall_radius, false,
-              fluid_offsets_, fluid_indices_);
+  if (wall_radius > radius) wider_fluid_cells.build(x, wall_radius, box_);
+  list_within(wall_x_, x, wall_radius > radius ? wider_fluid_cells : cells_, box_, wall_radius, false, fluid_offsets_,
+              fluid_indices_);
 }
 
 bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {

@@ -28,9 +28,12 @@ class NeighbourList {
   /// then lists all pairs closer than 2 h_max + skin.
   void build(ParticleSet& particles, double skin);
 
-  /// Lists the pairs for the particles in their current order (no
-  /// reordering) and takes the given reference state, so a restarted run
-  /// rebuilds exactly when the uninterrupted one did.
+  /// Takes the reference state of the last build (positions in the
+  /// particles' current order, h_max) and lists the pairs from it without
+  /// reordering: the list the build made, so a restarted run sums its pairs
+  /// in the same order and rebuilds exactly when the uninterrupted one did.
+  /// A reference of another size (particles removed since the build)
+  /// leaves the list empty, so the next needs_rebuild asks for a build.
   void restore(const ParticleSet& particles, double skin, const std::vector<Vec3>& x_at_build, double h_max_at_build,
                std::size_t n_builds);
 
@@ -75,7 +78,7 @@ class NeighbourList {
   bool empty() const { return offsets_.empty(); }
 
  private:
-  void list_pairs(const ParticleSet& particles, double radius);
+  void list_pairs(const std::vector<Vec3>& x, double radius);
 
   PeriodicBox box_;
   CellList cells_;

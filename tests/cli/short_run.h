@@ -1,8 +1,8 @@
 #pragma once
 // The short bird-on-plate run the restart tests start, stop and continue
 // (12 mm pitch, 0.6 ms, a snapshot and restart point every 0.1 ms), and
-// the comparison of two runs' summaries: figures to 1e-12 relative,
-// integers exactly (same thread count).
+// the comparison of two runs: every summary figure and every history.csv
+// row exactly (same thread count).
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -34,15 +34,40 @@ inline nlohmann::json summary(const std::filesystem::path& dir) {
   return nlohmann::json::parse(in);
 }
 
-inline void expect_same_figures(const nlohmann::json& a, const nlohmann::json& b) {
-  for (const char* key : {"impulse_Ns", "peak_force_N", "energy_error", "max_particle_pressure_Pa",
-                          "max_wall_pressure_Pa", "sim_time_s", "energy_error_max"}) {
-    const double x = a[key], y = b[key];
-    EXPECT_NEAR(x, y, 1e-12 * std::max(std::abs(x), 1e-300)) << key;
+/// Every figure of two summaries is the same double (==), integers and
+/// strings too; only the cost of the run (timings, thread count) may differ.
+/// A restart continues the uninterrupted run bit for bit.
+inline void expect_same_figures(nlohmann::json a, nlohmann::json b) {
+  for (const char* cost : {"wall_s", "cpu_s", "ns_per_particle_step", "stage_seconds", "threads"}) {
+    a.erase(cost);
+    b.erase(cost);
   }
-  EXPECT_EQ(a["steps"], b["steps"]);
-  EXPECT_EQ(a["particles"], b["particles"]);
-  EXPECT_EQ(a["snapshots"], b["snapshots"]);
+  ASSERT_TRUE(a.contains("sim_time_s") && a.contains("impulse_Ns") && a.contains("energy_error_max"));
+  EXPECT_EQ(a, b) << "differences (JSON patch from the first to the second):\n" << nlohmann::json::diff(a, b).dump(1);
+}
+
+inline std::vector<std::string> lines_of(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  std::vector<std::string> lines;
+  for (std::string line; std::getline(in, line);) lines.push_back(line);
+  return lines;
+}
+
+/// The two runs' history.csv hold the same rows, byte for byte (every
+/// value is printed with 17 significant digits, so equal text is equal
+/// doubles); names the first row that differs.
+inline void expect_same_history(const std::filesystem::path& a, const std::filesystem::path& b) {
+  const std::vector<std::string> x = lines_of(a / "history.csv"), y = lines_of(b / "history.csv");
+  ASSERT_GT(x.size(), 2u) << a / "history.csv";
+  for (std::size_t k = 0; k < std::min(x.size(), y.size()); ++k)
+    ASSERT_EQ(x[k], y[k]) << "history.csv line " << k + 1 << " of " << x.size();
+  EXPECT_EQ(x.size(), y.size()) << "history.csv lines";
+}
+
+/// Run directory b holds the run of a, bit for bit: summary and history.
+inline void expect_same_run(const std::filesystem::path& a, const std::filesystem::path& b) {
+  expect_same_figures(summary(a), summary(b));
+  expect_same_history(a, b);
 }
 
 }  // namespace foisph::test

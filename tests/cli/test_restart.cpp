@@ -1,8 +1,10 @@
-// Restart and Ctrl-C (issue "Hard cases stay stable"): a run interrupted
-// by SIGINT exits 3 with status "interrupted" and readable outputs; a run
-// continued with `foisph run --restart DIR` reproduces the uninterrupted
-// run's summary figures to 1e-12 relative (same thread count), and so does
-// a run restarted from a shorter run's last snapshot with a later end time.
+// Restart and Ctrl-C (issues "Hard cases stay stable", "Runs never lose
+// data" item 9): a run interrupted by SIGINT exits 3 with status
+// "interrupted" and readable outputs; a run continued with `foisph run
+// --restart DIR` after SIGINT, after SIGKILL (from the last restart point)
+// or from a shorter run's last snapshot with a later end time reproduces
+// the uninterrupted run bit for bit (same thread count): every summary
+// figure ==, every history.csv row byte for byte.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -58,6 +60,19 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
+/// Starts the short run into `cut`, stops it with `signal` once its first
+/// restart point exists and returns the exit code.
+int stop_after_first_restart_point(const fs::path& cut, int signal) {
+  const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
+  // Interrupt once the first restart point (0.1 ms) exists.
+  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(10));
+  // Some steps past it, so the continued run recomputes rows the stopped one wrote.
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  kill(pid, signal);
+  return wait_exit(pid);
+}
+
 }  // namespace
 
 TEST(Restart, ContinuedRunMatchesUninterruptedRun) {
@@ -67,24 +82,30 @@ TEST(Restart, ContinuedRunMatchesUninterruptedRun) {
   ASSERT_EQ(run(with({kScene}, with(kShort, {"--set", "run.end_time=0.00035", "--out", part.string()}))), 0);
   ASSERT_TRUE(fs::exists(part / "restart.h5"));
   ASSERT_EQ(run({"--restart", part.string(), "--set", "run.end_time=0.0006", "--threads", "2", "--quiet"}), 0);
-  expect_same_figures(summary(full), summary(part));
+  expect_same_run(full, part);
 }
 
 TEST(Restart, SigintLeavesARestartableRun) {
   TempDir tmp;
   const fs::path full = tmp.path / "full", cut = tmp.path / "cut";
   ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
-  const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
-  // Interrupt once the first restart point (0.1 ms) exists.
-  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  kill(pid, SIGINT);
-  const int code = wait_exit(pid);
+  const int code = stop_after_first_restart_point(cut, SIGINT);
   if (code == 0) GTEST_SKIP() << "the run finished before the interrupt arrived";
   ASSERT_EQ(code, 3);
   const json s = summary(cut);
   EXPECT_EQ(s["status"], "interrupted");
   EXPECT_TRUE(fs::exists(cut / "history.csv"));
   ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);
-  expect_same_figures(summary(full), summary(cut));
+  expect_same_run(full, cut);
+}
+
+TEST(Restart, SigkillContinuesFromTheLastRestartPoint) {
+  TempDir tmp;
+  const fs::path full = tmp.path / "full", cut = tmp.path / "cut";
+  ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
+  const int code = stop_after_first_restart_point(cut, SIGKILL);
+  if (code == 0) GTEST_SKIP() << "the run finished before the kill arrived";
+  ASSERT_EQ(code, 128 + SIGKILL);
+  ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);
+  expect_same_run(full, cut);
 }

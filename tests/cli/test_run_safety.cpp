@@ -5,7 +5,7 @@
 // References: the exit codes of tools/run_command.h (0 ok, 2 bad input,
 // 3 aborted or interrupted, 4 output failed); the message formats of
 // cases/scene_error.h ("FILE:LINE: key ..."). A restart that matches an
-// uninterrupted run is compared by expect_same_figures (short_run.h). "Untouched" files
+// uninterrupted run is compared by expect_same_run (short_run.h, bit for bit). "Untouched" files
 // are compared byte for byte.
 #include <fcntl.h>
 #include <gtest/gtest.h>
@@ -138,7 +138,7 @@ TEST_F(RunSafety, WriteFailureExitsFourAndKeepsTheLastRestart) {
   EXPECT_NE(failed.err.find(part.string()), std::string::npos) << failed.err;
   // Whichever restart file is there (the earlier one, or a complete later one) continues the run.
   ASSERT_EQ(run({"--restart", part.string(), "--set", "run.end_time=0.0006", "--threads", "2", "--quiet"}).code, 0);
-  expect_same_figures(summary(full), summary(part));
+  expect_same_run(full, part);
 }
 
 // 2. A second run into a locked directory exits 2 at once naming the holder.

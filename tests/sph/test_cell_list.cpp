@@ -159,5 +159,42 @@ TEST(NeighbourList, ListsEveryPairInTheSupportFromBothSides) {
   EXPECT_TRUE(list.needs_rebuild(P));
 }
 
+TEST(NeighbourList, RestoreRepeatsTheListOfTheLastBuild) {
+  // A restart restores the list from the build's reference positions after
+  // the particles have moved and grown: it must be the built list itself,
+  // the same neighbours in the same order (exact), so pair sums add in the
+  // same order; the moved positions would give another list.
+  const std::size_t n = 1500;
+  const auto x = random_points(n, 0.05, 6);
+  ParticleSet P;
+  P.resize(n, false, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    P.x[i] = x[i];
+    P.h[i] = 1.2e-3;
+    P.id[i] = static_cast<std::uint32_t>(i);
+  }
+  const double skin = 0.4e-3;
+  NeighbourList built;
+  built.build(P, skin);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-0.2 * skin, 0.2 * skin);
+  for (std::size_t i = 0; i < n; ++i) {
+    P.x[i] += Vec3(u(rng), u(rng), u(rng));
+    P.h[i] *= 1.02;
+  }
+  NeighbourList restored;
+  restored.restore(P, skin, built.reference_positions(), built.reference_h_max(), built.n_builds());
+  ASSERT_EQ(restored.n_pairs(), built.n_pairs());
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto a = built.neighbours(i), b = restored.neighbours(i);
+    ASSERT_TRUE(std::equal(a.begin(), a.end(), b.begin(), b.end())) << "particle " << i;
+  }
+  EXPECT_EQ(restored.n_builds(), built.n_builds());
+  EXPECT_EQ(restored.needs_rebuild(P), built.needs_rebuild(P));
+  NeighbourList from_moved;
+  from_moved.build(P, skin);
+  EXPECT_NE(from_moved.n_pairs(), built.n_pairs());  // the test is not vacuous
+}
+
 }  // namespace
 }  // namespace foisph::sph
