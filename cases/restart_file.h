@@ -9,11 +9,13 @@
 
 namespace foisph::cases {
 
-/// Everything a run needs to continue exactly where it was (issue: a
-/// restarted run matches an uninterrupted one to 1e-12 with the same
-/// thread count): the scene it came from, every particle array in double
+/// Everything a run needs to continue exactly where it was (a restarted
+/// run repeats an uninterrupted one bit for bit with the same thread
+/// count): the scene it came from, every particle array in double
 /// precision and in its current order, the run's scalars, its history and
-/// the neighbour list's reference state.
+/// the neighbour list's reference state (positions and h_max at the last
+/// build, from which the restored list lists the same pairs in the same
+/// order).
 struct RestartData {
   std::string scene_path;
   std::vector<std::string> overrides;

@@ -78,8 +78,9 @@ class Simulation {
   const sph::NeighbourList& neighbour_list() const;
 
   /// Replaces the run's state by a saved one (restart): particles in their
-  /// saved order, scalars, history and the neighbour list's reference
-  /// positions, so the continued run repeats the uninterrupted one.
+  /// saved order, scalars, history and the neighbour list of the last
+  /// build (from its reference positions and h_max), so the continued run
+  /// repeats the uninterrupted one bit for bit.
   void restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
                const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max, std::size_t neighbour_builds);
   /// Shell data allocated for this scene (0 for a scene without shells).
