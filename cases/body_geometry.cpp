@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include <Eigen/Geometry>
+
 namespace foisph::cases {
 
 namespace {
@@ -23,13 +25,21 @@ sph::BodyGeometry body_geometry(const BodySpec& spec, double density) {
   return {.shape = shape,
           .pitch = spec.pitch,
           .mass = spec.mass,
-          .density = density,
+          .density = spec.initial_density > 0.0 ? spec.initial_density : density,
           .diameter = spec.diameter,
           .length = spec.length,
           .aspect_ratio = spec.aspect_ratio,
           .box_size = to_vec(spec.box_size),
           .nose = to_vec(spec.position),
           .direction = to_vec(spec.direction)};
+}
+
+sph::Vec3 initial_velocity(const BodySpec& spec, const sph::Vec3& x) {
+  if (spec.velocity_field == "uniform") return to_vec(spec.velocity);
+  const sph::Vec3 r = x - to_vec(spec.centre);
+  if (spec.velocity_field == "rotation") return spec.field_speed * to_vec(spec.axis).cross(r);
+  const double d = r.norm();
+  return d > 0.0 ? sph::Vec3(spec.field_speed / d * r) : sph::Vec3::Zero();
 }
 
 }  // namespace foisph::cases

@@ -67,6 +67,7 @@ void ParticleIntegrator::open_step(sph::ParticleSet& P, const std::vector<sph::M
     // velocity Verlet gives). Serial sum: thread-count independent.
     for (std::size_t i = 0; i < n; ++i) work += P.f_ext[i].dot(P.v_old[i]) * (0.5 * dt);
   }
+  if (box_.any()) sph::wrap_positions(P, box_);  // both schemes drifted x
   update_smoothing_lengths(P, materials);
 }
 
@@ -85,6 +86,7 @@ void ParticleIntegrator::close_step(sph::ParticleSet& P, const std::vector<sph::
     // Work of the contact forces over the step, midpoint rule:
     // f_{n+1/2} . (x_{n+1} - x_n) = f . (v_n + v_{n+1})/2 dt. Serial sum: thread-count independent.
     for (std::size_t i = 0; i < n; ++i) work += P.f_ext[i].dot(0.5 * (P.v_old[i] + P.v[i])) * dt;
+    if (box_.any()) sph::wrap_positions(P, box_);  // the second drift
   } else {
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 a_total = P.a[i] + P.f_ext[i] / P.m[i];

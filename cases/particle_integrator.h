@@ -9,6 +9,7 @@
 
 #include "sph/material.h"
 #include "sph/particles.h"
+#include "sph/periodic_box.h"
 
 namespace foisph::cases {
 
@@ -23,6 +24,9 @@ class ParticleIntegrator {
   ParticleIntegrator(Scheme scheme, double h_min_ratio, double h_max_ratio);
 
   Scheme scheme() const { return scheme_; }
+  /// The box whose periodic faces the drifted positions are wrapped across
+  /// (after every update of x; none by default).
+  void set_periodic_box(const sph::PeriodicBox& box) { box_ = box; }
   /// Whether stages with degrees of freedom of their own may be stepped
   /// with it (their kick-drift-kick matches velocity Verlet only).
   bool steps_stages() const { return scheme_ == Scheme::velocity_verlet; }
@@ -40,6 +44,7 @@ class ParticleIntegrator {
  private:
   Scheme scheme_;
   double h_min_ratio_, h_max_ratio_;
+  sph::PeriodicBox box_;
 };
 
 }  // namespace foisph::cases

@@ -25,6 +25,16 @@ struct RunSettings : sph::SphRunSettings, shells::ShellRunSettings {
   double min_dt_fraction = 1e-4;                          ///< abort when dt < fraction * first dt (issue 7 guard)
   std::array<double, 3> domain_min{-1e30, -1e30, -1e30};  ///< m; particles outside are removed
   std::array<double, 3> domain_max{1e30, 1e30, 1e30};
+  /// Axes ("x", "y", "z") on which the domain box is periodic: a particle
+  /// leaving through one face comes back through the opposite one
+  /// (sph/periodic_box.h); domain_min/max must be finite on them.
+  std::vector<std::string> periodic;
+  /// The periodic axes as flags, x y z.
+  std::array<bool, 3> periodic_axes() const {
+    std::array<bool, 3> a{false, false, false};
+    for (const std::string& axis : periodic) a[axis[0] - 'x'] = true;
+    return a;
+  }
 };
 
 struct OutputSettings {

@@ -1,5 +1,6 @@
 #include "cases/scene_keys.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace foisph::cases {
@@ -33,7 +34,9 @@ const schema::ParameterSchema& time_loop_schema() {
         .real("min_dt_fraction", D::dimensionless, d.min_dt_fraction, Range::open(0, 1),
               "abort when dt < fraction * first dt")
         .vector3("domain_min", D::length, d.domain_min, "lower corner of the domain; particles outside are removed")
-        .vector3("domain_max", D::length, d.domain_max, "upper corner of the domain");
+        .vector3("domain_max", D::length, d.domain_max, "upper corner of the domain")
+        .string_list("periodic", d.periodic, {"x", "y", "z"},
+                     "axes on which the domain box is periodic (domain_min/max finite on them); none by default");
     return p;
   }();
   return s;
@@ -101,6 +104,16 @@ RunSettings read_run(const toml::table& t, const schema::SceneSource& src, const
     if (!(s.domain_min[k] < s.domain_max[k]))
       r.fail_value("domain_max", "every component must exceed domain_min's (" + schema::format_number(s.domain_min[k]) +
                                      " m in " + "xyz"[k] + ")");
+  s.periodic = r.string_list("periodic");
+  for (std::size_t i = 0; i < s.periodic.size(); ++i) {
+    const int k = s.periodic[i][0] - 'x';
+    for (std::size_t j = 0; j < i; ++j)
+      if (s.periodic[j] == s.periodic[i]) r.fail_value("periodic", "names axis \"" + s.periodic[i] + "\" twice");
+    // The defaults (+-1e30 m) mean "unbounded": a periodic axis needs the box's faces.
+    if (!(std::abs(s.domain_min[k]) < 1e30 && std::abs(s.domain_max[k]) < 1e30))
+      r.fail_value("periodic", std::string("periodic axis ") + "xyz"[k] +
+                                   " needs a finite domain: set run.domain_min and run.domain_max on it");
+  }
   return s;
 }
 

@@ -7,13 +7,13 @@
 
 #include <toml++/toml.h>
 
+#include "cases/body_geometry.h"
 #include "cases/ingestion/scene_keys.h"
 #include "cases/scene_keys.h"
 #include "contact/scene_keys.h"
 #include "eos/scene_keys.h"
 #include "shells/scene_keys.h"
 #include "sph/scene_keys.h"
-#include "cases/body_geometry.h"
 
 namespace foisph::cases {
 
@@ -234,6 +234,51 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
   return c;
 }
 
+// On a periodic axis every body must lie inside the domain box (its
+// particles would otherwise overlap their own images across the face), and
+// a wall must not cross the faces: a plane is invariant along a periodic
+// axis only when its normal has no component on it.
+void check_periodic_faces(const Scene& scene, const std::vector<std::pair<const toml::table*, std::string>>& bodies,
+                          const std::vector<std::pair<const toml::table*, std::string>>& walls,
+                          const SceneSource& src) {
+  const std::array<bool, 3> periodic = scene.run.periodic_axes();
+  for (std::size_t bi = 0; bi < scene.bodies.size(); ++bi) {
+    const BodySpec& b = scene.bodies[bi];
+    double density = 0.0;
+    for (const auto& m : scene.materials)
+      if (m.name == b.material) density = m.density;
+    sph::BodyGeometry g;
+    try {
+      g = body_geometry(b, density);
+      sph::size_body(g);
+    } catch (const std::invalid_argument&) {
+      continue;  // a body that cannot be sized is reported by the generator with its own message
+    }
+    for (int k = 0; k < 3; ++k) {
+      if (!periodic[k]) continue;
+      sph::Vec3 e = sph::Vec3::Zero();
+      e[k] = 1.0;
+      const double lo = scene.run.domain_min[k], hi = scene.run.domain_max[k];
+      const double tol = 1e-9 * (hi - lo);
+      const double body_lo = sph::lowest_point_along(g, e), body_hi = -sph::lowest_point_along(g, -e);
+      if (body_lo < lo - tol || body_hi > hi + tol)
+        schema::element_reader(*bodies[bi].first, sph::body_schema(), src, "body", b.name)
+            .fail_at("position", "body '" + b.name + "' spans " + format_number(body_lo) + " to " +
+                                     format_number(body_hi) + " m in " + "xyz"[k] +
+                                     ", across a face of the periodic domain [" + format_number(lo) + ", " +
+                                     format_number(hi) + "] m (run.periodic): it must lie inside the box");
+    }
+  }
+  for (std::size_t wi = 0; wi < scene.walls.size(); ++wi) {
+    const WallSpec& w = scene.walls[wi];
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k] && std::abs(w.normal[k]) > 1e-12)
+        schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name)
+            .fail_at("normal", "wall '" + w.name + "' crosses the periodic faces in " + "xyz"[k] +
+                                   " (run.periodic): its normal must have no " + "xyz"[k] + " component");
+  }
+}
+
 // The elements of an array of tables, with their names; a wrong shape of
 // the TOML (a [body] table where [[body]] is expected) is an error.
 std::vector<std::pair<const toml::table*, std::string>> elements(const toml::table& root, const std::string& kind,
@@ -288,7 +333,9 @@ Scene read_scene(toml::table& root, const std::string& path, const std::vector<s
   const auto bodies = elements(root, "body", src);
   if (bodies.empty()) throw SceneError(path + ": no [[body]] defined; a scene needs at least one particle body");
   for (const auto& [t, name] : bodies) scene.bodies.push_back(sph::read_body(*t, src, name, scene.materials));
-  for (const auto& [t, name] : elements(root, "wall", src)) scene.walls.push_back(contact::read_wall(*t, src, name));
+  const auto walls = elements(root, "wall", src);
+  for (const auto& [t, name] : walls) scene.walls.push_back(contact::read_wall(*t, src, name));
+  check_periodic_faces(scene, bodies, walls, src);
   for (const auto& [t, name] : elements(root, "shell", src)) {
     for (shells::ScenePart& part : shells::read_shell(*t, src, name)) {
       const std::string& part_name = part.part.name;

@@ -27,7 +27,6 @@ namespace {
 
 Vec3 to_vec(const std::array<double, 3>& a) { return {a[0], a[1], a[2]}; }
 
-
 template <class T>
 std::size_t index_of(const std::vector<T>& items, const std::string& name, const char* what) {
   for (std::size_t i = 0; i < items.size(); ++i)
@@ -40,6 +39,14 @@ bool domain_is_bounded(const RunSettings& run) {
   for (int k = 0; k < 3; ++k)
     if (std::abs(run.domain_min[k]) < 1e30 || std::abs(run.domain_max[k]) < 1e30) return true;
   return false;
+}
+
+/// Whether every bounded axis of the domain is periodic (nothing to remove).
+bool all_periodic(const RunSettings& run) {
+  const std::array<bool, 3> periodic = run.periodic_axes();
+  for (int k = 0; k < 3; ++k)
+    if (!periodic[k] && (std::abs(run.domain_min[k]) < 1e30 || std::abs(run.domain_max[k]) < 1e30)) return false;
+  return true;
 }
 
 }  // namespace
@@ -126,7 +133,7 @@ void Simulation::build_particles() {
   std::size_t n_total = 0;
   for (const BodySpec& spec : scene_.bodies) {
     const std::size_t mi = index_of(scene_.materials, spec.material, "material");
-    const sph::BodyGeometry g = body_geometry(spec, scene_.materials[mi].density);
+    const sph::BodyGeometry g = body_geometry(spec, scene_.materials[mi].density);  // sized at its initial density
     generated.push_back(sph::generate_body(g));
     const sph::GeneratedBody& b = generated.back();
     BodyInfo info{spec.name, b.count(), spec.pitch, b.particle_mass, b.diameter, b.length, b.volume};
@@ -144,14 +151,22 @@ void Simulation::build_particles() {
   for (std::size_t bi = 0; bi < generated.size(); ++bi) {
     const BodySpec& spec = scene_.bodies[bi];
     const std::size_t mi = index_of(scene_.materials, spec.material, "material");
-    const double h0 = scene_.run.h_factor * spec.pitch;
+    const double rho0 = materials_[mi].rho0;
+    const double rho = spec.initial_density > 0.0 ? spec.initial_density : rho0;
+    const double e = spec.initial_energy >= 0.0 ? spec.initial_energy : scene_.materials[mi].initial_energy;
+    // h = h0 (rho0/rho)^(1/3) (ParticleIntegrator): h0 is the smoothing
+    // length at the material's rho0, so that a body starting at another
+    // density has h = h_factor pitch on its own lattice.
+    const double h = scene_.run.h_factor * spec.pitch;
+    const double h0 = rho == rho0 ? h : h * std::cbrt(rho / rho0);
     for (const Vec3& x : generated[bi].x) {
       particles_.x[k] = x;
-      particles_.v[k] = to_vec(spec.velocity);
+      particles_.v[k] = initial_velocity(spec, x);
       particles_.m[k] = generated[bi].particle_mass;
-      particles_.rho[k] = materials_[mi].rho0;
-      particles_.h[k] = particles_.h0[k] = h0;
-      particles_.e[k] = scene_.materials[mi].initial_energy;
+      particles_.rho[k] = rho;
+      particles_.h[k] = h;
+      particles_.h0[k] = h0;
+      particles_.e[k] = e;
       particles_.material[k] = static_cast<std::uint16_t>(mi);
       particles_.body[k] = static_cast<std::uint16_t>(bi);
       particles_.id[k] = static_cast<std::uint32_t>(k);
@@ -193,10 +208,17 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
     if (shells && shells->find(c.master) >= 0) continue;  // particle-shell: the shell contact stage's
     const std::size_t wi = index_of(walls, c.master, "wall");
-    wall_contacts.push_back({wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
+    wall_contacts.push_back(
+        {wi, {static_cast<std::uint16_t>(bi), c.penalty, c.offset_factor * scene_.bodies[bi].pitch}});
   }
 
   neighbours_ = add(std::make_unique<NeighbourSearchStage>(scene_.run.neighbour_skin * h0_max));
+  if (!scene_.run.periodic.empty()) {
+    const sph::PeriodicBox box(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max),
+                               scene_.run.periodic_axes());
+    neighbours_->list().set_periodic_box(box);
+    integrator_.set_periodic_box(box);
+  }
   eos_ = add(std::make_unique<EosStage>(materials_));
   if (!walls.empty()) walls_ = add(std::make_unique<WallStage>(std::move(walls), std::move(wall_contacts)));
   if (shells) {
@@ -215,7 +237,8 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
     }
     probes_ = add(std::make_unique<ProbeStage>(std::move(probes), std::move(names)));
   }
-  if (domain_is_bounded(scene_.run)) add(std::make_unique<DomainStage>(scene_.run.domain_min, scene_.run.domain_max));
+  if (domain_is_bounded(scene_.run) && !all_periodic(scene_.run))
+    add(std::make_unique<DomainStage>(scene_.run.domain_min, scene_.run.domain_max, scene_.run.periodic_axes()));
   add(std::make_unique<GuardStage>(scene_.run.h_min_ratio, scene_.run.min_dt_fraction));
   stage_seconds_.assign(stages_.size(), 0.0);
 }

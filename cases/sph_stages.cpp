@@ -10,6 +10,16 @@
 
 namespace foisph::cases {
 
+void NeighbourSearchStage::evaluate(sph::ParticleSet& P, const RunState& state) {
+  if (!list_.needs_rebuild(P)) return;
+  try {
+    list_.build(P, skin_);
+  } catch (const std::invalid_argument& e) {
+    throw RunAborted(std::string(e.what()) + " at step " + std::to_string(state.steps) +
+                     ", t = " + std::to_string(state.time) + " s");
+  }
+}
+
 void NeighbourSearchStage::summarise(nlohmann::json& j, const RunState&) const {
   j["neighbour_builds"] = list_.n_builds();
   j["neighbour_pairs"] = list_.n_pairs();

@@ -3,6 +3,7 @@
 // domain that removes escaped particles, and the guards that stop an
 // unsound run (architecture.md "The step", stages 1-3, 7).
 #include <array>
+#include <limits>
 #include <vector>
 
 #include "cases/stage.h"
@@ -18,9 +19,9 @@ class NeighbourSearchStage : public Stage {
  public:
   explicit NeighbourSearchStage(double skin) : Stage("neighbour_search"), skin_(skin) {}
   void build(sph::ParticleSet& P) { list_.build(P, skin_); }
-  void evaluate(sph::ParticleSet& P, const RunState&) override {
-    if (list_.needs_rebuild(P)) list_.build(P, skin_);
-  }
+  /// A periodic axis that the grown smoothing lengths make narrower than
+  /// two neighbour radii stops the run (RunAborted, exit 3).
+  void evaluate(sph::ParticleSet& P, const RunState& state) override;
   void summarise(nlohmann::json& j, const RunState&) const override;
   const sph::NeighbourList& list() const { return list_; }
   sph::NeighbourList& list() { return list_; }
@@ -74,8 +75,13 @@ class SphRatesStage : public Stage {
 /// for a scene that bounds its domain.
 class DomainStage : public Stage {
  public:
-  DomainStage(const std::array<double, 3>& lo, const std::array<double, 3>& hi)
-      : Stage("domain"), lo_(lo[0], lo[1], lo[2]), hi_(hi[0], hi[1], hi[2]) {}
+  /// No particle is removed across a periodic axis (it comes back through
+  /// the opposite face instead).
+  DomainStage(const std::array<double, 3>& lo, const std::array<double, 3>& hi, const std::array<bool, 3>& periodic)
+      : Stage("domain"), lo_(lo[0], lo[1], lo[2]), hi_(hi[0], hi[1], hi[2]) {
+    for (int k = 0; k < 3; ++k)
+      if (periodic[k]) lo_[k] = -std::numeric_limits<double>::infinity(), hi_[k] = -lo_[k];
+  }
   void check(sph::ParticleSet& P, RunState& state) override;
 
  private:

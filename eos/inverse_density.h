@@ -1,5 +1,6 @@
 #pragma once
 #include <cmath>
+#include <limits>
 #include <type_traits>
 #include <variant>
 
@@ -17,19 +18,35 @@ namespace foisph::eos {
 /// tabulated EOS is taken on its loading curve without history (on a flat
 /// plateau any root is returned). A pressure beyond what the bracket's ends
 /// give returns that end: rho stays within 2^6 of the guess.
+/// p(rho, e) of any foisph EOS; the tabulated EOS on its loading curve
+/// without history.
+inline double eos_pressure(const Eos& eos, double rho, double e) {
+  return std::visit(
+      [&](const auto& law) {
+        if constexpr (std::is_same_v<std::decay_t<decltype(law)>, Tabulated>) {
+          double eps_min = 0.0;
+          return law.evaluate(rho, e, eps_min).p;
+        } else {
+          return law.evaluate(rho, e).p;
+        }
+      },
+      eos);
+}
+
+/// The specific internal energy at which `eos` gives pressure p at density
+/// rho. Every foisph EOS is linear in e at fixed rho (ideal gas
+/// p = (gamma - 1) rho e, Mie-Grüneisen p = p_c(rho) + Gamma rho e, the
+/// polynomial's (C4 + C5 mu + C6 mu^2) rho0 e), so two evaluations give it
+/// exactly; returns NaN when p does not depend on e (the tabulated EOS).
+inline double inverse_energy(const Eos& eos, double p, double rho) {
+  const double p0 = eos_pressure(eos, rho, 0.0);
+  const double slope = eos_pressure(eos, rho, 1.0) - p0;  // dp/de, Pa per J/kg
+  if (!(slope > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return (p - p0) / slope;
+}
+
 inline double inverse_density(const Eos& eos, double p, double e, double rho_guess) {
-  auto pressure = [&](double rho) {
-    return std::visit(
-        [&](const auto& law) {
-          if constexpr (std::is_same_v<std::decay_t<decltype(law)>, Tabulated>) {
-            double eps_min = 0.0;
-            return law.evaluate(rho, e, eps_min).p;
-          } else {
-            return law.evaluate(rho, e).p;
-          }
-        },
-        eos);
-  };
+  auto pressure = [&](double rho) { return eos_pressure(eos, rho, e); };
   double lo = rho_guess, hi = rho_guess;
   double f_lo = pressure(lo) - p, f_hi = f_lo;
   if (f_lo == 0.0) return rho_guess;

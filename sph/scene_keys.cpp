@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "eos/inverse_density.h"
 #include "eos/scene_keys.h"
 
 namespace foisph::sph {
@@ -81,8 +82,20 @@ const ParameterSchema& body_schema() {
         .vector3("position", D::length, d.position, "position of the leading point (nose)")
         .vector3("direction", D::dimensionless, d.direction, "the way the nose points (normalised)")
         .optional_vector3("velocity", D::speed, "initial velocity (give velocity or speed)")
-        .optional_real("speed", D::speed, Range::non_negative(),
-                       "initial speed along direction (give velocity or speed)");
+        .optional_real("speed", D::speed, Range::any(),
+                       "uniform field: initial speed along direction, >= 0 (give velocity or speed); radial field: "
+                       "v = speed (x - centre)/|x - centre| (negative inwards); rotation field: omega in rad/s")
+        .string("velocity_field", d.velocity_field, {"uniform", "radial", "rotation"},
+                "initial velocity field: uniform (velocity or speed), radial or rotation about centre")
+        .optional_vector3("centre", D::length, "centre of the radial or rotation field")
+        .vector3("axis", D::dimensionless, d.axis, "rotation field: axis of omega (normalised)")
+        .optional_real("density", D::density, Range::open_closed(0, 1e5),
+                       "initial density; default the material's density rho0")
+        .optional_real("pressure", D::pressure, Range::any(),
+                       "initial pressure, through the material's EOS: with density it fixes the energy, "
+                       "else the density at the energy")
+        .optional_real("energy", D::energy_per_mass, Range::non_negative(),
+                       "initial specific internal energy; default the material's initial_energy");
     return p;
   }();
   return s;
@@ -130,6 +143,74 @@ double volume_per_d3(const std::string& shape, double ar) {
   return pi / 6.0;  // sphere
 }
 
+// The initial density and energy of a body: density and energy as given
+// (default the material's rho0 and initial_energy); a pressure fixes the
+// energy at the given density, or else the density at the given energy,
+// through the material's EOS (eos/inverse_density.h).
+void read_initial_state(const ParameterReader& r, const MaterialSpec& mat, BodySpec& b) {
+  const auto density = r.optional_real("density");
+  const auto pressure = r.optional_real("pressure");
+  const auto energy = r.optional_real("energy");
+  b.initial_density = density.value_or(mat.density);
+  b.initial_energy = energy.value_or(mat.initial_energy);
+  if (!pressure) return;
+  if (density && energy)
+    r.fail_at("pressure", "give at most two of density, pressure and energy in [[body]] '" + b.name +
+                              "' (the EOS of material '" + mat.name + "' fixes the third)");
+  if (density) {
+    b.initial_energy = eos::inverse_energy(mat.eos, *pressure, b.initial_density);
+    if (!std::isfinite(b.initial_energy))
+      r.fail_at("pressure", "the EOS of material '" + mat.name +
+                                "' does not depend on the energy: give density (or energy), not density and pressure");
+    if (b.initial_energy < 0.0)
+      r.fail_value("pressure", "needs a negative specific energy (" + format_number(b.initial_energy) +
+                                   " J/kg) at density " + format_number(b.initial_density) +
+                                   " kg/m^3 with the EOS of '" + mat.name + "'");
+    return;
+  }
+  b.initial_density = eos::inverse_density(mat.eos, *pressure, b.initial_energy, mat.density);
+  const double reached = eos::eos_pressure(mat.eos, b.initial_density, b.initial_energy);
+  if (!(std::abs(reached - *pressure) <= 1e-6 * std::max(std::abs(*pressure), 1.0)))
+    r.fail_value("pressure", "is not reached by the EOS of '" + mat.name + "' at energy " +
+                                 format_number(b.initial_energy) + " J/kg within 64x of its density " +
+                                 format_number(mat.density) + " kg/m^3 (nearest " + format_number(reached) + " Pa)");
+}
+
+// The initial velocity field of a body (BodySpec::velocity_field).
+void read_velocity_field(const ParameterReader& r, BodySpec& b) {
+  b.velocity_field = r.string("velocity_field");
+  const auto velocity = r.optional_vector3("velocity");
+  const auto speed = r.optional_real("speed");
+  const auto centre = r.optional_vector3("centre");
+  if (b.velocity_field == "uniform") {
+    if (centre) r.fail_at("centre", "key 'centre' applies to velocity_field \"radial\" or \"rotation\" only");
+    if (r.has("axis")) r.fail_at("axis", "key 'axis' applies to velocity_field \"rotation\" only");
+    if (velocity && speed) r.fail_at("speed", "give either velocity or speed in [[body]] '" + b.name + "', not both");
+    if (!velocity && !speed)
+      r.fail_table("missing key 'velocity' or 'speed' in [[body]] '" + b.name +
+                   "' (velocity = [vx, vy, vz] m/s, or speed in m/s along direction)");
+    if (speed && *speed < 0.0) r.fail_value("speed", "must be >= 0 m/s for a uniform field (along direction)");
+    if (velocity)
+      b.velocity = *velocity;
+    else
+      for (int k = 0; k < 3; ++k) b.velocity[k] = *speed * b.direction[k];
+    return;
+  }
+  const std::string field = "velocity_field \"" + b.velocity_field + "\"";
+  if (velocity) r.fail_at("velocity", "key 'velocity' applies to velocity_field \"uniform\" only (here " + field + ")");
+  if (!centre)
+    r.fail_at("velocity_field",
+              "missing key 'centre' in [[body]] '" + b.name + "' (" + field + " needs centre = [x, y, z] in m)");
+  if (!speed)
+    r.fail_at("velocity_field", "missing key 'speed' in [[body]] '" + b.name + "' (" + field +
+                                    (b.velocity_field == "radial" ? ": m/s, negative inwards)" : ": omega in rad/s)"));
+  if (b.velocity_field == "radial" && r.has("axis"))
+    r.fail_at("axis", "key 'axis' applies to velocity_field \"rotation\" only");
+  b.centre = *centre;
+  b.field_speed = *speed;
+  if (b.velocity_field == "rotation") b.axis = schema::unit_vector(r, "axis");
+}
+
 }  // namespace
 
 BodySpec read_body(const toml::table& t, const schema::SceneSource& src, const std::string& name,
@@ -163,6 +244,8 @@ BodySpec read_body(const toml::table& t, const schema::SceneSource& src, const s
       r.fail_at(key, "key '" + std::string(key) + "' does not apply to shape \"" + b.shape + "\" in [[body]] '" +
                          b.name + "'");
   };
+  read_initial_state(r, *mat, b);
+  const double density = b.initial_density;
   double smallest = 0.0;  // smallest dimension, for the pitch check
   if (b.shape == "box") {
     for (const char* k : {"diameter", "length", "aspect_ratio"}) not_for_shape(k);
@@ -194,7 +277,7 @@ BodySpec read_body(const toml::table& t, const schema::SceneSource& src, const s
       smallest = b.shape == "sphere" ? b.diameter : std::min(b.diameter, b.length);
     } else {
       const double ar = b.shape == "sphere" ? 1.0 : b.aspect_ratio;
-      const double d = std::cbrt(b.mass / (mat->density * volume_per_d3(b.shape, ar)));
+      const double d = std::cbrt(b.mass / (density * volume_per_d3(b.shape, ar)));
       smallest = b.shape == "sphere" ? d : std::min(d, ar * d);
     }
   }
@@ -213,26 +296,19 @@ BodySpec read_body(const toml::table& t, const schema::SceneSource& src, const s
     else
       volume = pi * std::pow(b.diameter, 3) / 6.0 + pi * b.diameter * b.diameter * (b.length - b.diameter) / 4.0;
     const double implied = b.mass / volume;
-    if (implied > 2.0 * mat->density || implied < 0.5 * mat->density)
+    if (implied > 2.0 * density || implied < 0.5 * density)
       r.fail_value("mass", "in the given size (" + format_number(volume) + " m^3) implies a density of " +
-                               format_number(implied) + " kg/m^3, more than a factor 2 from material '" + mat->name +
-                               "' (" + format_number(mat->density) +
+                               format_number(implied) + " kg/m^3, more than a factor 2 from " +
+                               (density == mat->density ? "material '" + mat->name + "'"
+                                                        : "the initial density of '" + b.name + "'") +
+                               " (" + format_number(density) +
                                " kg/m^3); check the units of mass and size (the mass wins, the size is kept)");
   }
   if (b.pitch > 0.5 * smallest)
     r.fail_value("pitch", "must be at most half the body's smallest dimension (" + format_number(smallest) +
                               " m) so that at least two particles span it");
 
-  const auto velocity = r.optional_vector3("velocity");
-  const auto speed = r.optional_real("speed");
-  if (velocity && speed) r.fail_at("speed", "give either velocity or speed in [[body]] '" + b.name + "', not both");
-  if (!velocity && !speed)
-    r.fail_table("missing key 'velocity' or 'speed' in [[body]] '" + b.name +
-                 "' (velocity = [vx, vy, vz] m/s, or speed in m/s along direction)");
-  if (velocity)
-    b.velocity = *velocity;
-  else
-    for (int k = 0; k < 3; ++k) b.velocity[k] = *speed * b.direction[k];
+  read_velocity_field(r, b);
   return b;
 }
 

@@ -54,7 +54,18 @@ struct BodySpec {
   std::array<double, 3> box_size{0, 0, 0};    ///< m
   std::array<double, 3> position{0, 0, 0};    ///< m, position of the leading point (nose) of the body
   std::array<double, 3> direction{0, 0, -1};  ///< unit axis, the way the nose points
-  std::array<double, 3> velocity{0, 0, 0};    ///< m/s
+  std::array<double, 3> velocity{0, 0, 0};    ///< m/s, the uniform field's velocity
+  /// The initial velocity field: "uniform" (velocity), "radial"
+  /// v = field_speed (x - c)/|x - c| (zero at c), "rotation"
+  /// v = field_speed axis x (x - c) (field_speed = omega, rad/s).
+  std::string velocity_field = "uniform";
+  std::array<double, 3> centre{0, 0, 0};  ///< m, c of the radial and rotation fields
+  std::array<double, 3> axis{0, 0, 1};    ///< unit rotation axis
+  double field_speed = 0.0;               ///< m/s (radial) or rad/s (rotation)
+  /// The initial state, resolved through the material's EOS at load: 0 /
+  /// negative = the material's rho0 and initial_energy.
+  double initial_density = 0.0;  ///< kg/m^3; 0 = the material's rho0
+  double initial_energy = -1.0;  ///< J/kg; < 0 = the material's initial_energy
 };
 
 /// The SPH keys of [run]; the scene composes them with the other modules'.

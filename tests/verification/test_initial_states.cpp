@@ -1,0 +1,164 @@
+// Per-body initial states and periodic axes in scenes (issue: verified
+// against exact solutions): density, pressure through the EOS and energy
+// per [[body]], the radial and rotation velocity fields, run.periodic, and
+// the errors for bad input (file, line and key).
+#include <gtest/gtest.h>
+#include <omp.h>
+
+#include <cmath>
+#include <string>
+
+#include "cases/scene_loader.h"
+#include "cases/simulation.h"
+
+namespace {
+
+using foisph::cases::load_scene_from_string;
+using foisph::cases::Scene;
+using foisph::cases::SceneError;
+using foisph::cases::Simulation;
+
+const char* kGas = R"(
+[run]
+end_time = 1e-3
+periodic = PERIODIC
+domain_min = [-1.0, -1.0, -1.0]
+domain_max = [1.0, 1.0, 1.0]
+[[material]]
+name = "gas"
+density = 1.0
+[material.eos]
+type = "ideal_gas"
+gamma = 1.4
+[[body]]
+name = "ball"
+material = "gas"
+shape = "box"
+box_size = [0.2, 0.2, 0.2]
+mass = MASS
+pitch = 0.05
+position = [0.1, 0.0, 0.0]
+direction = [1, 0, 0]
+BODY
+)";
+
+std::string scene(const std::string& body, const std::string& mass = "0.008", const std::string& periodic = "[]") {
+  std::string s = kGas;
+  s.replace(s.find("PERIODIC"), 8, periodic);
+  s.replace(s.find("MASS"), 4, mass);
+  s.replace(s.find("BODY"), 4, body);
+  return s;
+}
+
+std::string load_error(const std::string& text) {
+  try {
+    load_scene_from_string(text, "test.toml");
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// The ideal gas p = (gamma - 1) rho e: density and pressure fix e exactly.
+TEST(InitialState, DensityAndPressureFixTheEnergy) {
+  const Scene s =
+      load_scene_from_string(scene("density = 0.125\npressure = 0.1\nvelocity = [0, 0, 0]", "0.001"), "test.toml");
+  EXPECT_DOUBLE_EQ(s.bodies[0].initial_density, 0.125);
+  EXPECT_NEAR(s.bodies[0].initial_energy, 0.1 / (0.4 * 0.125), 1e-14);  // 2 J/kg
+  omp_set_num_threads(1);
+  const Simulation sim(s);
+  const auto& P = sim.particles();
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    EXPECT_DOUBLE_EQ(P.rho[i], 0.125);
+    EXPECT_NEAR(P.p[i], 0.1, 1e-15);
+    // h is h_factor pitch on the body's own lattice, whatever its density.
+    EXPECT_NEAR(P.h[i], 1.2 * 0.05, 1e-15);
+  }
+}
+
+// Pressure at a given energy: the density through the EOS (eos/inverse_density.h).
+TEST(InitialState, PressureAtEnergyFixesTheDensity) {
+  const Scene s =
+      load_scene_from_string(scene("energy = 2.5\npressure = 0.5\nvelocity = [0, 0, 0]", "0.004"), "test.toml");
+  EXPECT_NEAR(s.bodies[0].initial_density, 0.5 / (0.4 * 2.5), 1e-13);  // 0.5 kg/m^3
+}
+
+TEST(InitialState, RadialAndRotationFields) {
+  omp_set_num_threads(1);
+  {
+    const Simulation sim(
+        load_scene_from_string(scene("velocity_field = \"radial\"\ncentre = [0, 0, 0]\nspeed = -1.0"), "test.toml"));
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      // v = speed (x - c)/|x - c| (Noh 1987 initial state)
+      EXPECT_NEAR((P.v[i] + P.x[i].normalized()).norm(), 0.0, 1e-12);
+    }
+  }
+  {
+    const Simulation sim(load_scene_from_string(
+        scene("velocity_field = \"rotation\"\ncentre = [0.1, 0, 0]\naxis = [0, 0, 2]\nspeed = 3.0"), "test.toml"));
+    const auto& P = sim.particles();
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      const foisph::sph::Vec3 r = P.x[i] - foisph::sph::Vec3(0.1, 0, 0);
+      EXPECT_NEAR(P.v[i].x(), -3.0 * r.y(), 1e-12);  // omega x r, omega = 3 e_z
+      EXPECT_NEAR(P.v[i].y(), 3.0 * r.x(), 1e-12);
+      EXPECT_EQ(P.v[i].z(), 0.0);
+    }
+  }
+}
+
+TEST(InitialState, BadInputNamesFileLineAndKey) {
+  const std::string no_centre = load_error(scene("velocity_field = \"radial\"\nspeed = -1.0"));
+  EXPECT_NE(no_centre.find("test.toml:"), std::string::npos) << no_centre;
+  EXPECT_NE(no_centre.find("centre"), std::string::npos) << no_centre;
+  const std::string nan = load_error(scene("velocity = [0, 0, 0]\npressure = nan"));
+  EXPECT_NE(nan.find("body.ball.pressure"), std::string::npos) << nan;
+  const std::string three = load_error(scene("velocity = [0, 0, 0]\ndensity = 1.0\npressure = 1.0\nenergy = 1.0"));
+  EXPECT_NE(three.find("at most two of density, pressure and energy"), std::string::npos) << three;
+}
+
+TEST(Periodic, NeedsAFiniteDomainAndABodyInsideIt) {
+  std::string text = scene("velocity = [0, 0, 0]", "0.008", "[\"y\"]");
+  text.replace(text.find("domain_min = [-1.0, -1.0, -1.0]"), 31, "domain_min = [-1.0, -1e30, -1.0]");
+  const std::string unbounded = load_error(text);
+  EXPECT_NE(unbounded.find("test.toml:4"), std::string::npos) << unbounded;
+  EXPECT_NE(unbounded.find("run.periodic"), std::string::npos) << unbounded;
+  EXPECT_NE(unbounded.find("finite domain"), std::string::npos) << unbounded;
+  // The box spans y in [-0.1, 0.1]: inside [-1, 1], but not inside [0, 1].
+  std::string crossing = scene("velocity = [0, 0, 0]", "0.008", "[\"y\"]");
+  crossing.replace(crossing.find("domain_min = [-1.0, -1.0, -1.0]"), 31, "domain_min = [-1.0, 0.0, -1.0]");
+  const std::string crosses = load_error(crossing);
+  EXPECT_NE(crosses.find("body 'ball'"), std::string::npos) << crosses;
+  EXPECT_NE(crosses.find("across a face of the periodic domain"), std::string::npos) << crosses;
+  EXPECT_EQ(load_error(scene("velocity = [0, 0, 0]", "0.008", "[\"y\", \"y\"]")).find("twice") == std::string::npos,
+            false);
+}
+
+// A uniform flow through a fully periodic box stays uniform: every pair
+// sees the same velocity, the rates vanish to round-off, and particles that
+// leave through a face come back through the opposite one (positions stay
+// in the box).
+TEST(Periodic, UniformFlowThroughAFullyPeriodicBoxStaysUniform) {
+  omp_set_num_threads(2);
+  std::string text =
+      scene("velocity = [0.7, -0.3, 0.2]\ndensity = 1.0\npressure = 1.0", "0.016", "[\"x\", \"y\", \"z\"]");
+  text.replace(text.find("domain_min = [-1.0, -1.0, -1.0]"), 31, "domain_min = [-0.1, -0.1, -0.1]");
+  text.replace(text.find("domain_max = [1.0, 1.0, 1.0]"), 28, "domain_max = [0.3, 0.1, 0.1]");
+  text.replace(text.find("box_size = [0.2, 0.2, 0.2]"), 26, "box_size = [0.4, 0.2, 0.2]");
+  text.replace(text.find("position = [0.1, 0.0, 0.0]"), 26, "position = [0.3, 0.0, 0.0]");
+  text.replace(text.find("end_time = 1e-3"), 15, "end_time = 0.5");
+  text.replace(text.find("pitch = 0.05"), 12, "pitch = 0.025");
+  Simulation sim(load_scene_from_string(text, "test.toml"));
+  sim.run();
+  const auto& P = sim.particles();
+  ASSERT_EQ(P.size(), 16u * 8u * 8u);
+  double spread = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    spread = std::max(spread, (P.v[i] - foisph::sph::Vec3(0.7, -0.3, 0.2)).norm());
+    EXPECT_GE(P.x[i].x(), -0.1 - 1e-12);
+    EXPECT_LT(P.x[i].x(), 0.3 + 0.7 * sim.dt());
+  }
+  EXPECT_LT(spread / 0.7, 1e-12) << "after " << sim.steps() << " steps";
+}
+
+}  // namespace
