@@ -210,6 +210,9 @@ ContactSpec read_contact(const toml::table& t, const SceneSource& src, const std
     r.fail_at("master", "contact '" + name + "' names master '" + c.master +
                             "' which no [[wall]] or [[shell]] defines (defined: " + name_list(names) + ")");
   if (!wall) return c;  // a shell part has two contact faces: no side to start on
+  if (wall->treatment == "particles")
+    r.fail_at("master", "contact '" + name + "' names wall '" + wall->name +
+                            "', a wall of boundary particles: it acts through the SPH rates and takes no [[contact]]");
   double gap = 0.0;
   for (int k = 0; k < 3; ++k) gap += (body->position[k] - wall->point[k]) * wall->normal[k];
   if (gap < 0.0)
@@ -271,6 +274,11 @@ void check_periodic_faces(const Scene& scene, const std::vector<std::pair<const 
   }
   for (std::size_t wi = 0; wi < scene.walls.size(); ++wi) {
     const WallSpec& w = scene.walls[wi];
+    if (w.treatment == "particles" && !scene.run.periodic.empty())
+      schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name)
+          .fail_at("treatment", "wall '" + w.name +
+                                    "' of boundary particles in a scene with periodic axes: not supported "
+                                    "(its layers would have to continue across the faces)");
     for (int k = 0; k < 3; ++k)
       if (periodic[k] && std::abs(w.normal[k]) > 1e-12)
         schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name)

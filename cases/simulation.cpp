@@ -202,7 +202,28 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
   }
   std::vector<contact::RigidWall> walls;
   for (const WallSpec& w : scene_.walls)
-    walls.push_back({w.name, to_vec(w.point), to_vec(w.normal).normalized(), w.pressure_disc_radius});
+    walls.push_back({w.name, to_vec(w.point),
+                     w.shape == "box" && w.treatment == "particles" ? Vec3::Zero() : to_vec(w.normal).normalized(),
+                     w.pressure_disc_radius});
+  // Boundary-particle walls on the lattice of the first body (a [[contact]]
+  // never names one), layers for its initial smoothing length.
+  sph::WallParticles wall_particles;
+  std::vector<std::size_t> wall_particle_index;
+  for (std::size_t wi = 0; wi < scene_.walls.size(); ++wi) {
+    const WallSpec& w = scene_.walls[wi];
+    if (w.treatment != "particles") continue;
+    const BodySpec& body = scene_.bodies.front();
+    const double pitch = body.pitch, h = scene_.run.h_factor * pitch;
+    const sph::GeneratedWall layers = w.shape == "box"
+                                          ? sph::generate_wall_box(to_vec(w.lo), to_vec(w.hi), pitch, h)
+                                          : sph::generate_wall_plane(to_vec(w.point), to_vec(w.normal).normalized(),
+                                                                     to_vec(w.u), w.extent[0], w.extent[1], pitch, h);
+    const double rho0 = scene_.materials[index_of(scene_.materials, body.material, "material")].density;
+    wall_particles.add_wall(
+        {.name = w.name, .slip = w.slip == "free_slip" ? sph::WallSlip::FreeSlip : sph::WallSlip::NoSlip}, layers, rho0,
+        h);
+    wall_particle_index.push_back(wi);
+  }
   std::vector<WallStage::Pair> wall_contacts;
   for (const ContactSpec& c : scene_.contacts) {
     const std::size_t bi = index_of(scene_.bodies, c.slave, "body");
@@ -221,12 +242,18 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
   }
   eos_ = add(std::make_unique<EosStage>(materials_));
   if (!walls.empty()) walls_ = add(std::make_unique<WallStage>(std::move(walls), std::move(wall_contacts)));
+  if (!wall_particles.empty()) {
+    neighbours_->list().set_walls(wall_particles.x, wall_particles.h_max());
+    walls_->set_particle_walls(std::move(wall_particles), std::move(wall_particle_index), neighbours_->list(),
+                               materials_);
+  }
   if (shells) {
     shells_ = add(std::move(shells));
     shell_contact_ = add(std::make_unique<ShellContactStage>(scene_, *shells_));
   }
   rates_ = add(
       std::make_unique<SphRatesStage>(materials_, neighbours_->list(), scene_.run.cfl, scene_.run.first_step_factor));
+  if (walls_ && walls_->particles()) rates_->set_walls(walls_->particles());
   if (!scene_.probes.empty()) {
     std::vector<ingestion::IngestionProbe> probes;
     std::vector<std::string> names;

@@ -11,6 +11,7 @@
 #include "sph/material.h"
 #include "sph/neighbour_list.h"
 #include "sph/rates.h"
+#include "sph/wall_particles.h"
 
 namespace foisph::cases {
 
@@ -57,8 +58,13 @@ class SphRatesStage : public Stage {
       : Stage("sph_rates"), materials_(materials), list_(list), cfl_(cfl), first_step_factor_(first_step_factor) {}
   double stable_dt(const sph::ParticleSet& P, const RunState& state) const override;
   void evaluate(sph::ParticleSet& P, const RunState&) override {
-    sph::compute_rates(P, list_, materials_, workspace_, counters_);
+    if (walls_)
+      sph::compute_rates(P, list_, materials_, workspace_, counters_, *walls_);
+    else
+      sph::compute_rates(P, list_, materials_, workspace_, counters_);
   }
+  /// Boundary-particle walls the fluid also sees (state from the wall stage).
+  void set_walls(sph::WallParticles* walls) { walls_ = walls; }
   void summarise(nlohmann::json& j, const RunState&) const override;
   const sph::RateCounters& counters() const { return counters_; }
 
@@ -68,6 +74,7 @@ class SphRatesStage : public Stage {
   double cfl_, first_step_factor_;
   sph::RateWorkspace workspace_;
   sph::RateCounters counters_;
+  sph::WallParticles* walls_ = nullptr;
 };
 
 /// Particles that leave the scene's domain box are removed; their mass,

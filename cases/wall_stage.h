@@ -5,6 +5,9 @@
 
 #include "cases/stage.h"
 #include "contact/rigid_wall.h"
+#include "sph/material.h"
+#include "sph/neighbour_list.h"
+#include "sph/wall_particles.h"
 
 namespace foisph::cases {
 
@@ -16,6 +19,14 @@ class WallStage : public Stage {
     contact::WallContact params;
   };
   WallStage(std::vector<contact::RigidWall> walls, std::vector<Pair> contacts);
+
+  /// Walls of boundary particles (Adami et al. 2012): `particles.walls[k]`
+  /// is walls()[wall_index[k]]. Their state is extrapolated from the fluid
+  /// in evaluate (after the EOS, before the rates, which take them through
+  /// particles()); their force is the sum of the rates' wall-particle forces.
+  void set_particle_walls(sph::WallParticles particles, std::vector<std::size_t> wall_index,
+                          const sph::NeighbourList& list, const std::vector<sph::Material>& materials);
+  sph::WallParticles* particles() { return particles_.empty() ? nullptr : &particles_; }
 
   /// The contacts' own limit (contact::wall_contact_time_step).
   double stable_dt(const sph::ParticleSet& P, const RunState&) const override;
@@ -29,6 +40,10 @@ class WallStage : public Stage {
   std::vector<contact::RigidWall> walls_;
   std::vector<Pair> contacts_;
   std::vector<contact::WallLoad> loads_;  ///< by wall, last evaluation
+  sph::WallParticles particles_;
+  std::vector<std::size_t> particle_wall_index_;
+  const sph::NeighbourList* list_ = nullptr;
+  const std::vector<sph::Material>* materials_ = nullptr;
 };
 
 }  // namespace foisph::cases

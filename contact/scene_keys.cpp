@@ -1,5 +1,7 @@
 #include "contact/scene_keys.h"
 
+#include <cmath>
+
 namespace foisph::contact {
 
 using schema::Range;
@@ -13,7 +15,16 @@ const schema::ParameterSchema& wall_schema() {
         .vector3("point", D::length, d.point, "a point on the plane (centre of the pressure disc)")
         .vector3("normal", D::dimensionless, d.normal, "normal towards the particles' side (normalised)")
         .real("pressure_disc_radius", D::length, d.pressure_disc_radius, Range::non_negative(),
-              "radius of the centre-pressure disc around point; 0 = none");
+              "radius of the centre-pressure disc around point; 0 = none")
+        .string("treatment", d.treatment, {"penalty", "particles"},
+                "penalty plane (a [[contact]] master) or boundary particles (Adami et al. 2012, no [[contact]])")
+        .string("slip", d.slip, {"no_slip", "free_slip"}, "particles: viscous condition at the wall")
+        .string("shape", d.shape, {"plane", "box"},
+                "particles: a rectangle of the plane (point = corner, u, extent) or a closed box (lo, hi)")
+        .vector3("u", D::dimensionless, d.u, "particles, plane: first edge direction (normalised, normal to normal)")
+        .optional_vector3("extent", D::length, "particles, plane: [edge along u, edge along normal x u, 0] in m")
+        .optional_vector3("lo", D::length, "particles, box: inner corner")
+        .optional_vector3("hi", D::length, "particles, box: inner corner opposite lo");
     return p;
   }();
   return s;
@@ -46,6 +57,34 @@ WallSpec read_wall(const toml::table& t, const schema::SceneSource& src, const s
   w.point = r.vector3("point");
   w.normal = schema::unit_vector(r, "normal");
   w.pressure_disc_radius = r.real("pressure_disc_radius");
+  w.treatment = r.string("treatment");
+  if (w.treatment == "penalty") {
+    for (const char* key : {"slip", "shape", "u", "extent", "lo", "hi"})
+      if (r.has(key))
+        r.fail_at(key,
+                  "key '" + std::string(key) + "' applies to treatment = \"particles\" only (wall '" + w.name + "')");
+    return w;
+  }
+  w.slip = r.string("slip");
+  w.shape = r.string("shape");
+  if (w.shape == "box") {
+    const auto lo = r.optional_vector3("lo"), hi = r.optional_vector3("hi");
+    if (!lo || !hi) r.fail_table("wall '" + w.name + "' with shape = \"box\" needs lo and hi ([x, y, z] in m)");
+    for (int k = 0; k < 3; ++k)
+      if (!((*hi)[k] > (*lo)[k])) r.fail_value("hi", "every component must exceed lo's");
+    w.lo = *lo, w.hi = *hi;
+    return w;
+  }
+  const auto extent = r.optional_vector3("extent");
+  if (!extent || !((*extent)[0] > 0.0) || !((*extent)[1] > 0.0))
+    r.fail_at("extent",
+              "wall '" + w.name + "' with shape = \"plane\" needs extent = [along u, along normal x u, 0], both > 0 m");
+  const auto u = schema::unit_vector(r, "u");
+  double dot = 0.0;
+  for (int k = 0; k < 3; ++k) dot += u[k] * w.normal[k];
+  if (std::abs(dot) > 1e-9) r.fail_value("u", "must be normal to the wall's normal");
+  w.u = u;
+  w.extent = {(*extent)[0], (*extent)[1]};
   return w;
 }
 

@@ -17,6 +17,16 @@ struct WallSpec {
   std::array<double, 3> point{0, 0, 0};   ///< m, a point on the plane
   std::array<double, 3> normal{0, 0, 1};  ///< unit normal, pointing to the side particles come from
   double pressure_disc_radius = 0.0;      ///< m; centre-pressure probe disc radius around `point`, 0 = none
+  /// "penalty": a plane master for [[contact]] penalty forces (the source's
+  /// wall); "particles": layers of fixed boundary particles (Adami, Hu &
+  /// Adams 2012) that act through the SPH rates, needing no [[contact]].
+  std::string treatment = "penalty";
+  std::string slip = "no_slip";        ///< particles: "no_slip" | "free_slip"
+  std::string shape = "plane";         ///< particles: "plane" (point, normal, u, extent) | "box" (lo, hi, closed)
+  std::array<double, 3> u{1, 0, 0};    ///< plane: first edge direction (the second is normal x u)
+  std::array<double, 2> extent{0, 0};  ///< m, plane: the rectangle's edges along u and normal x u, from point
+  std::array<double, 3> lo{0, 0, 0};   ///< m, box: inner corner
+  std::array<double, 3> hi{0, 0, 0};   ///< m, box: inner corner opposite lo
 };
 
 /// A contact pair: particle body (slave) against a master part.

@@ -119,4 +119,31 @@ TEST(ShockSuite, SlabImpactPlateauIsTheHugoniotPressure) {
   RecordProperty("plateau_Pa", std::to_string(plateau));
 }
 
+// A gas at rest in a closed box of boundary-particle walls (Adami, Hu &
+// Adams 2012, Sec. 2.3: wall pressure and density extrapolated from the
+// gas): after ten sound crossings (0.85 s) pressure and density stay uniform
+// within 1% (the tolerance; 2.4e-7 measured at pitch 0.01, the gas
+// a 10^3 lattice), the gas at rest, and the net force of the gas on the
+// closed box vanishes (its wall pushes cancel pairwise).
+TEST(ShockSuite, GasAtRestInAClosedBoxOfBoundaryParticles) {
+  const auto sim = run_scene("gas_at_rest_box.toml");
+  const auto& P = sim->particles();
+  ASSERT_EQ(P.size(), 1000u);
+  ASSERT_GE(sim->time(), 0.845);
+  double dp = 0.0, drho = 0.0, v = 0.0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    dp = std::max(dp, std::abs(P.p[i] - 1.0));
+    drho = std::max(drho, std::abs(P.rho[i] - 1.0));
+    v = std::max(v, P.v[i].norm());
+  }
+  EXPECT_LT(dp, 0.01);
+  EXPECT_LT(drho, 0.01);
+  EXPECT_LT(v, 0.01 * 1.183);  // 1% of the sound speed
+  const auto& H = sim->history();
+  ASSERT_EQ(H.wall_force.size(), 1u);
+  // 1 Pa on each 0.01 m^2 face would be 0.01 N: the net is below 1e-6 of it.
+  EXPECT_LT(H.wall_force[0].back(), 1e-8);
+  RecordProperty("max_dp_Pa", std::to_string(dp));
+}
+
 }  // namespace
