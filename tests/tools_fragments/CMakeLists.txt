@@ -11,3 +11,5 @@ foisph_test(test_ingestion_probe LABEL unit
 foisph_test(test_fragments_command LABEL unit
   SOURCES test_fragments_command.cpp LIBS foisph_fragments HDF5::HDF5 nlohmann_json::nlohmann_json OpenVDB::openvdb)
 target_compile_definitions(test_fragments_command PRIVATE FOISPH_FRAGMENTS_PYTHON="${FOISPH_PYTHON_EXE}")
+foisph_test(test_grid_segmentation LABEL unit
+  SOURCES test_grid_segmentation.cpp LIBS foisph_fragments)

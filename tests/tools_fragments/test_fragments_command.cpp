@@ -1,9 +1,11 @@
 // `foisph fragments RUNDIR` on a synthetic run directory: exit code 0 and
 // fragments.csv with exactly the expected rows (ids, parents, masses,
 // particle counts); the .vdb of the last snapshot holds the fragment and
-// spray mass (1e-6 relative, float voxels); bad input returns 2.
+// spray mass (1e-6 relative, float voxels); fragments_summary.json carries
+// the OpenVDB grid cross-check (exact counts); bad input returns 2.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -130,6 +132,23 @@ TEST(FragmentsCommand, SyntheticRunDirectory) {
   EXPECT_NEAR(summary["spray_mass_kg"].get<double>(), 2 * m0, 1e-15);
   EXPECT_NEAR(summary["removed_mass_kg"].get<double>(), m0, 1e-15);
   EXPECT_LT(summary["max_balance_rel_error"].get<double>(), 1e-12);
+
+  // The OpenVDB cross-check: the last snapshot's blobs are 5 mm (> 3 voxels
+  // of 1.5 mm) apart, so both methods find 2 fragments and 2 spray particles.
+  const auto& grid = summary["grid_cross_check"];
+  ASSERT_TRUE(grid.is_object());
+  EXPECT_EQ(grid["snapshots_checked"], 2);
+  EXPECT_EQ(grid["snapshots_outside_rule"], 0);
+  EXPECT_TRUE(grid["last_checked"].get<bool>());
+  EXPECT_EQ(grid["n_fragments_cell_list"], 2);
+  EXPECT_EQ(grid["n_fragments_grid"], 2);
+  EXPECT_EQ(grid["n_components_cell_list"], 4);
+  EXPECT_EQ(grid["n_components_grid"], 4);
+  EXPECT_TRUE(grid["partitions_identical"].get<bool>());
+  EXPECT_TRUE(grid["partitions_within_rule"].get<bool>());
+  EXPECT_NEAR(grid["voxel_m"].get<double>(), 1.5e-3, 1e-8);
+  EXPECT_NEAR(grid["merge_bound_m"].get<double>(), std::sqrt(17.0) * 1.5e-3, 1e-8);
+  EXPECT_TRUE(grid["rule"].is_string());
 
   EXPECT_TRUE(fs::exists(dir / "fragment_trajectories.vtk"));
   EXPECT_TRUE(fs::exists(dir / "fragments_snapshots.csv"));

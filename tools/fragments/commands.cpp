@@ -21,6 +21,7 @@
 #include "sph/cell_list.h"
 #include "tools/command_line/command_line.h"
 #include "tools/fragments/fragments.h"
+#include "tools/fragments/grid_segmentation.h"
 #include "tools/fragments/trajectories.h"
 #include "tools/particles_h5.h"
 
@@ -218,6 +219,8 @@ int run(Options& o) {
   }
   std::vector<std::string> written;
   double first_total = -1.0, worst_balance = 0.0;
+  PartitionCheck last_check;
+  std::size_t n_checked = 0, n_outside_rule = 0;
   for (const std::string& name : names) {
     const ParticleSnapshot s = read(name);
     ParticleView view{s.id, s.position, s.velocity, s.mass, s.material};
@@ -226,6 +229,17 @@ int run(Options& o) {
       set = find_fragments(view, fopt);
     } catch (const std::invalid_argument& e) {
       throw InputError(h5.string() + ":/" + name + ": " + e.what());
+    }
+    last_check = check_partition(s.position, fopt);
+    if (last_check.checked) {
+      ++n_checked;
+      if (!last_check.within_rule()) {
+        ++n_outside_rule;
+        std::cerr << "foisph fragments: warning: " << name
+                  << ": the OpenVDB grid segmentation disagrees with the cell-list finder beyond its rule ("
+                  << last_check.n_cell_list_split << " cell-list components split, " << last_check.n_merges_beyond_bound
+                  << " grid merges not within sqrt(17) voxels)\n";
+      }
     }
     if (first_total < 0.0) first_total = set.total_mass;
     if (probe) probe->update(s.time, s.id, s.position, s.mass);
@@ -290,6 +304,28 @@ int run(Options& o) {
       {"max_balance_rel_error", worst_balance},
       {"n_trajectories", history.trajectories().size()},
   };
+  summary["grid_cross_check"] = {
+      {"method", "particles rasterised as 2x2x2 voxel stencils, OpenVDB tools::segmentActiveVoxels"},
+      {"rule",
+       "voxel = link length (1 + 1e-6); every cell-list component lies in one grid component; a grid component "
+       "joins cell-list components only through particles closer than sqrt(17) voxels"},
+      {"voxel_m", last_check.checked ? nlohmann::json(last_check.voxel) : nlohmann::json(nullptr)},
+      {"merge_bound_m",
+       last_check.checked ? nlohmann::json(kGridMergeBoundVoxels * last_check.voxel) : nlohmann::json(nullptr)},
+      {"snapshots_checked", n_checked},
+      {"snapshots_outside_rule", n_outside_rule},
+      {"last_checked", last_check.checked},
+      {"last_skipped_reason", last_check.skipped_reason},
+      {"n_components_cell_list", last_check.n_components_cell_list},
+      {"n_components_grid", last_check.n_components_grid},
+      {"n_fragments_cell_list", last_check.n_fragments_cell_list},
+      {"n_fragments_grid", last_check.n_fragments_grid},
+      {"n_cell_list_split", last_check.n_cell_list_split},
+      {"n_grid_merging", last_check.n_grid_merging},
+      {"n_merges_beyond_bound", last_check.n_merges_beyond_bound},
+      {"partitions_identical", last_check.identical()},
+      {"partitions_within_rule", last_check.within_rule()},
+  };
   if (probe) {
     probe->write_history_csv((o.run_dir / "ingestion.csv").string());
     probe->grid().write((o.run_dir / "ingestion.vdb").string(),
@@ -335,6 +371,17 @@ int run(Options& o) {
             << fmt(worst_balance) << "); first snapshot " << fmt(first_total) << " kg, removed since " << fmt(removed)
             << " kg\n"
             << "  " << history.trajectories().size() << " trajectories\n";
+  if (last_check.checked)
+    std::cout << "  grid cross-check (OpenVDB, voxel " << fmt(last_check.voxel)
+              << " m): " << last_check.n_fragments_grid << " fragments in " << last_check.n_components_grid
+              << " components vs " << last_check.n_fragments_cell_list << " in " << last_check.n_components_cell_list
+              << " (cell list); partitions "
+              << (last_check.identical()     ? "identical"
+                  : last_check.within_rule() ? "agree within the rule"
+                                             : "DISAGREE")
+              << "; " << n_outside_rule << " of " << n_checked << " snapshots outside the rule\n";
+  else
+    std::cout << "  grid cross-check skipped on the last snapshot: " << last_check.skipped_reason << '\n';
   if (probe)
     std::cout << "  ingestion (crossings between snapshots): core " << fmt(probe->core_mass()) << " kg ("
               << fmt(first_total > 0.0 ? 100.0 * probe->core_mass() / first_total : 0.0) << "% of " << fmt(first_total)

@@ -83,6 +83,32 @@ double FragmentSet::fragment_mass() const {
   return m;
 }
 
+std::vector<std::uint32_t> linked_components(std::span<const Eigen::Vector3d> x, double link_length) {
+  // The cell list caps its cell count and widens the cells when debris is
+  // spread far apart (a few particles flung metres away); then most pairs
+  // it offers are far apart, so such clouds go through the hashed grid.
+  const std::size_t n = x.size();
+  if (n == 0) return {};
+  DisjointSets sets(n);
+  const auto unite = [&](std::uint32_t i, std::uint32_t j) { sets.unite(i, j); };
+  sph::CellList cells;
+  cells.build(x, link_length);
+  if (cells.cell_size() <= link_length * (1.0 + 1e-12)) {
+    const double l2 = link_length * link_length;
+    for (std::uint32_t i = 0; i < n; ++i) {
+      const Eigen::Vector3d& xi = x[i];
+      cells.for_each_candidate(xi, [&](std::uint32_t j) {
+        if (j > i && (x[j] - xi).squaredNorm() < l2) unite(i, j);
+      });
+    }
+  } else {
+    link_sparse(x, link_length, unite);
+  }
+  std::vector<std::uint32_t> root(n);
+  for (std::uint32_t i = 0; i < n; ++i) root[i] = sets.find(i);
+  return root;
+}
+
 FragmentSet find_fragments(const ParticleView& p, const FragmentOptions& options) {
   const std::size_t n = p.positions.size();
   if (p.ids.size() != n || p.masses.size() != n || (!p.velocities.empty() && p.velocities.size() != n) ||
@@ -100,32 +126,11 @@ FragmentSet find_fragments(const ParticleView& p, const FragmentOptions& options
       throw std::invalid_argument("find_fragments: particle " + std::to_string(p.ids[i]) +
                                   " has a non-finite position, or one beyond 1e12 link lengths");
 
-  // The cell list caps its cell count and widens the cells when debris is
-  // spread far apart (a few particles flung metres away); then most pairs
-  // it offers are far apart, so such clouds go through the hashed grid.
-  DisjointSets sets(n);
-  const auto unite = [&](std::uint32_t i, std::uint32_t j) { sets.unite(i, j); };
-  sph::CellList cells;
-  cells.build(p.positions, options.link_length);
-  if (cells.cell_size() <= options.link_length * (1.0 + 1e-12)) {
-    const double l2 = options.link_length * options.link_length;
-    for (std::uint32_t i = 0; i < n; ++i) {
-      const Eigen::Vector3d& xi = p.positions[i];
-      cells.for_each_candidate(xi, [&](std::uint32_t j) {
-        if (j > i && (p.positions[j] - xi).squaredNorm() < l2) unite(i, j);
-      });
-    }
-  } else {
-    link_sparse(p.positions, options.link_length, unite);
-  }
-
+  const std::vector<std::uint32_t> root = linked_components(p.positions, options.link_length);
+  std::vector<std::uint32_t> size(n, 0);
+  for (std::uint32_t i = 0; i < n; ++i) ++size[root[i]];
   // Group members by root, in index order.
   constexpr std::size_t none = static_cast<std::size_t>(-1);
-  std::vector<std::uint32_t> root(n), size(n, 0);
-  for (std::uint32_t i = 0; i < n; ++i) {
-    root[i] = sets.find(i);
-    ++size[root[i]];
-  }
   std::vector<std::size_t> slot(n, none);
   std::vector<std::vector<std::uint32_t>> members;
   for (std::uint32_t i = 0; i < n; ++i) {

@@ -49,7 +49,12 @@ struct FragmentSet {
 };
 
 /// Connected components of the graph linking particles i, j when
-/// |x_i - x_j| < link_length: union-find over sph::CellList candidates, or
+/// |x_i - x_j| < link_length: the label of particle i is the smallest index
+/// in its component. Positions must be finite and link_length > 0 (checked
+/// by find_fragments, not here).
+std::vector<std::uint32_t> linked_components(std::span<const Eigen::Vector3d> positions, double link_length);
+
+/// Fragments of linked_components: union-find over sph::CellList candidates, or
 /// over a hashed grid when the cloud is so spread out that the cell list
 /// widens its cells. The result does not depend on the particle order.
 /// Throws std::invalid_argument on mismatched spans, bad options or a
