@@ -407,7 +407,9 @@ std::string fragments_usage() {
          "  --probe ...       ingestion plane through (X,Y,Z) with normal (NX,NY,NZ); mass crossing it along\n"
          "                    the normal between snapshots counts as core inside radius RS of the axis,\n"
          "                    bypass out to RO (m; 0 <= RS <= RO): ingestion.csv, ingestion.vdb\n"
-         "  --no-plot         skip fragments.png\n";
+         "  --no-plot         skip fragments.png\n"
+         "  Every snapshot is also segmented on an OpenVDB grid (voxel = link length) as a cross-check of the\n"
+         "  cell-list finder: grid_cross_check in fragments_summary.json, a warning when they disagree.\n";
 }
 
 void add_fragments_command(cli::CommandLine& line) {
