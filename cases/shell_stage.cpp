@@ -4,6 +4,7 @@
 #include "cases/preload_file.h"
 #include "cases/run_guard.h"
 #include "shells/mesh.h"
+#include "shells/scene_parts.h"
 
 #include <Eigen/Geometry>
 
@@ -29,145 +30,30 @@ std::size_t capacity_bytes(const std::vector<T>& v) {
 using h5::write_attribute;
 using h5::write_dataset;
 
-std::string format_fixed(double v, int digits) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.*f", digits, v);
-  return b;
-}
-
 constexpr const char* kCellFields[] = {"von_mises", "plastic_strain", "damage_ft",
                                        "damage_fc", "damage_mt",      "damage_mc"};
-
-/// Largest |twist of a spanwise row at positions x - the twist the blade spec asks for|, degrees.
-double max_twist_error(const shells::ShellPartSpec& spec, std::span<const Eigen::Vector3d> x) {
-  const auto& blade = std::get<shells::FanBlade>(spec.geometry);
-  const std::vector<double> twist = shells::blade_row_twist_deg(blade, x);
-  const std::vector<double> requested = shells::blade_linear_twist_deg(blade);
-  double worst = 0.0;
-  for (std::size_t j = 0; j < twist.size(); ++j) worst = std::max(worst, std::abs(twist[j] - requested[j]));
-  return worst;
-}
 
 }  // namespace
 
 ShellStage::ShellStage(const Scene& scene, const Log& log) : Stage("shells"), dt_factor_(scene.run.shell_dt_factor) {
-  auto say = [&log](const std::string& line) {
-    if (log) log(line);
-  };
-  const shells::MaterialLibrary library = shells::builtin_materials();
-  struct GroupPreload {
-    shells::PreloadState state;
-    Eigen::Vector3d radial;  ///< of the part it was relaxed for
-    bool from_file = false;  ///< read from the preload file, not relaxed in this run
-  };
-  std::map<std::string, GroupPreload> group_preload;
-  auto build = [&](const shells::ScenePart& s, const shells::ShellPartSpec& spec) {
-    try {
-      return shells::build_shell_model(spec, library);
-    } catch (const std::invalid_argument& e) {
-      throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name + "': " + e.what());
-    }
-  };
+  const shells::PreloadStore store{
+      [](const std::string& file, const std::string& fingerprint) { return read_preload(file, fingerprint); },
+      [](const std::string& file, const std::string& fingerprint, const shells::PreloadState& state) {
+        write_preload(file, fingerprint, state);
+      }};
+  for (shells::BuiltScenePart& built : shells::build_scene_parts(scene.shells, store, log)) {
+    parts_.push_back(std::move(built.model));
+    preload_steps_.push_back(built.preload_steps);
+    preload_from_file_.push_back(built.preload_from_file);
+    running_twist_error_.push_back(built.running_twist_error_deg);
+  }
   for (const shells::ScenePart& s : scene.shells) {
-    shells::ShellPartSpec spec = s.part;
-    const bool running_twist = s.twist_shape == shells::TwistShape::running;
-    auto twist_correction = [&spec]() -> std::vector<double>& {
-      return std::get<shells::FanBlade>(spec.geometry).twist_correction_deg;
-    };
-    // The blades of a row are built to the manufactured twist found for the first.
-    if (const auto g = group_preload.find(s.group); running_twist && !s.group.empty() && g != group_preload.end())
-      twist_correction() = g->second.state.twist_correction_deg;
-    parts_.push_back(build(s, spec));
     names_.push_back(s.part.name);
     const shells::FanBlade* blade = std::get_if<shells::FanBlade>(&s.part.geometry);
     const double omega = s.part.rotation ? s.part.rotation->omega : 0.0;  // blades only
     hubs_.push_back(
         omega != 0.0 ? contact::Hub{blade->hub_centre, blade->e_axis.normalized(), blade->e_radial.normalized(), omega}
                      : contact::Hub{});
-    shells::ShellModel& m = parts_.back();
-    if (omega != 0.0) {
-      // Rotating parts start from the steady centrifugal state (docs/physics.md §6,
-      // source §4.6); without it the stress oscillates and never damps.
-      if (s.preload.enabled) {
-        // The blades of a row are one blade turned about the axis: relax the
-        // first and turn its steady state to the others (the point states
-        // are in co-rotational element frames, unchanged by a rigid turn).
-        auto first = group_preload.find(s.group);
-        if (s.group.empty() || first == group_preload.end()) {
-          // The file's fingerprint: the table, and what the built part's
-          // material constants show (mass; stable step, from E / rho).
-          std::ostringstream fingerprint;
-          fingerprint.precision(17);
-          fingerprint << s.preload.table_text << "\nnodes " << m.n_nodes() << " elements " << m.n_elements() << " mass "
-                      << m.total_mass() << " dt " << m.stable_time_step();
-          std::optional<shells::PreloadState> cached;
-          if (!s.preload.file.empty()) cached = read_preload(s.preload.file, fingerprint.str());
-          const bool from_file = cached.has_value();
-          const std::string who = "[[shell]] '" + (s.group.empty() ? s.part.name : s.group) + "'";
-          if (from_file) say(who + ": preload read from " + s.preload.file);
-          if (!from_file) {
-            const shells::RelaxationSettings relax = s.preload.relaxation;
-            shells::RunningTwist found;
-            shells::RunningTwistSettings search;
-            if (running_twist) {
-              say(who + ": finding the manufactured twist that turns into the requested one");
-              search.on_relaxation = [&](int k, const std::vector<double>& error) {
-                double worst = 0.0;
-                for (double e : error) worst = std::max(worst, std::abs(e));
-                say("  relaxation " + std::to_string(k) + ": largest row twist error " + format_fixed(worst, 2) +
-                    " deg");
-              };
-              found = shells::preload_to_running_twist(spec, library, relax, search);
-              cached = found.state;
-            } else {
-              say(who + ": relaxing the centrifugal preload");
-              cached = shells::centrifugal_preload(m, relax);
-            }
-            if (!cached->relaxation.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
-                                          "': centrifugal preload did not converge in " +
-                                          std::to_string(cached->relaxation.steps) + " steps (kinetic energy ratio " +
-                                          std::to_string(cached->relaxation.ke_ratio) + ")");
-            if (running_twist && !found.converged)
-              throw std::invalid_argument(s.where + ": [[shell]] '" + s.part.name +
-                                          "': twist_shape = \"running\": after " + std::to_string(found.iterations) +
-                                          " relaxations the running twist is still " +
-                                          format_fixed(found.max_error_deg, 2) + " deg off (" +
-                                          format_fixed(search.tolerance_deg, 2) + " deg allowed)");
-            if (!s.preload.file.empty()) write_preload(s.preload.file, fingerprint.str(), *cached);
-          }
-          if (running_twist) {
-            if (cached->twist_correction_deg.empty())
-              throw std::runtime_error(s.preload.file +
-                                       ": preload file holds no manufactured twist for a blade with "
-                                       "twist_shape = \"running\" (remove it to relax again)");
-            twist_correction() = cached->twist_correction_deg;
-            m = build(s, spec);
-          }
-          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), blade->e_radial, from_file})
-                      .first;
-        }
-        shells::PreloadState pre = first->second.state;
-        const Eigen::Vector3d axis = blade->e_axis, radial = blade->e_radial, r1 = first->second.radial;
-        const double angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
-        const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-        const Eigen::Vector3d c = blade->hub_centre;
-        for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
-        shells::apply_preload(m, pre);
-        running_twist_error_.push_back(max_twist_error(spec, pre.x));
-        preload_steps_.push_back(first->second.from_file ? 0 : pre.relaxation.steps);
-        preload_from_file_.push_back(first->second.from_file);
-      } else {
-        m.set_rigid_rotation_velocity(blade->hub_centre, blade->e_axis, omega);
-        running_twist_error_.push_back(std::numeric_limits<double>::quiet_NaN());
-        preload_steps_.push_back(0);
-        preload_from_file_.push_back(false);
-      }
-    } else {
-      running_twist_error_.push_back(std::numeric_limits<double>::quiet_NaN());
-      preload_steps_.push_back(0);
-      preload_from_file_.push_back(false);
-    }
   }
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
   // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so

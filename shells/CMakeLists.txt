@@ -9,6 +9,7 @@ add_library(foisph_shells
 target_include_directories(foisph_shells PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_shells PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-# The [[shell]] scene keys and the shells' [run] key.
-add_library(foisph_shells_keys scene_keys.cpp)
+# The [[shell]] scene keys, the shells' [run] key, and the parts built from
+# them (with the preload cache policy).
+add_library(foisph_shells_keys scene_keys.cpp scene_parts.cpp)
 target_link_libraries(foisph_shells_keys PUBLIC foisph_shells foisph_schema)
