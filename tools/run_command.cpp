@@ -140,6 +140,16 @@ void print_summary(const nlohmann::json& s) {
 std::sig_atomic_t volatile g_interrupted = 0;
 extern "C" void on_stop_signal(int signal) { g_interrupted = signal; }
 
+// During set-up (particle generation, a blade's preload: minutes for a fan)
+// nothing has been written that a stop could leave half done, so a stop
+// signal ends the process at once, with exit code 3 (write and _exit are
+// async-signal-safe).
+extern "C" void on_stop_signal_during_setup(int) {
+  constexpr char msg[] = "foisph run: interrupted during set-up; nothing was written\n";
+  [[maybe_unused]] const ssize_t n = ::write(STDERR_FILENO, msg, sizeof msg - 1);
+  ::_exit(3);
+}
+
 constexpr int kStopSignals[] = {SIGINT, SIGTERM, SIGHUP};
 
 const char* signal_name(int signal) { return signal == SIGTERM ? "SIGTERM" : signal == SIGHUP ? "SIGHUP" : "SIGINT"; }
@@ -217,7 +227,7 @@ int run_command(RunOptions options) {
   std::unique_ptr<cases::RunOutput> output;
   std::vector<std::string> overrides;
   cases::SceneIdentity identity;
-  for (int signal : kStopSignals) std::signal(signal, on_stop_signal);
+  for (int signal : kStopSignals) std::signal(signal, on_stop_signal_during_setup);
   cases::skip_hdf5_cleanup_at_exit();
   try {
     check_options(options);
@@ -251,6 +261,8 @@ int run_command(RunOptions options) {
     if (restart)
       sim->restore(restart->particles, restart->state, restart->history, restart->neighbour_reference,
                    restart->neighbour_h_max, restart->neighbour_builds);
+    // From here on a stop is taken at the next step and closes the outputs cleanly.
+    for (int signal : kStopSignals) std::signal(signal, on_stop_signal);
   } catch (const cases::SceneError& e) {
     std::fprintf(stderr, "foisph: %s\n", e.what());
     return 2;

@@ -245,8 +245,8 @@ TEST_F(Cli, BadCommandLineExitsWithCode2AndWritesNothing) {
 // A short run and its files.
 
 const std::vector<std::string> kSummaryKeys{
-    "scene",        "particles",   "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
-    "mass_kg",      "momentum_Ns", "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
+    "scene",         "particles",      "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
+    "mass_kg",       "momentum_Ns",    "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
     "stage_seconds", "schema_version", "pitch_m"};
 const std::vector<std::string> kStages{"neighbour_search", "eos",         "wall_contact", "sph_rates",
                                        "guards",           "integration", "output"};

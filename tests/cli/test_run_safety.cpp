@@ -265,6 +265,24 @@ TEST_F(RunSafety, SigtermAndSighupInterruptRestartably) {
   }
 }
 
+// 12. A stop signal during set-up is honoured at once: the fan scene's
+// blade preload takes minutes; SIGINT after 1 s ends the run within 2 s
+// with exit 3, and no summary claims anything.
+TEST_F(RunSafety, SigintDuringSetUpStopsAtOnce) {
+  const fs::path dir = tmp_ / "setup";
+  const std::string fan = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/fan_bird.toml";
+  const pid_t pid = start({fan, "--out", dir.string(), "--threads", "1", "--quiet"});
+  std::this_thread::sleep_for(std::chrono::seconds(1));
+  const auto sent = std::chrono::steady_clock::now();
+  kill(pid, SIGINT);
+  const Result r = finish(pid);
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - sent).count();
+  EXPECT_EQ(r.code, 3) << r.err;
+  EXPECT_LT(seconds, 2.0);
+  EXPECT_NE(r.err.find("interrupted during set-up"), std::string::npos) << r.err;
+  EXPECT_FALSE(fs::exists(dir / "summary.json"));
+}
+
 // 6. Names and input limits.
 TEST_F(RunSafety, RunNamesThatLeaveRunsAreRefused) {
   for (const std::string name : {".", "..", "a/b"}) {
