@@ -52,6 +52,7 @@ QuadMesh generate_mesh(const Geometry& geometry) {
   const Eigen::Vector3d et = ea.cross(er);
   const double span = bl.r_tip - bl.r_root;
   const auto [n1, n2] = blade_grid(bl);
+  const int rows = n2;  // a structured binding cannot be captured by the lambda before C++20 (clang 14)
   const double deg = std::numbers::pi / 180.0;
   return grid(
       n1, n2,
@@ -60,7 +61,7 @@ QuadMesh generate_mesh(const Geometry& geometry) {
         const double chord = bl.chord_root + v * (bl.chord_tip - bl.chord_root);
         double phi = bl.twist_root_deg + v * (bl.twist_tip_deg - bl.twist_root_deg);
         if (!bl.twist_correction_deg.empty())
-          phi += bl.twist_correction_deg[static_cast<std::size_t>(std::lround(v * n2))];
+          phi += bl.twist_correction_deg[static_cast<std::size_t>(std::lround(v * rows))];
         return bl.hub_centre + r * er + (u - 0.5) * chord * (std::cos(deg * phi) * ea + std::sin(deg * phi) * et);
       },
       "leading_edge", "trailing_edge", "root", "tip");
