@@ -3,6 +3,7 @@
 #include <cerrno>
 #include <stdexcept>
 
+#include "cases/output_error.h"
 #include "cases/particle_snapshots.h"
 #include "cases/restart_file.h"
 #include "cases/run_directory.h"
@@ -131,8 +132,21 @@ void RunOutput::finish(const Simulation& sim, const std::string& status, const s
   if (snapshots_ && sim.time() != last_snapshot_time_) write_snapshot(sim);
   for (std::size_t k = 0; k < sim.probes().size(); ++k) {
     const std::string name = sim.scene().probes[k].name;
-    sim.probes()[k].write_history_csv((dir_ / (name + "_ingestion.csv")).string());
-    sim.probes()[k].grid().write((dir_ / (name + "_ingestion.vdb")).string(), {{"units", "kg"}, {"probe", name}});
+    const ingestion::IngestionProbe& probe = sim.probes()[k];
+    // Through a temporary file and a rename, like every other output; any
+    // failure (the CSV stream, OpenVDB's IoError) is an output failure.
+    auto write_through_tmp = [](const std::filesystem::path& path, const auto& write) {
+      const std::filesystem::path tmp = path.string() + ".tmp";
+      try {
+        write(tmp.string());
+      } catch (const std::exception& e) {
+        throw OutputFailed(path.string() + ": " + e.what());
+      }
+      commit_file(tmp, path);
+    };
+    write_through_tmp(dir_ / (name + "_ingestion.csv"), [&](const std::string& p) { probe.write_history_csv(p); });
+    write_through_tmp(dir_ / (name + "_ingestion.vdb"),
+                      [&](const std::string& p) { probe.grid().write(p, {{"units", "kg"}, {"probe", name}}); });
   }
   RunSummary summary = sim.run_summary();
   summary.status = status;
