@@ -108,7 +108,7 @@ class Simulation {
   /// Runs f(stage) for every stage, timing each under its name.
   template <class F>
   void for_each_stage(F&& f);
-  /// Runs f() and adds its wall time to the loop part `part`.
+  /// Runs f() and adds its wall time to `seconds`.
   template <class F>
   auto timed(double& seconds, F&& f);
 
