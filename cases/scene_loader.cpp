@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include <toml++/toml.h>
+#include <Eigen/Geometry>
 
 #include "cases/body_geometry.h"
 #include "cases/ingestion/scene_keys.h"
@@ -309,11 +310,29 @@ void check_periodic_faces(const Scene& scene, const std::vector<std::pair<const 
   }
   for (std::size_t wi = 0; wi < scene.walls.size(); ++wi) {
     const WallSpec& w = scene.walls[wi];
-    if (w.treatment == "particles" && !scene.run.periodic.empty())
-      schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name)
-          .fail_at("treatment", "wall '" + w.name +
-                                    "' of boundary particles in a scene with periodic axes: not supported "
-                                    "(its layers would have to continue across the faces)");
+    if (w.treatment == "particles" && !scene.run.periodic.empty()) {
+      // Its layers continue across the periodic faces only when the plane's
+      // rectangle tiles the periodic box exactly (the end wall of a tube
+      // periodic across its cross-section); a box wall never does.
+      auto reader = schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name);
+      if (w.shape != "plane")
+        reader.fail_at("shape", "wall '" + w.name + "' of boundary particles in a scene with periodic axes must be a "
+                                                    "\"plane\" that spans the periodic box (a box wall would cross its faces)");
+      const sph::Vec3 n = sph::Vec3(w.normal[0], w.normal[1], w.normal[2]).normalized();
+      const sph::Vec3 u = sph::Vec3(w.u[0], w.u[1], w.u[2]).normalized(), v = n.cross(u);
+      for (int k = 0; k < 3; ++k) {
+        if (!periodic[k]) continue;
+        const double lo = scene.run.domain_min[k], hi = scene.run.domain_max[k], tol = 1e-9 * (hi - lo);
+        const double edge = std::abs(u[k]) > 0.5 ? w.extent[0] : w.extent[1];
+        const bool aligned = std::abs(std::abs(u[k]) + std::abs(v[k]) - 1.0) < 1e-9 &&
+                             (std::abs(u[k]) < 1e-9 || std::abs(v[k]) < 1e-9);
+        if (!aligned || std::abs(w.point[k] - 0.5 * (lo + hi)) > tol || std::abs(edge - (hi - lo)) > tol)
+          reader.fail_at("extent", "wall '" + w.name + "' of boundary particles: extent must span the periodic box along " +
+                                       "xyz"[k] + " (run.periodic): an edge (u or normal x u) along " + "xyz"[k] +
+                                       " of length " + format_number(hi - lo) + " m centred at " +
+                                       format_number(0.5 * (lo + hi)) + " m, so that its layers tile the faces");
+      }
+    }
     for (int k = 0; k < 3; ++k)
       if (periodic[k] && std::abs(w.normal[k]) > 1e-12)
         schema::element_reader(*walls[wi].first, contact::wall_schema(), src, "wall", w.name)

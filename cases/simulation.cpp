@@ -18,6 +18,7 @@
 #include "cases/sph_stages.h"
 #include "cases/wall_stage.h"
 #include "sph/generators.h"
+#include "sph/kernel.h"
 
 namespace foisph::cases {
 
@@ -254,6 +255,10 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
                      w.pressure_disc_radius});
   // Boundary-particle walls on the lattice of the first body (a [[contact]]
   // never names one), layers for its initial smoothing length.
+  const sph::PeriodicBox periodic_box =
+      scene_.run.periodic.empty() ? sph::PeriodicBox{}
+                                  : sph::PeriodicBox(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max),
+                                                     scene_.run.periodic_axes());
   sph::WallParticles wall_particles;
   std::vector<std::size_t> wall_particle_index;
   for (std::size_t wi = 0; wi < scene_.walls.size(); ++wi) {
@@ -269,9 +274,10 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
                                           ? sph::generate_wall_box(to_vec(w.lo), to_vec(w.hi), pitch, h)
                                           : sph::generate_wall_plane(corner, n, u, w.extent[0], w.extent[1], pitch, h);
     const double rho0 = scene_.materials[index_of(scene_.materials, body.material, "material")].density;
-    wall_particles.add_wall(
+    const std::size_t index = wall_particles.add_wall(
         {.name = w.name, .slip = w.slip == "free_slip" ? sph::WallSlip::FreeSlip : sph::WallSlip::NoSlip}, layers, rho0,
         h);
+    wall_particles.take_rest_density_from_fluid(index, particles_, sph::Kernel3D::kSupport * h, periodic_box);
     wall_particle_index.push_back(wi);
   }
   std::vector<WallStage::Pair> wall_contacts;
@@ -287,10 +293,8 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
   const bool particles = particles_.size() > 0;
   if (particles) neighbours_ = add(std::make_unique<NeighbourSearchStage>(scene_.run.neighbour_skin * h0_max));
   if (particles && !scene_.run.periodic.empty()) {
-    const sph::PeriodicBox box(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max),
-                               scene_.run.periodic_axes());
-    neighbours_->list().set_periodic_box(box);
-    integrator_.set_periodic_box(box);
+    neighbours_->list().set_periodic_box(periodic_box);
+    integrator_.set_periodic_box(periodic_box);
   }
   if (particles) eos_ = add(std::make_unique<EosStage>(materials_));
   // Velocity Verlet evaluates at the end of the step, leapfrog at its midpoint.

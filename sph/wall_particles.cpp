@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "eos/inverse_density.h"
+#include "sph/cell_list.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
 
@@ -32,15 +33,33 @@ std::size_t WallParticles::add_wall(const Wall& w, const GeneratedWall& particle
     no_slip.push_back(w.slip == WallSlip::NoSlip);
   }
   const std::size_t n = x.size();
-  p.assign(n, 0.0);
-  rho.assign(n, rest_density);
-  c.assign(n, 0.0);
-  e.assign(n, 0.0);
+  p.resize(n, 0.0);
+  rho.resize(n, rest_density);
+  c.resize(n, 0.0);
+  e.resize(n, 0.0);
   v_viscous = v_wall;
-  material.assign(n, 0);
+  material.resize(n, 0);
   force.assign(n, Vec3::Zero());
   wall_force.assign(walls.size(), Vec3::Zero());
   return index;
+}
+
+void WallParticles::take_rest_density_from_fluid(std::size_t index, const ParticleSet& fluid, double radius,
+                                                 const PeriodicBox& box) {
+  if (fluid.size() == 0 || !(radius > 0.0)) return;
+  CellList cells;
+  cells.build(fluid.x, radius, box);
+  for (std::size_t w = 0; w < size(); ++w) {
+    if (wall[w] != index) continue;
+    double nearest = radius * radius, density = 0.0;
+    cells.for_each_candidate(x[w], [&](std::uint32_t f) {
+      const double d2 = box.minimum_image(x[w] - fluid.x[f]).squaredNorm();
+      if (d2 < nearest) nearest = d2, density = fluid.rho[f];
+    });
+    if (density <= 0.0) continue;
+    m[w] *= density / rho[w];
+    rho[w] = density;
+  }
 }
 
 void update_wall_state(WallParticles& B, const ParticleSet& P, const NeighbourList& neighbours,

@@ -7,6 +7,7 @@
 #include "sph/generators.h"
 #include "sph/material.h"
 #include "sph/particles.h"
+#include "sph/periodic_box.h"
 
 namespace foisph::sph {
 
@@ -61,6 +62,18 @@ struct WallParticles {
   /// rest_density x particle_volume and smoothing length h (the fluid's
   /// at the same pitch); returns the wall's index.
   std::size_t add_wall(const Wall& wall, const GeneratedWall& particles, double rest_density, double h);
+
+  /// Gives the particles of wall `index` the rest density of the fluid
+  /// they start beside: each takes the density of the nearest fluid
+  /// particle within `radius` at the start (its mass becomes that density
+  /// x its lattice cell, the mass of the fluid particle it continues), and
+  /// keeps add_wall's rest density where none is that near (a wall the
+  /// fluid reaches later, as a plate the bird flies at). Without this a
+  /// wall beside a gas lighter than its material's rho0 (the low-pressure
+  /// end of a shock tube) carries rho0/rho times the mass of the gas it
+  /// mirrors and blows it away from the wall.
+  void take_rest_density_from_fluid(std::size_t index, const ParticleSet& fluid, double radius,
+                                    const PeriodicBox& box);
 };
 
 /// The wall particles' state from the fluid within their kernel support

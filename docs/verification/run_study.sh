@@ -26,17 +26,21 @@ study() {
 }
 
 # Sod: the cross-section stays 15 pitches wide (periodic in y and z), the
-# tube, both states and h = 2 pitch as in sod.toml.
+# tube [0, 1] m with its two end walls, both states and h = 2 pitch as in
+# sod.toml.
 cases=${CASES:-sod noh sedov}
-for pitch in ${SOD_PITCHES:-0.02 0.014 0.01}; do
+for pitch in ${SOD_PITCHES:-0.02 0.014 0.01 0.007 0.005}; do
   [[ " $cases " == *" sod "* ]] || break
   w=$("$python" -c "print(15 * $pitch)")
   half=$("$python" -c "print(7.5 * $pitch)")
-  sets=(--set "run.domain_max=[10.0, $w, $w]")
-  for b in left right; do sets+=(--set "body.$b.pitch=$pitch" --set "body.$b.position=[0.5, $half, $half]"); done
-  sets+=(--set "body.left.box_size=[0.6, $w, $w]" --set "body.right.box_size=[0.7, $w, $w]")
-  sets+=(--set "body.left.mass=$("$python" -c "print(0.6 * $w * $w)")")
-  sets+=(--set "body.right.mass=$("$python" -c "print(0.125 * 0.7 * $w * $w)")")
+  sets=(--set "run.domain_max=[2.0, $w, $w]")
+  for b in left right; do
+    sets+=(--set "body.$b.pitch=$pitch" --set "body.$b.position=[0.5, $half, $half]" --set "body.$b.box_size=[0.5, $w, $w]")
+  done
+  sets+=(--set "body.left.mass=$("$python" -c "print(0.5 * $w * $w)")")
+  sets+=(--set "body.right.mass=$("$python" -c "print(0.125 * 0.5 * $w * $w)")")
+  sets+=(--set "wall.left_end.point=[0.0, $half, $half]" --set "wall.left_end.extent=[$w, $w, 0.0]")
+  sets+=(--set "wall.right_end.point=[1.0, $half, $half]" --set "wall.right_end.extent=[$w, $w, 0.0]")
   study "sod_$pitch" sod.toml sod "--range 0,1 --bins 100" -- "${sets[@]}"
 done
 

@@ -126,10 +126,10 @@ TEST(ShockSuite, SodAtTheSceneResolution) {
   const double t = sim->time();
   const foisph::verify::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
   const double h = 2.0 * 0.01, p_star = exact.p_star(), u_star = exact.u_star();
-  // Undisturbed states within 1%: left between the free end's fan (-0.1 +
-  // 1.18 t = 0.14) and the Sod fan's head (0.5 - 1.18 t = 0.26), right
-  // between the shock (0.85) and the free end's fan (1.2 - 1.06 t = 0.99).
-  const Means left = means(P, 0.17, 0.23), right = means(P, 0.89, 0.95);
+  // Undisturbed states within 1%, at rest against the end walls: left up
+  // to the Sod fan's head (0.5 - 1.18 t = 0.26), right beyond the shock
+  // (0.85), each 3 h clear of them and of the walls' kernel support.
+  const Means left = means(P, 0.06, 0.20), right = means(P, 0.91, 0.94);
   EXPECT_NEAR(left.rho, 1.0, 0.01);
   EXPECT_NEAR(left.p, 1.0, 0.01);
   EXPECT_NEAR(right.rho, 0.125, 0.00125);
