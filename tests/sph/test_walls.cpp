@@ -22,6 +22,11 @@
 // - Eq. 27's body-force term: a hydrostatic profile is continued linearly
 //   into the wall (exact for a linear field, 1e-12);
 // - a wall does not pull: water in tension on it gets no force (exactly 0);
+// - similarity: a gas at rest at density rho0/8 and the same pressure in the
+//   same box (the low-pressure end of a shock tube) sees the wall as the gas
+//   at rho0 does, its accelerations scaled by exactly 8 (a = sum m (p/rho^2)
+//   grad W scales as p/rho when every mass scales with rho), once the wall
+//   particles take the rest density of the gas beside them (1e-9);
 // - results independent of the thread count (bit for bit).
 #include <gtest/gtest.h>
 #include <omp.h>
@@ -326,6 +331,43 @@ TEST(Walls, RatesDoNotDependOnTheThreadCount) {
     ASSERT_EQ(one.P.de[i], three.P.de[i]);
   }
   EXPECT_EQ(one.walls.wall_force[0], three.walls.wall_force[0]);
+}
+
+TEST(Walls, AWallTakesTheRestDensityOfTheGasBesideIt) {
+  // The pressure rises by 30% along x, so that the wall pushes back
+  // unevenly and the accelerations are not zero by symmetry.
+  const std::vector<Material> materials{air()};  // rho0 = kRho
+  const Eigen::Array3i n(8, 8, 8);
+  const Vec3 hi = kPitch * n.cast<double>().matrix();
+  const double cell = kPitch * kPitch * kPitch;
+  std::vector<Vec3> accelerations[2];
+  for (const double scale : {1.0, 0.125}) {
+    ParticleSet P = gas_box(n, Vec3::Zero());
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.m[i] *= scale;
+      P.rho[i] *= scale;
+      P.e[i] = kP * (1.0 + 0.3 * P.x[i].x() / hi.x()) / ((kGamma - 1.0) * P.rho[i]);
+    }
+    WallParticles walls;
+    walls.add_wall(Wall{.name = "box"}, generate_wall_box(Vec3::Zero(), hi, kPitch, kH), kRho, kH);
+    walls.take_rest_density_from_fluid(0, P, Kernel3D::kSupport * kH, PeriodicBox{});
+    for (std::size_t w = 0; w < walls.size(); ++w) {
+      double nearest = INFINITY;
+      for (const Vec3& x : P.x) nearest = std::min(nearest, (walls.x[w] - x).norm());
+      const double rest = nearest < Kernel3D::kSupport * kH ? scale * kRho : kRho;
+      EXPECT_NEAR(walls.m[w], rest * cell, 1e-12 * kRho * cell) << "wall particle " << w;
+    }
+    NeighbourList list;
+    list.set_walls(walls.x, walls.h_max());
+    RateWorkspace workspace;
+    evaluate(P, list, walls, materials, workspace);
+    accelerations[scale < 1.0] = P.a;
+  }
+  double largest = 0.0;
+  for (const Vec3& a : accelerations[0]) largest = std::max(largest, a.norm());
+  ASSERT_GT(largest, 1e-3 * kP / (kRho * kPitch));
+  for (std::size_t i = 0; i < accelerations[0].size(); ++i)
+    EXPECT_NEAR((accelerations[1][i] - 8.0 * accelerations[0][i]).norm(), 0.0, 1e-9 * 8.0 * largest) << i;
 }
 
 TEST(Walls, NoSlipDragsAndFreeSlipDoesNot) {
