@@ -113,10 +113,10 @@ void for_each_scalar(State& s, F&& f) {
   f("contact_damper_energy", s.contact_damper_energy);
   f("contact_friction_energy", s.contact_friction_energy);
   f("viscous_heat", s.viscous_heat);
-  f("wall_damper_power", s.wall_damper_power);
-  f("wall_friction_power", s.wall_friction_power);
-  f("shell_damper_power", s.shell_damper_power);
-  f("shell_friction_power", s.shell_friction_power);
+  f("wall_damper_power", s.wall_losses.damper);
+  f("wall_friction_power", s.wall_losses.friction);
+  f("shell_damper_power", s.shell_losses.damper);
+  f("shell_friction_power", s.shell_losses.friction);
   f("viscous_heating_power", s.viscous_heating_power);
 }
 

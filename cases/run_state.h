@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cases/step_power.h"
 #include "sph/particles.h"
 
 namespace foisph::cases {
@@ -54,8 +55,7 @@ struct RunState {
   /// W, the loss powers of the last evaluation (cases/step_power.h), kept
   /// for a restart: walls' damper and friction, shells' damper and
   /// friction, artificial-viscosity heating.
-  double wall_damper_power = 0.0, wall_friction_power = 0.0;
-  double shell_damper_power = 0.0, shell_friction_power = 0.0;
+  ContactLossPowers wall_losses, shell_losses;
   double viscous_heating_power = 0.0;
   std::uint64_t removed_particles = 0;
   double initial_mass = 0.0;

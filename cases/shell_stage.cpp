@@ -308,22 +308,15 @@ ShellContactStage::ShellContactStage(const Scene& scene, ShellStage& shells)
 void ShellContactStage::evaluate(sph::ParticleSet& P, const RunState& state) {
   coupling_.apply(P, shells_.parts(), state.dt);
   const contact::ShellLoad total = coupling_.total_load();
-  damper_power_.evaluated(total.damper_power);
-  friction_power_.evaluated(total.friction_power);
+  losses_.evaluated(total.damper_power, total.friction_power);
 }
 
 void ShellContactStage::end_step(sph::ParticleSet&, RunState& state) {
   coupling_.end_step(state.dt, state.time);
-  state.contact_damper_energy += damper_power_.energy(state.dt);
-  state.contact_friction_energy += friction_power_.energy(state.dt);
-  state.shell_damper_power = damper_power_.last();
-  state.shell_friction_power = friction_power_.last();
+  losses_.book(state.dt, state.contact_damper_energy, state.contact_friction_energy, state.shell_losses);
 }
 
-void ShellContactStage::restore(const RunState& state) {
-  damper_power_.restore(state.shell_damper_power);
-  friction_power_.restore(state.shell_friction_power);
-}
+void ShellContactStage::restore(const RunState& state) { losses_.restore(state.shell_losses); }
 
 void ShellContactStage::record(History& H, RunState& state, double& total_force) const {
   if (H.shell_force.size() != coupling_.n_parts()) {

@@ -140,7 +140,7 @@ class ShellContactStage : public Stage {
  private:
   ShellStage& shells_;
   contact::ShellCoupling coupling_;
-  StepPower damper_power_{true}, friction_power_{true};
+  ContactLosses losses_{true};
 };
 
 }  // namespace foisph::cases

@@ -30,4 +30,35 @@ class StepPower {
   double previous_ = 0.0, current_ = 0.0;
 };
 
+/// The loss powers of one contact stage's last evaluation, W: what a
+/// restart carries so that the first step after it books the same energy.
+struct ContactLossPowers {
+  double damper = 0.0, friction = 0.0;
+};
+
+/// A contact stage's losses for the energy budget: the dampers' and the
+/// friction's power at each evaluation, booked as energy at each step's end.
+class ContactLosses {
+ public:
+  explicit ContactLosses(bool at_step_end) : damper_(at_step_end), friction_(at_step_end) {}
+  void evaluated(double damper_power, double friction_power) {
+    damper_.evaluated(damper_power);
+    friction_.evaluated(friction_power);
+  }
+  /// Adds the step's damper and friction energy (J) to the two totals and
+  /// keeps this evaluation's powers in `last` for a restart.
+  void book(double dt, double& damper_energy, double& friction_energy, ContactLossPowers& last) const {
+    damper_energy += damper_.energy(dt);
+    friction_energy += friction_.energy(dt);
+    last = {damper_.last(), friction_.last()};
+  }
+  void restore(const ContactLossPowers& last) {
+    damper_.restore(last.damper);
+    friction_.restore(last.friction);
+  }
+
+ private:
+  StepPower damper_, friction_;
+};
+
 }  // namespace foisph::cases

@@ -11,8 +11,7 @@ WallStage::WallStage(std::vector<contact::RigidWall> walls, std::vector<Pair> co
       walls_(std::move(walls)),
       contacts_(std::move(contacts)),
       loads_(walls_.size()),
-      damper_power_(evaluates_at_step_end),
-      friction_power_(evaluates_at_step_end) {}
+      losses_(evaluates_at_step_end) {}
 
 void WallStage::set_reference_dt(double dt_ref) {
   for (Pair& c : contacts_) c.params.penalty.reference_dt = dt_ref;
@@ -21,16 +20,10 @@ void WallStage::set_reference_dt(double dt_ref) {
 void WallStage::end_step(sph::ParticleSet& P, RunState& state) {
   spring_energy_ = 0.0;
   for (const Pair& c : contacts_) spring_energy_ += contact::wall_spring_energy(P, walls_[c.wall], c.params, state.dt);
-  state.contact_damper_energy += damper_power_.energy(state.dt);
-  state.contact_friction_energy += friction_power_.energy(state.dt);
-  state.wall_damper_power = damper_power_.last();
-  state.wall_friction_power = friction_power_.last();
+  losses_.book(state.dt, state.contact_damper_energy, state.contact_friction_energy, state.wall_losses);
 }
 
-void WallStage::restore(const RunState& state) {
-  damper_power_.restore(state.wall_damper_power);
-  friction_power_.restore(state.wall_friction_power);
-}
+void WallStage::restore(const RunState& state) { losses_.restore(state.wall_losses); }
 
 double WallStage::stable_dt(const sph::ParticleSet& P, const RunState&) const {
   double dt = std::numeric_limits<double>::infinity();
@@ -51,8 +44,7 @@ void WallStage::evaluate(sph::ParticleSet& P, const RunState& state) {
   for (const Pair& c : contacts_) loads_[c.wall] += contact::apply_wall_contact(P, walls_[c.wall], c.params, state.dt);
   double damper = 0.0, friction = 0.0;
   for (const contact::WallLoad& load : loads_) damper += load.damper_power, friction += load.friction_power;
-  damper_power_.evaluated(damper);
-  friction_power_.evaluated(friction);
+  losses_.evaluated(damper, friction);
   if (!particles_.empty()) sph::update_wall_state(particles_, P, *list_, *materials_, sph::Vec3::Zero());
 }
 

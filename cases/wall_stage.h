@@ -49,7 +49,7 @@ class WallStage : public Stage {
   std::vector<contact::RigidWall> walls_;
   std::vector<Pair> contacts_;
   std::vector<contact::WallLoad> loads_;  ///< by wall, last evaluation
-  StepPower damper_power_, friction_power_;
+  ContactLosses losses_;
   double spring_energy_ = 0.0;  ///< J, at the end of the last step
   sph::WallParticles particles_;
   std::vector<std::size_t> particle_wall_index_;
