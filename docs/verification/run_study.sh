@@ -45,7 +45,7 @@ for pitch in ${SOD_PITCHES:-0.02 0.014 0.01 0.007 0.005}; do
 done
 
 # Noh: one sphere body.
-for pitch in 0.06 0.05 0.04; do
+for pitch in 0.05 0.04 0.03; do
   [[ " $cases " == *" noh "* ]] || break
   study "noh_$pitch" noh.toml noh "--centre 0,0,0 --range 0,0.5 --bins 50" -- --set "body.sphere.pitch=$pitch"
 done

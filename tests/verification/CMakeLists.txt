@@ -6,7 +6,11 @@ foisph_test(test_c2_ice_plate LABEL verification SOURCES test_c2_ice_plate.cpp i
   LIBS foisph_cases TIMEOUT 900)
 foisph_test(test_ingestion_in_run LABEL unit THREADS 2 SOURCES test_ingestion_in_run.cpp LIBS foisph_cases)
 foisph_test(test_initial_states LABEL unit THREADS 2 SOURCES test_initial_states.cpp test_particle_files.cpp LIBS foisph_cases)
-foisph_test(test_shock_suite LABEL verification SOURCES test_shock_suite.cpp LIBS foisph_cases foisph_verify TIMEOUT 900)
+foisph_test(test_shock_suite LABEL verification SOURCES test_shock_suite.cpp shock_figures.cpp
+  LIBS foisph_cases foisph_verify TIMEOUT 900)
+# The shock suite at the study's finest pitch (label long, on demand).
+foisph_test(test_shock_long LABEL long SOURCES test_shock_long.cpp shock_figures.cpp
+  LIBS foisph_cases foisph_verify TIMEOUT 900)
 # The fan cases C5 and C6 end to end through `foisph run` (label long, on
 # demand: ctest -L long; each under 10 minutes on 2 cores).
 if(TARGET foisph)

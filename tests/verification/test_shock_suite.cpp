@@ -2,7 +2,6 @@
 // cases/scenes/verification through cases::Simulation at the coarse
 // resolution the scenes give (issue: verified against exact solutions).
 #include <gtest/gtest.h>
-#include <omp.h>
 
 #include <cmath>
 #include <memory>
@@ -12,96 +11,17 @@
 
 #include "cases/scene_loader.h"
 #include "cases/simulation.h"
-#include "tools/verify/exact_noh.h"
 #include "tools/verify/exact_riemann.h"
 #include "tools/verify/exact_sedov.h"
 #include "tools/verify/exact_slab.h"
 #include "tools/verify/profile_bins.h"
 
+#include "shock_figures.h"
+
 namespace {
 
+using namespace foisph::shock_tests;
 using foisph::cases::Simulation;
-
-using foisph::verify::ProfileBin;
-
-std::unique_ptr<Simulation> run_scene(const std::string& file) {
-  omp_set_num_threads(2);
-  auto sim = std::make_unique<Simulation>(
-      foisph::cases::load_scene(std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/verification/" + file));
-  sim->run();
-  return sim;
-}
-
-struct Means {
-  double p = 0.0, u = 0.0, rho = 0.0;
-  std::size_t n = 0;
-};
-
-// Mass-weighted means of p, u_x and rho over the particles with a <= x < b.
-Means means(const foisph::sph::ParticleSet& P, double a, double b) {
-  Means m;
-  double mass = 0.0;
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (P.x[i].x() >= a && P.x[i].x() < b) {
-      m.p += P.m[i] * P.p[i];
-      m.u += P.m[i] * P.v[i].x();
-      m.rho += P.m[i] * P.rho[i];
-      mass += P.m[i];
-      ++m.n;
-    }
-  if (mass > 0.0) m.p /= mass, m.u /= mass, m.rho /= mass;
-  return m;
-}
-
-// Mass-weighted radial profile about the origin: n bins over [0, r_max),
-// u the radial velocity (tools/verify/profile_bins.h); empty bins left out.
-std::vector<ProfileBin> radial_profile(const foisph::sph::ParticleSet& P, double r_max, std::size_t n) {
-  std::vector<foisph::verify::ProfileSample> samples;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const double r = P.x[i].norm();
-    samples.push_back({r, P.m[i], P.rho[i], r > 0.0 ? P.v[i].dot(P.x[i]) / r : 0.0, P.p[i]});
-  }
-  std::vector<ProfileBin> bins;
-  for (const ProfileBin& b : foisph::verify::bin_profile(samples, 0.0, r_max, n))
-    if (b.count > 0) bins.push_back(b);
-  return bins;
-}
-
-// The shock radius of a smeared front: the outermost radius where the
-// binned radial velocity passes the midpoint of the exact jump,
-// u_ahead + (u_behind - u_ahead)/2, coming in from the undisturbed gas,
-// interpolated linearly between bin centres; 0 if it never does. (From
-// outside in: a blast's hot, evacuated core may cross the midpoint again.)
-double velocity_midpoint_radius(const std::vector<ProfileBin>& bins, double u_behind, double u_ahead) {
-  const double mid = 0.5 * (u_behind + u_ahead);
-  const double sign = u_behind > u_ahead ? 1.0 : -1.0;  // behind the shock: (u - mid) sign > 0
-  for (std::size_t k = bins.size(); k-- > 1;) {
-    const double inner = sign * (bins[k - 1].u - mid), outer = sign * (bins[k].u - mid);
-    if (inner > 0.0 && outer <= 0.0)
-      return bins[k - 1].centre + (bins[k].centre - bins[k - 1].centre) * inner / (inner - outer);
-  }
-  return 0.0;
-}
-
-bool all_finite(const foisph::sph::ParticleSet& P) {
-  for (std::size_t i = 0; i < P.size(); ++i)
-    if (!std::isfinite(P.rho[i]) || !std::isfinite(P.p[i]) || !std::isfinite(P.e[i]) || !P.v[i].allFinite() ||
-        !P.x[i].allFinite())
-      return false;
-  return true;
-}
-
-// The outermost coordinate where the binned field passes `level`, coming
-// in from the far end (behind the front the field is above level),
-// interpolated linearly between bin centres; 0 if it never does.
-double outermost_crossing(const std::vector<ProfileBin>& bins, double ProfileBin::*field, double level) {
-  for (std::size_t k = bins.size(); k-- > 1;) {
-    const double inner = bins[k - 1].*field - level, outer = bins[k].*field - level;
-    if (inner > 0.0 && outer <= 0.0)
-      return bins[k - 1].centre + (bins[k].centre - bins[k - 1].centre) * inner / (inner - outer);
-  }
-  return 0.0;
-}
 
 // Sod (1978): gamma 1.4, (1, 0, 1) | (0.125, 0, 0.1), x0 = 0.5, t = 0.2 s;
 // exact: Toro ch. 4 (p* = 0.30313, u* = 0.92745, rho*L = 0.42632,
@@ -205,34 +125,23 @@ TEST(ShockSuite, SlabImpactPlateauIsTheHugoniotPressureAt2000) {
 
 // Noh (1987), spherical, gamma 5/3, rho0 1, u0 = -1 m/s, t = 0.6 s
 // (tools/verify/exact_noh.h): behind the shock (r < t/3 = 0.2 m) the gas is
-// at rest at rho = 64, p = 64/3. At the scene's pitch (0.06 m, 15 particles
-// across the initial radius; AV b = 1, noh.toml): the density
-// (mass-weighted over 0.5-0.85 R, outside the wall-heating zone at the
-// centre and the shock's width) within the issue's 15% of 64 (56, -12%,
-// measured), and the gas there at rest (mass-weighted u_r over r < 0.75 R
-// within 5% of |u0|). The shock radius (where u_r passes -0.5 m/s) is
-// 0.23 m, +16%, outside the issue's 10% at this pitch: recorded, not
-// asserted (docs/verification/README.md gives it at three pitches).
+// at rest at rho = 64, p = 64/3. At the scene's pitch (0.04 m, 25 particles
+// across the initial radius; the default artificial viscosity a = 1,
+// b = 2, noh.toml): the density (mass-weighted over 0.5-0.85 R, outside the
+// wall-heating zone at the centre and the shock's width) within the issue's
+// 15% of 64 (56.7, -11%, measured), and the gas there at rest
+// (mass-weighted u_r over r < 0.75 R within 5% of |u0|). The shock radius
+// (where u_r passes -0.5 m/s) is +13% at this pitch, outside the issue's
+// 10%: recorded here; test_shock_long.cpp asserts both at 0.03 m.
 TEST(ShockSuite, NohImplosionAtTheCoarseResolution) {
   const auto sim = run_scene("noh.toml");
-  const auto& P = sim->particles();
-  ASSERT_TRUE(all_finite(P));
-  const foisph::verify::ExactNoh exact(5.0 / 3.0, 1.0, -1.0, foisph::verify::Symmetry::spherical);
-  const double t = sim->time(), R = exact.shock_radius(t);
-  double u_behind = 0.0, m_behind = 0.0, rho_plateau = 0.0, m_plateau = 0.0;
-  for (std::size_t i = 0; i < P.size(); ++i) {
-    const double r = P.x[i].norm();
-    if (r < 0.75 * R) u_behind += P.m[i] * P.v[i].dot(P.x[i]) / r, m_behind += P.m[i];
-    if (r >= 0.5 * R && r < 0.85 * R) rho_plateau += P.m[i] * P.rho[i], m_plateau += P.m[i];
-  }
-  ASSERT_GT(m_behind, 0.0);
-  ASSERT_GT(m_plateau, 0.0);
-  EXPECT_LT(std::abs(u_behind / m_behind), 0.05);
-  EXPECT_NEAR(rho_plateau / m_plateau, 64.0, 0.15 * 64.0);
-  const double shock = velocity_midpoint_radius(radial_profile(P, 0.5, 50), 0.0, -1.0);
-  RecordProperty("shock_radius_m", std::to_string(shock));
-  RecordProperty("shock_radius_error", std::to_string(shock / R - 1.0));
-  RecordProperty("post_shock_density", std::to_string(rho_plateau / m_plateau));
+  ASSERT_TRUE(all_finite(sim->particles()));
+  const NohFigures f = noh_figures(*sim);
+  EXPECT_LT(std::abs(f.u_behind), 0.05);
+  EXPECT_NEAR(f.post_shock_rho, 64.0, 0.15 * 64.0);
+  RecordProperty("shock_radius_m", std::to_string(f.shock_radius));
+  RecordProperty("shock_radius_error", std::to_string(f.shock_radius / f.exact_radius - 1.0));
+  RecordProperty("post_shock_density", std::to_string(f.post_shock_rho));
 }
 
 // Sedov-Taylor, spherical, gamma 1.4, rho0 1, E = 1 J in the central cube

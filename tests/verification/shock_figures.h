@@ -1,0 +1,56 @@
+#pragma once
+// Helpers of the shock-suite tests (test_shock_suite.cpp, test_shock_long.cpp):
+// run a scene of cases/scenes/verification, take mass-weighted means and
+// radial profiles of its particles, locate smeared fronts.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "cases/simulation.h"
+#include "sph/particles.h"
+#include "tools/verify/profile_bins.h"
+
+namespace foisph::shock_tests {
+
+using foisph::verify::ProfileBin;
+
+/// Runs cases/scenes/verification/FILE with the overrides on 2 threads.
+std::unique_ptr<cases::Simulation> run_scene(const std::string& file, const std::vector<std::string>& overrides = {});
+
+struct Means {
+  double p = 0.0, u = 0.0, rho = 0.0;
+  std::size_t n = 0;
+};
+
+/// Mass-weighted means of p, u_x and rho over the particles with a <= x < b.
+Means means(const sph::ParticleSet& P, double a, double b);
+
+/// Mass-weighted radial profile about the origin: n bins over [0, r_max),
+/// u the radial velocity (tools/verify/profile_bins.h); empty bins left out.
+std::vector<ProfileBin> radial_profile(const sph::ParticleSet& P, double r_max, std::size_t n);
+
+/// The shock radius of a smeared front: the outermost radius where the
+/// binned radial velocity passes the midpoint of the exact jump,
+/// u_ahead + (u_behind - u_ahead)/2, coming in from the undisturbed gas,
+/// interpolated linearly between bin centres; 0 if it never does. (From
+/// outside in: a blast's hot, evacuated core may cross the midpoint again.)
+double velocity_midpoint_radius(const std::vector<ProfileBin>& bins, double u_behind, double u_ahead);
+
+/// The outermost coordinate where the binned field passes `level`, coming
+/// in from the far end (behind the front the field is above level),
+/// interpolated linearly between bin centres; 0 if it never does.
+double outermost_crossing(const std::vector<ProfileBin>& bins, double ProfileBin::*field, double level);
+
+bool all_finite(const sph::ParticleSet& P);
+
+/// Noh (1987), spherical, gamma 5/3, rho0 1, u0 = -1 m/s: the figures the
+/// issue sets, read as docs/verification/study.py reads them.
+struct NohFigures {
+  double exact_radius = 0.0;   ///< t/3, m
+  double shock_radius = 0.0;   ///< where u_r passes -0.5 m/s, m
+  double post_shock_rho = 0.0; ///< mass-weighted over 0.5-0.85 R (outside the wall-heating zone and the shock's width)
+  double u_behind = 0.0;       ///< mass-weighted u_r over r < 0.75 R, m/s
+};
+NohFigures noh_figures(const cases::Simulation& sim);
+
+}  // namespace foisph::shock_tests
