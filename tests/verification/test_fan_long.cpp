@@ -103,6 +103,10 @@ void expect_sound_run(const json& s) {
 // slice along the face and the blades' centrifugal carrying, so the band is
 // a factor 2 either way: well clear of a blade that stops the bird (1, the
 // analytic m v_r of Eq. 63) or one that misses it (0).
+// Found (docs/fan/README.md): at the scene's 10 mm the sum is 0.89, 0.42 of
+// it on the leading edges, which the contact layer (half a pitch each side
+// of the mid-surface) makes a blunt edge one pitch thick; at 7 mm 0.73,
+// 0.31 on the edges. The test keeps the band stated before the run.
 TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
   const fs::path out = kRuns / "c5_h030";
   ASSERT_EQ(foisph_run("fan_bird.toml", out, {}), 0);
@@ -118,10 +122,19 @@ TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
   const double crossing = pitch * std::cos(phi) * std::cos(beta_b) / std::sin(incidence);
   const double estimate = std::min(1.0, chord * std::cos(phi) / crossing) * std::sin(incidence);
 
-  double sum = 0.0;
-  for (const auto& part : s["shells"]) sum += part["impulse_Ns"].get<double>();
+  double sum = 0.0, face = 0.0, edge = 0.0;
+  for (const auto& part : s["shells"]) {
+    sum += part["impulse_Ns"].get<double>();
+    // The split of docs/fan/face_and_edge.py: pressure face (normal
+    // (cos phi, sin phi)) and leading edge met edge-on (along the chord).
+    const double i_t = part["spinning_frame_impulse_Ns"]["tangential"].get<double>();
+    const double i_a = part["spinning_frame_impulse_Ns"]["axial"].get<double>();
+    face -= i_t * std::cos(phi) + i_a * std::sin(phi);
+    edge += -i_t * std::sin(phi) + i_a * std::cos(phi);
+  }
   const double normalised = sum / (mass * v_r);
-  std::cout << "C5 0.3 m: sum of blade impulses / m v_r = " << normalised << " (estimate " << estimate << ")\n";
+  std::cout << "C5 0.3 m: sum of blade impulses / m v_r = " << normalised << " (estimate " << estimate
+            << "); pressure faces " << face / (mass * v_r) << ", leading edges " << edge / (mass * v_r) << "\n";
   EXPECT_GT(normalised, 0.5 * estimate);
   EXPECT_LT(normalised, 2.0 * estimate);
 }
