@@ -56,16 +56,17 @@ ShellMonitors::ShellMonitors(const std::vector<shells::ScenePart>& specs,
       names_.push_back("prescribed_displacement_" + name + "_m");
       names_.push_back("prescribed_force_" + name + "_N");
     }
-    if (spec.rotation && spec.rotation->omega != 0.0) {
-      const auto& blade = std::get<shells::FanBlade>(spec.geometry);
+    if (const std::optional<shells::RotorFrame> rotor = shells::rotor_frame(spec)) {
       p.spinning = true;
-      p.hub_centre = blade.hub_centre;
-      p.axis = blade.e_axis.normalized();
-      p.radial = blade.e_radial.normalized();
-      p.omega = spec.rotation->omega;
-      p.r_tip = blade.r_tip;
+      p.hub_centre = rotor->hub_centre;
+      p.axis = rotor->axis;
+      p.radial = rotor->radial;
+      p.omega = rotor->omega;
+      p.r_tip = rotor->r_tip;
+      const auto* mesh = std::get_if<shells::MeshedSurface>(&spec.geometry);
+      p.tip = !mesh || mesh->node_sets.contains("tip");
       names_.push_back("hub_force_" + name + "_N");
-      names_.push_back("tip_radial_displacement_" + name + "_m");
+      if (p.tip) names_.push_back("tip_radial_displacement_" + name + "_m");
     }
     parts_.push_back(std::move(p));
   }
@@ -100,12 +101,14 @@ void ShellMonitors::values(const std::vector<shells::ShellModel>& parts, std::ve
       // the root force of Eq. 5), and its tip along the turning stacking line.
       double hub = 0.0;
       for (int n : m.node_set("root")) hub += f[n].dot(from_axis(x[n], p.hub_centre, p.axis));
-      const Vector3d e_r = Eigen::AngleAxisd(p.omega * m.time(), p.axis) * p.radial;
-      double tip = 0.0;
-      const std::vector<int>& tip_nodes = m.node_set("tip");
-      for (int n : tip_nodes) tip += (x[n] - p.hub_centre).dot(e_r);
       out.push_back(hub);
-      out.push_back(tip / static_cast<double>(tip_nodes.size()) - p.r_tip);
+      if (p.tip) {
+        const Vector3d e_r = Eigen::AngleAxisd(p.omega * m.time(), p.axis) * p.radial;
+        double tip = 0.0;
+        const std::vector<int>& tip_nodes = m.node_set("tip");
+        for (int n : tip_nodes) tip += (x[n] - p.hub_centre).dot(e_r);
+        out.push_back(tip / static_cast<double>(tip_nodes.size()) - p.r_tip);
+      }
     }
   }
 }
@@ -164,10 +167,12 @@ void ShellMonitors::summarise(nlohmann::json& parts_json, const std::vector<shel
         const double vt = v[n].dot(p.axis.cross(r).normalized());
         worst = std::max(worst, std::abs(vt / (p.omega * r.norm()) - 1.0));
       }
-      double tip_vt = 0.0;
-      const std::vector<int>& tip = m.node_set("tip");
-      for (int n : tip) tip_vt += v[n].dot(p.axis.cross(from_axis(x[n], p.hub_centre, p.axis)));
-      j["tip_tangential_velocity_m_s"] = tip_vt / static_cast<double>(tip.size());
+      if (p.tip) {
+        double tip_vt = 0.0;
+        const std::vector<int>& tip = m.node_set("tip");
+        for (int n : tip) tip_vt += v[n].dot(p.axis.cross(from_axis(x[n], p.hub_centre, p.axis)));
+        j["tip_tangential_velocity_m_s"] = tip_vt / static_cast<double>(tip.size());
+      }
       j["tangential_velocity_error"] = worst;
     }
   }

@@ -51,6 +51,7 @@ class ShellMonitors {
     Eigen::Vector3d direction;                               ///< unit, of the prescribed velocity
     Eigen::Vector3d driven_start = Eigen::Vector3d::Zero();  ///< mean start position of `driven`
     bool spinning = false;
+    bool tip = false;  ///< the part has a node set "tip" (a generated blade, or a mesh with that group)
     Eigen::Vector3d hub_centre = Eigen::Vector3d::Zero(), axis = Eigen::Vector3d::UnitZ();
     Eigen::Vector3d radial = Eigen::Vector3d::UnitX();  ///< the blade's stacking line at t = 0
     double omega = 0.0, r_tip = 0.0;

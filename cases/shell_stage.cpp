@@ -49,11 +49,8 @@ ShellStage::ShellStage(const Scene& scene, const Log& log) : Stage("shells"), dt
   }
   for (const shells::ScenePart& s : scene.shells) {
     names_.push_back(s.part.name);
-    const shells::FanBlade* blade = std::get_if<shells::FanBlade>(&s.part.geometry);
-    const double omega = s.part.rotation ? s.part.rotation->omega : 0.0;  // blades only
-    hubs_.push_back(
-        omega != 0.0 ? contact::Hub{blade->hub_centre, blade->e_axis.normalized(), blade->e_radial.normalized(), omega}
-                     : contact::Hub{});
+    const std::optional<shells::RotorFrame> rotor = shells::rotor_frame(s.part);
+    hubs_.push_back(rotor ? contact::Hub{rotor->hub_centre, rotor->axis, rotor->radial, rotor->omega} : contact::Hub{});
   }
   // Clamped nodes (the scene's clamp sets) are infinitely heavy for the
   // contact's reduced mass. ShellModel keeps its fixed-dof mask private, so

@@ -8,6 +8,8 @@
 #include <span>
 #include <sstream>
 
+#include <Eigen/Geometry>
+
 #include "shells/gmsh/msh_file.h"
 
 namespace foisph::shells {
@@ -166,6 +168,22 @@ namespace {
 /// N equal angles: parts <name>_1 (the table's own radial) .. <name>_N.
 std::vector<ScenePart> blade_row(const ScenePart& s, int count) {
   if (count == 1) return {s};
+  if (std::holds_alternative<MeshedSurface>(s.part.geometry)) {
+    // A meshed part has no radial of its own: its nodes turn about the hub axis.
+    const RigidRotationBoundary& hub = *s.part.rotation;
+    std::vector<ScenePart> row;
+    for (int k = 0; k < count; ++k) {
+      ScenePart b = s;
+      b.group = s.part.name;
+      b.part.name = s.part.name + "_" + std::to_string(k + 1);
+      b.row_angle = 2.0 * std::numbers::pi * k / count;
+      const Eigen::Matrix3d turn = Eigen::AngleAxisd(b.row_angle, hub.axis.normalized()).toRotationMatrix();
+      for (Eigen::Vector3d& x : std::get<MeshedSurface>(b.part.geometry).x)
+        x = hub.axis_point + turn * (x - hub.axis_point);
+      row.push_back(std::move(b));
+    }
+    return row;
+  }
   const FanBlade& blade = std::get<FanBlade>(s.part.geometry);
   const Eigen::Vector3d& a = blade.e_axis;  // unit, perpendicular to the unit radial
   const Eigen::Vector3d& r = blade.e_radial;
@@ -245,6 +263,50 @@ std::optional<LeadingEdgeStrip> read_leading_edge(const ParameterReader& r, cons
   return LeadingEdgeStrip{.width = width, .section = metal, .strain_limit = strain_limit};
 }
 
+/// The preload keys of a turning part (preload, preload_damping,
+/// preload_tolerance, preload_file); the file's fingerprint is the table
+/// without preload_file.
+void read_preload(const ParameterReader& r, ScenePart& s, const toml::table& t, const schema::SceneSource& src) {
+  s.preload.enabled = r.boolean("preload");
+  s.preload.relaxation.mass_damping = r.real("preload_damping");
+  s.preload.relaxation.tolerance = r.real("preload_tolerance");
+  if (const std::string file = r.string("preload_file"); !file.empty()) {
+    const std::filesystem::path scene_dir = std::filesystem::path(src.file).parent_path();
+    s.preload.file = (scene_dir / file).lexically_normal().string();
+    toml::table fingerprint = t;
+    fingerprint.erase("preload_file");
+    std::ostringstream text;
+    text << fingerprint;
+    s.preload.table_text = text.str();
+  }
+}
+
+/// The hub keys of a part read from a mesh (hub_centre, axis, omega and the
+/// preload keys): with omega != 0 the nodes of its physical group "root"
+/// turn with the hub, as a generated blade's root row does.
+void read_mesh_rotor(const ParameterReader& r, ScenePart& s, const toml::table& t, const schema::SceneSource& src) {
+  const double omega = r.real("omega");
+  if (omega == 0.0) {
+    for (const char* k : {"hub_centre", "axis", "count", "preload", "preload_damping", "preload_tolerance",
+                          "preload_file"})
+      if (r.has(k))
+        r.fail_at(k, "key '" + std::string(k) +
+                         "' of a part read from a mesh needs omega != 0 (a turning part on its hub)");
+    return;
+  }
+  const Vec3 axis = schema::unit_vector(r, "axis");
+  read_preload(r, s, t, src);
+  const auto& mesh = std::get<MeshedSurface>(s.part.geometry);
+  if (!mesh.node_sets.contains("root"))
+    r.fail_value("omega", "a turning part read from a mesh needs a physical group \"root\" (the nodes on the hub); " +
+                              mesh.file + " has: " + node_set_names(mesh));
+  // The hub is also the axis a row (count > 1) is turned about.
+  s.part.rotation = RigidRotationBoundary{.nodes = NodeSelection{.set = "root", .box = {}, .ids = {}},
+                                          .axis_point = to_eigen(r.vector3("hub_centre")),
+                                          .axis = to_eigen(axis),
+                                          .omega = omega};
+}
+
 /// The blade keys of a [[shell]] table (the hub, the preload and the strip too).
 FanBlade read_blade(const ParameterReader& r, double element_size, ScenePart& s, const toml::table& t,
                     const schema::SceneSource& src) {
@@ -278,20 +340,9 @@ FanBlade read_blade(const ParameterReader& r, double element_size, ScenePart& s,
   const Vec3 radial = schema::unit_vector(r, "radial");
   b.e_axis = to_eigen(axis);
   b.e_radial = to_eigen(radial);
-  s.preload.enabled = r.boolean("preload");
-  s.preload.relaxation.mass_damping = r.real("preload_damping");
-  s.preload.relaxation.tolerance = r.real("preload_tolerance");
+  read_preload(r, s, t, src);
   if (s.twist_shape == TwistShape::running && !(omega != 0.0 && s.preload.enabled))
     r.fail_value("twist_shape", "needs a turning, preloaded blade (omega != 0, preload = true)");
-  if (const std::string file = r.string("preload_file"); !file.empty()) {
-    const std::filesystem::path scene_dir = std::filesystem::path(src.file).parent_path();
-    s.preload.file = (scene_dir / file).lexically_normal().string();
-    toml::table fingerprint = t;
-    fingerprint.erase("preload_file");
-    std::ostringstream text;
-    text << fingerprint;
-    s.preload.table_text = text.str();
-  }
   s.part.leading_edge = read_leading_edge(r, b);
   if (std::abs(dot(axis, radial)) > 1e-9) r.fail_value("radial", "must be perpendicular to axis");
   if (omega != 0.0)  // the root nodes turn with the hub
@@ -364,6 +415,10 @@ constexpr const char* kBladeKeys[] = {"r_root",
                                       "leading_edge_thickness_points",
                                       "leading_edge_strain_limit"};
 
+/// The hub keys that a part read from a mesh takes too (a meshed blade row).
+constexpr const char* kRotorKeys[] = {"hub_centre",      "axis",          "omega",        "preload",
+                                      "preload_damping", "preload_tolerance", "preload_file", "count"};
+
 }  // namespace
 
 std::vector<ScenePart> read_shell(const toml::table& t, const schema::SceneSource& src, const std::string& name) {
@@ -382,8 +437,12 @@ std::vector<ScenePart> read_shell(const toml::table& t, const schema::SceneSourc
       if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
     for (auto keys : {std::span<const char* const>(kBladeKeys), std::span<const char* const>(kPlateKeys)})
       for (const char* k : keys)
-        if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
+        if (r.has(k) && std::find(std::begin(kRotorKeys), std::end(kRotorKeys), std::string_view(k)) ==
+                            std::end(kRotorKeys))
+          r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
     p.geometry = read_mesh(r, src);
+    if (std::any_of(std::begin(kRotorKeys), std::end(kRotorKeys), [&r](const char* k) { return r.has(k); }))
+      read_mesh_rotor(r, s, t, src);
   } else {
     for (const char* k : {"mesh_units", "mesh_group"})
       if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' needs 'mesh'");

@@ -44,6 +44,9 @@ struct ScenePart {
   std::string group;   ///< the table's name for a part of a blade row, else empty
   TwistShape twist_shape = TwistShape::manufactured;
   PreloadRequest preload;  ///< used by blades that turn (part.rotation)
+  /// rad about the hub axis from the table's first part: a copy of a
+  /// meshed part in a row (count > 1) is that part turned by it.
+  double row_angle = 0.0;
 };
 
 /// The shells' keys of [run]; the scene composes them with the other modules'.

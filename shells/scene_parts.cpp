@@ -43,7 +43,8 @@ std::vector<BuiltScenePart> build_scene_parts(const std::vector<ScenePart>& scen
   const MaterialLibrary library = builtin_materials();
   struct GroupPreload {
     PreloadState state;
-    Eigen::Vector3d radial;  ///< of the part it was relaxed for
+    Eigen::Vector3d radial;  ///< of the blade it was relaxed for (generated blades)
+    double row_angle = 0.0;  ///< of the part it was relaxed for (meshed parts, ScenePart::row_angle)
     bool from_file = false;  ///< read from the preload file, not relaxed in this run
   };
   std::map<std::string, GroupPreload> group_preload;
@@ -127,21 +128,32 @@ std::vector<BuiltScenePart> build_scene_parts(const std::vector<ScenePart>& scen
             twist_correction() = cached->twist_correction_deg;
             m = build(s, spec);
           }
-          first = group_preload.insert_or_assign(s.group, GroupPreload{std::move(*cached), blade->e_radial, from_file})
+          first = group_preload
+                      .insert_or_assign(s.group, GroupPreload{std::move(*cached),
+                                                              blade ? blade->e_radial : Eigen::Vector3d::Zero(),
+                                                              s.row_angle, from_file})
                       .first;
         }
         PreloadState pre = first->second.state;
-        const Eigen::Vector3d axis = blade->e_axis, radial = blade->e_radial, r1 = first->second.radial;
-        const double angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
+        const RigidRotationBoundary& hub = *s.part.rotation;
+        double angle = s.row_angle - first->second.row_angle;
+        Eigen::Vector3d axis = hub.axis.normalized(), c = hub.axis_point;
+        if (blade) {
+          const Eigen::Vector3d radial = blade->e_radial, r1 = first->second.radial;
+          axis = blade->e_axis;
+          c = blade->hub_centre;
+          angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
+        }
         const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
-        const Eigen::Vector3d c = blade->hub_centre;
         for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         apply_preload(m, pre);
-        out.running_twist_error_deg = max_twist_error(spec, pre.x);
+        if (blade) out.running_twist_error_deg = max_twist_error(spec, pre.x);
         out.preload_steps = first->second.from_file ? 0 : pre.relaxation.steps;
         out.preload_from_file = first->second.from_file;
       } else {
-        m.set_rigid_rotation_velocity(blade->hub_centre, blade->e_axis, omega);
+        const RigidRotationBoundary& hub = *s.part.rotation;
+        m.set_rigid_rotation_velocity(blade ? blade->hub_centre : hub.axis_point, blade ? blade->e_axis : hub.axis,
+                                      omega);
       }
     }
   }

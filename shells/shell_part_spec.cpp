@@ -3,6 +3,7 @@
 #include "shells/mesh.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -245,6 +246,35 @@ void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
     c.fail("erosion.time_step_ratio",
            "= " + std::to_string(spec.erosion.time_step_ratio) + " is out of range (allowed [0, 1), 0 = off)");
   c.non_negative("mass_damping", spec.mass_damping);
+}
+
+std::optional<RotorFrame> rotor_frame(const ShellPartSpec& spec) {
+  if (!spec.rotation || spec.rotation->omega == 0.0) return std::nullopt;
+  RotorFrame f;
+  f.omega = spec.rotation->omega;
+  if (const auto* blade = std::get_if<FanBlade>(&spec.geometry)) {
+    f.hub_centre = blade->hub_centre;
+    f.axis = blade->e_axis.normalized();
+    f.radial = blade->e_radial.normalized();
+    f.r_tip = blade->r_tip;
+    return f;
+  }
+  f.hub_centre = spec.rotation->axis_point;
+  f.axis = spec.rotation->axis.normalized();
+  const std::vector<Eigen::Vector3d> x = generate_mesh(spec.geometry).x;
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const Eigen::Vector3d& p : x) {
+    const Eigen::Vector3d d = p - f.hub_centre;
+    f.r_tip = std::max(f.r_tip, (d - d.dot(f.axis) * f.axis).norm());
+    centroid += p;
+  }
+  centroid /= static_cast<double>(std::max<std::size_t>(x.size(), 1));
+  const Eigen::Vector3d d = centroid - f.hub_centre;
+  const Eigen::Vector3d radial = d - d.dot(f.axis) * f.axis;
+  if (radial.norm() < 1e-9 * std::max(f.r_tip, 1e-30))
+    throw std::invalid_argument("a turning part's nodes must lie off its axis (their centroid is on it)");
+  f.radial = radial.normalized();
+  return f;
 }
 
 }  // namespace foisph::shells

@@ -175,6 +175,21 @@ struct ShellPartSpec {
   double mass_damping = 0.0;  ///< alpha of a -alpha m v damping force, 1/s (>= 0)
 };
 
+/// The frame of a part turning on a hub: its centre and axis, the part's
+/// own radial direction (the turning frame's first axis, for the records
+/// in that frame) and its largest radius. A generated blade gives its
+/// stacking line and tip radius; a meshed part the direction from the axis
+/// to its nodes' centroid and its farthest node.
+struct RotorFrame {
+  Eigen::Vector3d hub_centre = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();    ///< unit
+  Eigen::Vector3d radial = Eigen::Vector3d::UnitX();  ///< unit, perpendicular to axis
+  double omega = 0.0;                                 ///< rad/s
+  double r_tip = 0.0;                                 ///< m
+};
+/// The frame of a part with a turning hub (rotation with omega != 0), else none.
+std::optional<RotorFrame> rotor_frame(const ShellPartSpec& spec);
+
 /// Check a spec against the library: throws std::invalid_argument naming
 /// the field, its value and the allowed range (the scene loader prefixes
 /// file and line).

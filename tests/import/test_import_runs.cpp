@@ -42,7 +42,8 @@ fs::path temp_dir(const std::string& name) {
 }
 
 /// Every number of `a` and `b` (walking objects and arrays) agrees to a relative
-/// `tol`; the cost of a run (timings, threads) and the text fields are left out.
+/// `tol`; the cost of a run (timings, threads), a generated blade's twist
+/// record and the text fields are left out.
 void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, const std::string& path, double tol,
                          int& compared) {
   if (a.is_number() && b.is_number()) {
@@ -51,8 +52,10 @@ void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, const
     ++compared;
   } else if (a.is_object() && b.is_object()) {
     for (const auto& [key, value] : a.items()) {
+      // The cost of a run, and the generator's own twist record (a meshed
+      // part is built as it is read, with no twist to compare).
       if (key == "wall_s" || key == "cpu_s" || key == "ns_per_particle_step" || key == "stage_seconds" ||
-          key == "threads")
+          key == "threads" || key == "running_twist_error_deg")
         continue;
       ASSERT_TRUE(b.contains(key)) << path << "." << key;
       expect_same_numbers(value, b[key], path + "." + key, tol, compared);
@@ -103,6 +106,61 @@ TEST(ImportRuns, GeneratedPlateWrittenAsMshGivesTheSameC1OnPlateFigures) {
     expect_same_numbers(generated, summary(dir / ("run_" + std::string(name))), name, 1e-12, compared);
     EXPECT_GT(compared, 10) << name;
   }
+  fs::remove_all(dir);
+}
+
+// Issue 20's blade criterion: the C5 fan (fan_bird.toml, docs/cases.md C5)
+// made coarse and short (50 mm elements, 8 plies of the same 18 mm, the bird
+// at 20 mm, 1.5 ms: the first two blades loaded) with its generated row of
+// 18 preloaded blades, and with the first blade written by `foisph export
+// --part fan_1 --msh` and read back as a meshed row (`mesh`, `count`, the
+// hub keys; the msh's "root" group on the hub). The first blade holds the
+// same doubles; the others are the file's nodes turned about the axis, where
+// the generator turns the stacking line before it lays them out, so their
+// nodes agree to rounding (1e-16 relative) and the runs are the same
+// arithmetic up to that rounding, which the contact and the composite's
+// failure can amplify. Asserted: every per-blade record and every figure of
+// the summary within 1e-9 relative (the blade impulses agree to 4e-14),
+// with at least two blades loaded.
+TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
+  const fs::path dir = temp_dir("fan_row");
+  toml::table t = toml::parse_file((kSource / "cases/scenes/fan_bird.toml").string());
+  t["run"].as_table()->insert_or_assign("end_time", 0.0015);
+  t["output"].as_table()->insert_or_assign("plots", false);
+  t["output"].as_table()->insert_or_assign("snapshot_interval", 0.0);
+  t["body"][0].as_table()->insert_or_assign("pitch", 0.02);
+  toml::table& shell = *t["shell"][0].as_table();
+  shell.erase("twist_shape");  // manufactured: the exported mesh is the blade as built
+  shell.insert_or_assign("element_size", 0.05);
+  shell.insert_or_assign("layup", toml::array{0, 90, 90, 0, 0, 90, 90, 0});
+  shell.insert_or_assign("ply_thickness", 0.00225);
+  std::ofstream(dir / "generated.toml") << t;
+  ASSERT_EQ(run("export " + (dir / "generated.toml").string() + " --part fan_1 --msh " + (dir / "fan_1.msh").string()),
+            0);
+  for (const char* key : {"generator", "element_size", "r_root", "r_tip", "chord_root", "chord_tip", "twist_rule",
+                          "design_axial_speed", "incidence", "radial"})
+    shell.erase(key);
+  shell.insert("mesh", "fan_1.msh");
+  shell.insert("mesh_units", "m");
+  std::ofstream(dir / "meshed.toml") << t;
+  const std::string options = " --threads 2 --quiet --out ";
+  for (const char* name : {"generated", "meshed"})
+    ASSERT_EQ(run("run " + (dir / (std::string(name) + ".toml")).string() + options + (dir / ("run_" + std::string(name))).string()), 0)
+        << name;
+  const nlohmann::json generated = summary(dir / "run_generated"), meshed = summary(dir / "run_meshed");
+  ASSERT_EQ(generated["shells"].size(), 18u);
+  int loaded = 0;
+  for (const auto& part : generated["shells"]) loaded += part["impulse_Ns"].get<double>() > 1.0;
+  EXPECT_GE(loaded, 2);
+  int compared = 0;
+  expect_same_numbers(generated, meshed, "summary", 1e-9, compared);
+  EXPECT_GT(compared, 100);
+  double worst = 0.0;
+  for (std::size_t k = 0; k < 18; ++k) {
+    const double a = generated["shells"][k]["impulse_Ns"].get<double>(), b = meshed["shells"][k]["impulse_Ns"].get<double>();
+    if (a > 0.0) worst = std::max(worst, std::abs(a - b) / a);
+  }
+  std::cout << "blade impulses: largest relative difference " << worst << " (" << loaded << " blades loaded)\n";
   fs::remove_all(dir);
 }
 

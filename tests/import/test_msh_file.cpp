@@ -189,6 +189,11 @@ thickness = "1 mm"
   EXPECT_NE(error("mesh_units = \"mm\"\nclamp = [\"rim\"]\n").find("'rim' is not a physical group"), std::string::npos);
   EXPECT_NE(error("mesh_units = \"mm\"\nelement_size = \"1 mm\"\n").find("element_size"), std::string::npos);
   EXPECT_NE(error("mesh_units = \"km\"\n").find("mesh_units"), std::string::npos);
+  // A meshed part on a turning hub needs its hub nodes as a group "root"
+  // (tri.msh has "edge"), and the hub keys mean nothing without omega.
+  EXPECT_NE(error("mesh_units = \"mm\"\nomega = 100.0\n").find("physical group \"root\""), std::string::npos);
+  EXPECT_NE(error("mesh_units = \"mm\"\ncount = 3\n").find("needs omega != 0"), std::string::npos);
+  EXPECT_NE(error("mesh_units = \"mm\"\nomega = 100.0\nradial = [1, 0, 0]\n").find("radial"), std::string::npos);
   const auto scene = foisph::cases::load_scene_from_string(head + "mesh_units = \"mm\"\nclamp = [\"edge\"]\n",
                                                            (dir / "s.toml").string());
   ASSERT_EQ(scene.shells.size(), 1u);
