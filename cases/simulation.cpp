@@ -254,7 +254,8 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
                      w.shape == "box" && w.treatment == "particles" ? Vec3::Zero() : to_vec(w.normal).normalized(),
                      w.pressure_disc_radius});
   // Boundary-particle walls on the lattice of the first body (a [[contact]]
-  // never names one), layers for its initial smoothing length.
+  // never names one), layers for its initial smoothing length, each wall
+  // particle with the rest density of the fluid it starts beside.
   const sph::PeriodicBox periodic_box =
       scene_.run.periodic.empty() ? sph::PeriodicBox{}
                                   : sph::PeriodicBox(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max),

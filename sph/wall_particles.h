@@ -40,7 +40,7 @@ struct WallParticles {
 
   // fixed, per particle
   std::vector<Vec3> x;
-  std::vector<double> m, h;           ///< mass (rho0 x lattice cell), smoothing length
+  std::vector<double> m, h;           ///< mass (rest density x lattice cell), smoothing length
   std::vector<std::uint16_t> wall;    ///< index into walls
   std::vector<Vec3> v_wall, a_wall;   ///< the wall's prescribed motion
   std::vector<std::uint8_t> no_slip;  ///< 1 for a no-slip wall
