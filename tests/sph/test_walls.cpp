@@ -380,9 +380,11 @@ TEST(Walls, NoSlipDragsAndFreeSlipDoesNot) {
     BlockOnWall s(slip, Vec3(U, 0.0, 0.0));
     RateWorkspace workspace;
     evaluate(s.P, s.list, s.walls, materials, workspace);
-    for (std::size_t w = 0; w < s.walls.size(); ++w)
-      if (!s.list.fluid_near_wall(w).empty() && slip == WallSlip::NoSlip)
+    for (std::size_t w = 0; w < s.walls.size(); ++w) {
+      if (!s.list.fluid_near_wall(w).empty() && slip == WallSlip::NoSlip) {
         EXPECT_NEAR((s.walls.v_viscous[w] - Vec3(-U, 0.0, 0.0)).norm(), 0.0, 1e-12 * U);
+      }
+    }
     double fluid_x = 0.0;
     for (std::size_t i = 0; i < s.P.size(); ++i) fluid_x += s.P.m[i] * s.P.a[i].x();
     drag[slip == WallSlip::FreeSlip] = fluid_x;
