@@ -140,7 +140,8 @@ TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
 }
 
 // C6 at 0.2 and 0.6 m above the root, the probe "inlet" (the rule
-// splitter radius 0.663 m, plane 0.25 m behind the hub centre).
+// splitter radius 0.663 m, plane 0.25 m behind the hub centre), one run per
+// test (each about 6 minutes on 2 cores).
 //
 // Estimate: at 0.2 m (r = 0.62 m) the sphere (radius 34 mm) lies wholly
 // inside the splitter radius. A fragment the blades carry to their full
@@ -151,27 +152,33 @@ TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
 // 0.6 m (r = 1.02 m) the sphere lies wholly outside it, and the turning
 // blades throw ice outwards, never inwards: at most 5% of what crosses
 // enters the core (the source: "negligible above" 0.4 m).
-TEST(FanLong, C6CoreFractionFallsFromInsideToOutsideTheSplitter) {
-  const auto core_fraction = [](const json& s) {
-    const json& p = s["ingestion_probes"]["inlet"];
-    const double core = p["core_kg"].get<double>(), bypass = p["bypass_kg"].get<double>();
-    return core / std::max(core + bypass, 1e-30);
-  };
-  const fs::path low = kRuns / "c6_h020", high = kRuns / "c6_h060";
-  ASSERT_EQ(foisph_run("fan_hail.toml", low, {}), 0);
-  ASSERT_EQ(foisph_run("fan_hail.toml", high,
-                       {"body.hail_a.position=[1.0045, 0.17712, -0.09738]",
-                        "body.hail_b.position=[-0.98524, -0.264, -0.09738]"}),
-            0);
-  const json a = summary_of(low), b = summary_of(high);
-  expect_sound_run(a);
-  expect_sound_run(b);
-  const double crossed = a["ingestion_probes"]["inlet"]["core_kg"].get<double>() +
-                         a["ingestion_probes"]["inlet"]["bypass_kg"].get<double>();
-  EXPECT_GT(crossed, 0.1 * 0.294) << "at least a tenth of the two spheres' 0.294 kg must reach the plane";
-  std::cout << "C6 core fraction: 0.2 m " << core_fraction(a) << ", 0.6 m " << core_fraction(b) << "\n";
-  EXPECT_GT(core_fraction(a), 0.5);
-  EXPECT_LT(core_fraction(b), 0.05);
+double c6_core_fraction(const fs::path& out, const std::vector<std::string>& sets) {
+  EXPECT_EQ(foisph_run("fan_hail.toml", out, sets), 0);
+  const json s = summary_of(out);
+  expect_sound_run(s);
+  const json& p = s["ingestion_probes"]["inlet"];
+  const double core = p["core_kg"].get<double>(), bypass = p["bypass_kg"].get<double>();
+  std::cout << out.filename().string() << ": " << core + bypass << " kg crossed the plane\n";
+  return core / std::max(core + bypass, 1e-30);
+}
+
+// At 0.2 m at least a tenth of the two spheres' 0.294 kg must reach the
+// plane by 4 ms (at 0.6 m the ice flung outward reaches it later: 1.5 g by
+// 4 ms, docs/fragments).
+TEST(FanLong, C6CoreFractionInsideTheSplitterAt02m) {
+  const double fraction = c6_core_fraction(kRuns / "c6_h020", {});
+  const json p = summary_of(kRuns / "c6_h020")["ingestion_probes"]["inlet"];
+  EXPECT_GT(p["core_kg"].get<double>() + p["bypass_kg"].get<double>(), 0.1 * 0.294);
+  std::cout << "C6 core fraction at 0.2 m: " << fraction << "\n";
+  EXPECT_GT(fraction, 0.5);
+}
+
+TEST(FanLong, C6CoreFractionOutsideTheSplitterAt06m) {
+  const double fraction = c6_core_fraction(
+      kRuns / "c6_h060",
+      {"body.hail_a.position=[1.0045, 0.17712, -0.09738]", "body.hail_b.position=[-0.98524, -0.264, -0.09738]"});
+  std::cout << "C6 core fraction at 0.6 m: " << fraction << "\n";
+  EXPECT_LT(fraction, 0.05);
 }
 
 }  // namespace
