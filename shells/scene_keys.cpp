@@ -177,6 +177,10 @@ std::vector<ScenePart> blade_row(const ScenePart& s, int count) {
       b.group = s.part.name;
       b.part.name = s.part.name + "_" + std::to_string(k + 1);
       b.row_angle = 2.0 * std::numbers::pi * k / count;
+      if (k == 0) {  // the file's own part, its nodes as read
+        row.push_back(std::move(b));
+        continue;
+      }
       const Eigen::Matrix3d turn = Eigen::AngleAxisd(b.row_angle, hub.axis.normalized()).toRotationMatrix();
       for (Eigen::Vector3d& x : std::get<MeshedSurface>(b.part.geometry).x)
         x = hub.axis_point + turn * (x - hub.axis_point);
