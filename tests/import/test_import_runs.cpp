@@ -113,7 +113,7 @@ TEST(ImportRuns, GeneratedPlateWrittenAsMshGivesTheSameC1OnPlateFigures) {
 // made coarse and short (50 mm elements, 8 plies of the same 18 mm, the bird
 // at 20 mm, 1.5 ms: the first two blades loaded) with its generated row of
 // 18 preloaded blades, and with the first blade written by `foisph export
-// --part fan_1 --msh` and read back as a meshed row (`mesh`, `count`, the
+// --part fan_1 --msh` (ASCII and binary) and read back as a meshed row (`mesh`, `count`, the
 // hub keys; the msh's "root" group on the hub). The first blade holds the
 // same doubles; the others are the file's nodes turned about the axis, where
 // the generator turns the stacking line before it lays them out, so their
@@ -135,32 +135,39 @@ TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
   shell.insert_or_assign("layup", toml::array{0, 90, 90, 0, 0, 90, 90, 0});
   shell.insert_or_assign("ply_thickness", 0.00225);
   std::ofstream(dir / "generated.toml") << t;
-  ASSERT_EQ(run("export " + (dir / "generated.toml").string() + " --part fan_1 --msh " + (dir / "fan_1.msh").string()),
+  const std::string generated_scene = (dir / "generated.toml").string();
+  ASSERT_EQ(run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_ascii.msh").string()), 0);
+  ASSERT_EQ(run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_binary.msh").string() + " --binary"),
             0);
   for (const char* key : {"generator", "element_size", "r_root", "r_tip", "chord_root", "chord_tip", "twist_rule",
                           "design_axial_speed", "incidence", "radial"})
     shell.erase(key);
-  shell.insert("mesh", "fan_1.msh");
   shell.insert("mesh_units", "m");
-  std::ofstream(dir / "meshed.toml") << t;
+  for (const char* encoding : {"ascii", "binary"}) {
+    shell.insert_or_assign("mesh", "fan_1_" + std::string(encoding) + ".msh");
+    std::ofstream(dir / ("meshed_" + std::string(encoding) + ".toml")) << t;
+  }
   const std::string options = " --threads 2 --quiet --out ";
-  for (const char* name : {"generated", "meshed"})
+  for (const char* name : {"generated", "meshed_ascii", "meshed_binary"})
     ASSERT_EQ(run("run " + (dir / (std::string(name) + ".toml")).string() + options + (dir / ("run_" + std::string(name))).string()), 0)
         << name;
-  const nlohmann::json generated = summary(dir / "run_generated"), meshed = summary(dir / "run_meshed");
+  const nlohmann::json generated = summary(dir / "run_generated");
   ASSERT_EQ(generated["shells"].size(), 18u);
   int loaded = 0;
   for (const auto& part : generated["shells"]) loaded += part["impulse_Ns"].get<double>() > 1.0;
   EXPECT_GE(loaded, 2);
-  int compared = 0;
-  expect_same_numbers(generated, meshed, "summary", 1e-9, compared);
-  EXPECT_GT(compared, 100);
-  double worst = 0.0;
-  for (std::size_t k = 0; k < 18; ++k) {
-    const double a = generated["shells"][k]["impulse_Ns"].get<double>(), b = meshed["shells"][k]["impulse_Ns"].get<double>();
-    if (a > 0.0) worst = std::max(worst, std::abs(a - b) / a);
+  for (const char* name : {"meshed_ascii", "meshed_binary"}) {
+    const nlohmann::json meshed = summary(dir / ("run_" + std::string(name)));
+    int compared = 0;
+    expect_same_numbers(generated, meshed, name, 1e-9, compared);
+    EXPECT_GT(compared, 100);
+    double worst = 0.0;
+    for (std::size_t k = 0; k < 18; ++k) {
+      const double a = generated["shells"][k]["impulse_Ns"].get<double>(), b = meshed["shells"][k]["impulse_Ns"].get<double>();
+      if (a > 0.0) worst = std::max(worst, std::abs(a - b) / a);
+    }
+    std::cout << name << ": blade impulses within " << worst << " relative (" << loaded << " blades loaded)\n";
   }
-  std::cout << "blade impulses: largest relative difference " << worst << " (" << loaded << " blades loaded)\n";
   fs::remove_all(dir);
 }
 
