@@ -135,25 +135,24 @@ std::vector<BuiltScenePart> build_scene_parts(const std::vector<ScenePart>& scen
                       .first;
         }
         PreloadState pre = first->second.state;
+        // The hub (a generated blade's is its hub_centre and e_axis); a
+        // generated copy carries its turn in its radial, a meshed one in row_angle.
         const RigidRotationBoundary& hub = *s.part.rotation;
+        const Eigen::Vector3d& axis = hub.axis;
         double angle = s.row_angle - first->second.row_angle;
-        Eigen::Vector3d axis = hub.axis.normalized(), c = hub.axis_point;
         if (blade) {
           const Eigen::Vector3d radial = blade->e_radial, r1 = first->second.radial;
-          axis = blade->e_axis;
-          c = blade->hub_centre;
           angle = std::atan2(r1.cross(radial).dot(axis), r1.dot(radial));
         }
-        const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();
+        const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle, axis).toRotationMatrix();  // axis: a unit vector (scene_keys)
+        const Eigen::Vector3d& c = hub.axis_point;
         for (Eigen::Vector3d& x : pre.x) x = c + turn * (x - c);
         apply_preload(m, pre);
         if (blade) out.running_twist_error_deg = max_twist_error(spec, pre.x);
         out.preload_steps = first->second.from_file ? 0 : pre.relaxation.steps;
         out.preload_from_file = first->second.from_file;
       } else {
-        const RigidRotationBoundary& hub = *s.part.rotation;
-        m.set_rigid_rotation_velocity(blade ? blade->hub_centre : hub.axis_point, blade ? blade->e_axis : hub.axis,
-                                      omega);
+        m.set_rigid_rotation_velocity(s.part.rotation->axis_point, s.part.rotation->axis, omega);
       }
     }
   }
