@@ -35,6 +35,15 @@ class CellList {
   /// distinct neighbour cells).
   template <class F>
   void for_each_candidate(const Eigen::Vector3d& xi, F&& f) const {
+    for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
+      for (std::uint32_t k = begin; k < end; ++k) f(sorted_points_[k]);
+    });
+  }
+
+  /// The same candidates as ranges [begin, end) of sorted positions (points
+  /// order()[begin..end)), one per cell, in increasing cell index.
+  template <class F>
+  void for_each_candidate_range(const Eigen::Vector3d& xi, F&& f) const {
     const Eigen::Array3i c = cell_coords(xi);
     std::array<int, 3> cx, cy, cz;
     const int nx = neighbour_cells(c.x(), 0, cx), ny = neighbour_cells(c.y(), 1, cy),
@@ -43,7 +52,7 @@ class CellList {
       for (int ky = 0; ky < ny; ++ky)
         for (int kx = 0; kx < nx; ++kx) {
           const std::size_t cell = linear_index(cx[kx], cy[ky], cz[kz]);
-          for (std::uint32_t k = cell_start_[cell]; k < cell_start_[cell + 1]; ++k) f(sorted_points_[k]);
+          if (cell_start_[cell] < cell_start_[cell + 1]) f(cell_start_[cell], cell_start_[cell + 1]);
         }
   }
 

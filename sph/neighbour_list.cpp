@@ -68,19 +68,30 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
   std::vector<std::vector<std::uint32_t>> block_indices(n_blocks);
   std::vector<std::uint32_t> counts(n, 0);
   const bool periodic = box.any();
+  const std::vector<std::uint32_t>& sorted = cells.order();
 #pragma omp parallel for schedule(dynamic, 4)
   for (std::size_t b = 0; b < n_blocks; ++b) {
     std::vector<std::uint32_t>& out = block_indices[b];
     out.reserve(kBlock * 96);
+    std::vector<std::uint32_t> found;  // this point's neighbours, written without a branch per candidate
     for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
       const Vec3 xi = queries[i];
-      const std::size_t before = out.size();
-      cells.for_each_candidate(xi, [&](std::uint32_t j) {
-        const Vec3 d = from[j] - xi;
-        if ((!exclude_self || j != i) && (periodic ? box.minimum_image(d) : d).squaredNorm() < radius2)
-          out.push_back(j);
+      std::size_t n_candidates = 0;
+      cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) { n_candidates += end - begin; });
+      if (found.size() < n_candidates) found.resize(n_candidates);
+      std::uint32_t* dst = found.data();
+      std::size_t n_found = 0;
+      cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
+        for (std::uint32_t k = begin; k < end; ++k) {
+          const std::uint32_t j = sorted[k];
+          Vec3 d = from[j] - xi;
+          if (periodic) d = box.minimum_image(d);
+          dst[n_found] = j;
+          n_found += (d.squaredNorm() < radius2) & (!exclude_self || j != i);
+        }
       });
-      counts[i] = static_cast<std::uint32_t>(out.size() - before);
+      out.insert(out.end(), dst, dst + n_found);
+      counts[i] = static_cast<std::uint32_t>(n_found);
     }
   }
   offsets.assign(n + 1, 0);

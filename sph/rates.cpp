@@ -113,6 +113,185 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
   return true;
 }
 
+/// A fluid particle's sums over its fluid neighbours (force_pass).
+struct FluidSums {
+  Vec3 acc = Vec3::Zero();
+  Mat3 L = Mat3::Zero();  ///< velocity gradient (viscous kernel only)
+  double de = 0.0, div = 0.0, div_interface = 0.0, heating = 0.0;
+};
+
+/// The sums of force_pass (below) for a particle whose neighbours are all
+/// of its own material, written for SIMD. First the candidates inside the
+/// support are compacted into `within` (one scalar pass, no branch per
+/// candidate: a store and a conditional count); then one `omp simd` loop
+/// evaluates the pairs of that list in batches, in plain doubles, with the
+/// kernel's two pieces and the viscosity's approaching test as selects and
+/// the neighbour data gathered by index. Profile (C1 4 mm bird, impact
+/// phase, one core): the masked lanes of candidates outside the support
+/// cost as much as the pairs themselves, hence the compaction; 256-bit
+/// vectors beat 512-bit ones on the Zen 3/4 cores this was measured on
+/// (sph/CMakeLists.txt). The sums add in a fixed order for a given
+/// neighbour list (the SIMD lanes are fixed), so the result does not depend
+/// on the thread count; it differs from the one-pair-at-a-time order of
+/// mixed_material_sums by rounding only.
+template <bool Viscous, bool Periodic>
+inline void same_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
+                               const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,
+                               std::vector<std::uint32_t>& within, FluidSums& out) {
+  const double* X = P.x.front().data();
+  const double* V = P.v.front().data();
+  const double* H = P.h.data();
+  const double* C = P.c.data();
+  const double* R = P.rho.data();
+  const double* M = P.m.data();
+  const double* PR2 = W.p_over_rho2.data();
+  const double* VOL = W.volume.data();
+  const double* SR2 = Viscous ? W.S_over_rho2.front().data() : nullptr;
+  const double xi = X[3 * i], yi = X[3 * i + 1], zi = X[3 * i + 2];
+  const double ui = V[3 * i], vi = V[3 * i + 1], wi = V[3 * i + 2];
+  const double hi = H[i], ci = C[i], rho_i = R[i], pr2_i = PR2[i];
+  const std::uint16_t mat = P.material[i];
+  const double av_a = K.av_a[mat], av_b = K.av_b[mat];
+  const double* Si = Viscous ? SR2 + 9 * i : nullptr;
+  const double s0 = Viscous ? Si[0] : 0, s1 = Viscous ? Si[1] : 0, s2 = Viscous ? Si[2] : 0;
+  const double s3 = Viscous ? Si[3] : 0, s4 = Viscous ? Si[4] : 0, s5 = Viscous ? Si[5] : 0;
+  const double s6 = Viscous ? Si[6] : 0, s7 = Viscous ? Si[7] : 0, s8 = Viscous ? Si[8] : 0;
+  // Minimum image as d - L round(d / L), with 1/L = 0 on the axes that do
+  // not wrap (round(0) = 0 leaves d exactly as it is).
+  const double lx = box.length()[0], ly = box.length()[1], lz = box.length()[2];
+  const double wx = box.periodic(0) ? 1.0 / lx : 0.0, wy = box.periodic(1) ? 1.0 / ly : 0.0,
+               wz = box.periodic(2) ? 1.0 / lz : 0.0;
+  constexpr double kNorm = Kernel3D::kNorm, kSupport = Kernel3D::kSupport;
+  // The candidates inside the support, compacted without a branch: the
+  // pair loop below then spends no lanes on pairs that add zeros.
+  if (within.size() < candidates.size()) within.resize(candidates.size());
+  std::uint32_t* nb = within.data();
+  std::size_t count = 0;
+  for (const std::uint32_t j : candidates) {
+    double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
+    if constexpr (Periodic) {
+      dx -= lx * std::nearbyint(dx * wx);
+      dy -= ly * std::nearbyint(dy * wy);
+      dz -= lz * std::nearbyint(dz * wz);
+    }
+    const double support = kSupport * 0.5 * (hi + H[j]);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    nb[count] = j;
+    count += (r2 < support * support) & (r2 > 0.0);
+  }
+  double ax = 0, ay = 0, az = 0, de = 0, div = 0, heating = 0;
+  double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
+#pragma omp simd reduction(+ : ax, ay, az, de, div, heating, L0, L1, L2, L3, L4, L5, L6, L7, L8)
+  for (std::size_t k = 0; k < count; ++k) {
+    const std::size_t j = nb[k];
+    double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
+    if constexpr (Periodic) {
+      dx -= lx * std::nearbyint(dx * wx);
+      dy -= ly * std::nearbyint(dy * wy);
+      dz -= lz * std::nearbyint(dz * wz);
+    }
+    const double h = 0.5 * (hi + H[j]);
+    const double r2 = dx * dx + dy * dy + dz * dz;
+    // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
+    const double r = std::sqrt(r2);
+    const double inv_h = 1.0 / h;
+    const double q = r * inv_h;
+    const double t = 2.0 - q;
+    const double s = kNorm * (inv_h * inv_h) * (inv_h * inv_h);
+    const double dwdr = q < 1.0 ? s * (-3.0 * q + 2.25 * q * q) : s * (-0.75 * t * t);
+    const double f = dwdr / r;
+    const double gx = f * dx, gy = f * dy, gz = f * dz;
+    const double du = ui - V[3 * j], dv = vi - V[3 * j + 1], dw = wi - V[3 * j + 2];
+    // Monaghan (Eq. 54): mu = 0, so Pi = 0, for separating pairs.
+    const double vr = du * dx + dv * dy + dw * dz;
+    const double mu = h * (vr < 0.0 ? vr : 0.0) / (r2 + 0.01 * h * h);
+    const double Pi = (-av_a * (0.5 * (ci + C[j])) * mu + av_b * mu * mu) / (0.5 * (rho_i + R[j]));
+    const double vg = du * gx + dv * gy + dw * gz;
+    const double mj = M[j];
+    heating += 0.5 * mj * Pi * vg;
+    const double T = -(pr2_i + PR2[j] + Pi);
+    double tx = T * gx, ty = T * gy, tz = T * gz;
+    if constexpr (Viscous) {
+      const std::size_t sj = 9 * j;  // S_j/rho_j^2, column-major
+      tx += (s0 + SR2[sj]) * gx + (s3 + SR2[sj + 3]) * gy + (s6 + SR2[sj + 6]) * gz;
+      ty += (s1 + SR2[sj + 1]) * gx + (s4 + SR2[sj + 4]) * gy + (s7 + SR2[sj + 7]) * gz;
+      tz += (s2 + SR2[sj + 2]) * gx + (s5 + SR2[sj + 5]) * gy + (s8 + SR2[sj + 8]) * gz;
+      const double vol = VOL[j];
+      // L -= (vol dv) grad^T, column-major.
+      L0 -= vol * du * gx, L1 -= vol * dv * gx, L2 -= vol * dw * gx;
+      L3 -= vol * du * gy, L4 -= vol * dv * gy, L5 -= vol * dw * gy;
+      L6 -= vol * du * gz, L7 -= vol * dv * gz, L8 -= vol * dw * gz;
+    } else {
+      div += VOL[j] * vg;
+    }
+    ax += mj * tx, ay += mj * ty, az += mj * tz;
+    de -= 0.5 * mj * (du * tx + dv * ty + dw * tz);
+  }
+  out.acc = Vec3(ax, ay, az);
+  out.de = de, out.div = div, out.heating = heating;
+  if constexpr (Viscous) out.L << L0, L3, L6, L1, L4, L7, L2, L5, L8;
+}
+
+/// The same sums one pair at a time for a particle with neighbours of
+/// another material: same-material pairs as in same_material_sums,
+/// interface pairs in the multiphase form (force_pass).
+template <bool Viscous, bool Periodic>
+inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
+                                const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,
+                                FluidSums& out) {
+  const double* pr2 = W.p_over_rho2.data();
+  const double* volume = W.volume.data();
+  const double hi = P.h[i], rho_i = P.rho[i], z_i = rho_i * P.c[i];
+  const std::uint16_t mat_i = P.material[i];
+  const Vec3 xi = P.x[i], vi = P.v[i];
+  Vec3 acc = Vec3::Zero();
+  Mat3 L = Mat3::Zero();
+  double de = 0.0, div = 0.0, div_interface = 0.0, heating = 0.0;
+  for (const std::uint32_t j : candidates) {
+    Vec3 dx = xi - P.x[j];
+    if constexpr (Periodic) dx = box.minimum_image(dx);
+    const double h = 0.5 * (hi + P.h[j]);
+    const double f = gradient_factor(dx.squaredNorm(), h);
+    if (f == 0.0) continue;
+    const Vec3 grad = f * dx;
+    const Vec3 dv = vi - P.v[j];
+    const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
+    if (Pi != 0.0) heating += 0.5 * P.m[j] * Pi * dv.dot(grad);
+    if constexpr (Viscous) {
+      L.noalias() -= (volume[j] * dv) * grad.transpose();
+    } else {
+      div += volume[j] * dv.dot(grad);
+    }
+    if (P.material[j] == mat_i) [[likely]] {
+      Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
+      if constexpr (Viscous) Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
+      acc += P.m[j] * Tg;
+      de -= 0.5 * P.m[j] * dv.dot(Tg);
+    } else {
+      const double rho_j = P.rho[j], z_j = rho_j * P.c[j];
+      const double z_sum = z_i + z_j;
+      // Interface pair (see above); equal shares if neither side has an
+      // impedance (no sound-speed floor and c = 0 on both).
+      const double share = z_sum > 0.0 ? z_j / z_sum : 0.5;  // s_ij
+      const double p_star = z_sum > 0.0 ? (z_j * P.p[i] + z_i * P.p[j]) / z_sum : 0.5 * (P.p[i] + P.p[j]);
+      const double rr = 1.0 / (rho_i * rho_j);
+      Vec3 Tg = -(2.0 * p_star * rr + Pi) * grad;
+      Vec3 Sg_i = Vec3::Zero();  // S_i/(rho_i rho_j) g
+      if constexpr (Viscous) {
+        Sg_i.noalias() = rr * (P.S[i] * grad);
+        Tg.noalias() += Sg_i + rr * (P.S[j] * grad);
+      }
+      const double vg = dv.dot(grad);
+      acc += P.m[j] * Tg;
+      de += P.m[j] * ((2.0 * share * P.p[i] * rr + 0.5 * Pi) * vg - dv.dot(Sg_i));
+      div_interface += (2.0 * share - 1.0) * volume[j] * vg;
+    }
+  }
+  out.acc = acc;
+  out.L = L;
+  out.de = de, out.div = div, out.div_interface = div_interface, out.heating = heating;
+}
+
 /// Momentum, energy and continuity in one pass (Eq. 52, Eq. 53 and its
 /// energy companion) with T_ij = sigma_i/rho_i^2 + sigma_j/rho_j^2 - Pi_ij I,
 /// sigma = -p I + S, for pairs of one material:
@@ -176,91 +355,61 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
 /// -(m_w/rho_w) (v_i - v_w) (x) g to the velocity gradient of S_i only.
 template <bool Viscous, bool Periodic, class Neighbours>
 void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours,
-                const WallParticles* walls) {
+                const WallParticles* walls, bool single_material) {
   const std::size_t n = P.size();
-  const double* pr2 = W.p_over_rho2.data();
-  const double* volume = W.volume.data();
   const PeriodicBox& box = neighbours.box();
-#pragma omp parallel for schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    Vec3 acc = Vec3::Zero();
-    Mat3 L = Mat3::Zero();
-    double de = 0.0, div = 0.0, div_interface = 0.0, heating = 0.0;
-    const double hi = P.h[i], rho_i = P.rho[i], z_i = rho_i * P.c[i];
-    const std::uint16_t mat_i = P.material[i];
-    const Vec3 xi = P.x[i], vi = P.v[i];
-    for (const std::uint32_t j : neighbours(i)) {
-      Vec3 dx = xi - P.x[j];
-      if constexpr (Periodic) dx = box.minimum_image(dx);
-      const double h = 0.5 * (hi + P.h[j]);
-      const double f = gradient_factor(dx.squaredNorm(), h);
-      if (f == 0.0) continue;
-      const Vec3 grad = f * dx;
-      const Vec3 dv = vi - P.v[j];
-      const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
-      if (Pi != 0.0) heating += 0.5 * P.m[j] * Pi * dv.dot(grad);
-      if constexpr (Viscous) {
-        L.noalias() -= (volume[j] * dv) * grad.transpose();
-      } else {
-        div += volume[j] * dv.dot(grad);
-      }
-      if (P.material[j] == mat_i) [[likely]] {
-        Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
-        if constexpr (Viscous) Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
-        acc += P.m[j] * Tg;
-        de -= 0.5 * P.m[j] * dv.dot(Tg);
-      } else {
-        const double rho_j = P.rho[j], z_j = rho_j * P.c[j];
-        const double z_sum = z_i + z_j;
-        // Interface pair (see above); equal shares if neither side has an
-        // impedance (no sound-speed floor and c = 0 on both).
-        const double share = z_sum > 0.0 ? z_j / z_sum : 0.5;  // s_ij
-        const double p_star = z_sum > 0.0 ? (z_j * P.p[i] + z_i * P.p[j]) / z_sum : 0.5 * (P.p[i] + P.p[j]);
-        const double rr = 1.0 / (rho_i * rho_j);
-        Vec3 Tg = -(2.0 * p_star * rr + Pi) * grad;
-        Vec3 Sg_i = Vec3::Zero();  // S_i/(rho_i rho_j) g
-        if constexpr (Viscous) {
-          Sg_i.noalias() = rr * (P.S[i] * grad);
-          Tg.noalias() += Sg_i + rr * (P.S[j] * grad);
-        }
-        const double vg = dv.dot(grad);
-        acc += P.m[j] * Tg;
-        de += P.m[j] * ((2.0 * share * P.p[i] * rr + 0.5 * Pi) * vg - dv.dot(Sg_i));
-        div_interface += (2.0 * share - 1.0) * volume[j] * vg;
-      }
-    }
-    double div_wall = 0.0;
-    Mat3 L_wall = Mat3::Zero();
-    if (walls) {
-      const WallParticles& B = *walls;
-      for (const std::uint32_t w : neighbours.walls(i)) {
-        WallPair q;
-        if (!wall_pair<Viscous, Periodic>(P, K, W, B, box, i, w, q)) continue;
-        const Vec3 dv_wall = vi - B.v_wall[w];
-        acc += B.m[w] * q.Tg;
-        de -= B.m[w] * dv_wall.dot(q.Tg);
-        if (q.Pi != 0.0) heating += B.m[w] * q.Pi * dv_wall.dot(q.grad);
-        div_wall += W.wall_volume[w] * dv_wall.dot(q.grad);
-        if constexpr (Viscous) {
-          if (B.no_slip[w]) L_wall.noalias() -= (W.wall_volume[w] * q.dv_viscous) * q.grad.transpose();
-        }
-      }
-    }
-    P.a[i] = acc;
-    P.de[i] = de;
-    W.viscous_heating[i] = heating;
-    if constexpr (Viscous) {
-      P.drho[i] = P.rho[i] * (div_interface - L.trace());
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> within;  // per thread: a particle's neighbours inside the support
+#pragma omp for schedule(static)
+    for (std::size_t i = 0; i < n; ++i) {
+      const Vec3 vi = P.v[i];
+      const auto candidates = neighbours(i);
+      const std::uint16_t mat_i = P.material[i];
+      const bool one_material = single_material || std::all_of(candidates.begin(), candidates.end(),
+                                                               [&](std::uint32_t j) { return P.material[j] == mat_i; });
+      FluidSums sums;
+      if (one_material)
+        same_material_sums<Viscous, Periodic>(P, K, W, box, i, candidates, within, sums);
+      else
+        mixed_material_sums<Viscous, Periodic>(P, K, W, box, i, candidates, sums);
+      Vec3 acc = sums.acc;
+      Mat3 L = sums.L;
+      double de = sums.de, heating = sums.heating;
+      const double div = sums.div, div_interface = sums.div_interface;
+      double div_wall = 0.0;
+      Mat3 L_wall = Mat3::Zero();
       if (walls) {
-        P.drho[i] += P.rho[i] * div_wall;
-        L += L_wall;
+        const WallParticles& B = *walls;
+        for (const std::uint32_t w : neighbours.walls(i)) {
+          WallPair q;
+          if (!wall_pair<Viscous, Periodic>(P, K, W, B, box, i, w, q)) continue;
+          const Vec3 dv_wall = vi - B.v_wall[w];
+          acc += B.m[w] * q.Tg;
+          de -= B.m[w] * dv_wall.dot(q.Tg);
+          if (q.Pi != 0.0) heating += B.m[w] * q.Pi * dv_wall.dot(q.grad);
+          div_wall += W.wall_volume[w] * dv_wall.dot(q.grad);
+          if constexpr (Viscous) {
+            if (B.no_slip[w]) L_wall.noalias() -= (W.wall_volume[w] * q.dv_viscous) * q.grad.transpose();
+          }
+        }
       }
-      const double mu = K.viscosity[P.material[i]];
-      const Mat3 D = 0.5 * (L + L.transpose());
-      W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
-    } else {
-      P.drho[i] = P.rho[i] * (div + div_interface);
-      if (walls) P.drho[i] += P.rho[i] * div_wall;
+      P.a[i] = acc;
+      P.de[i] = de;
+      W.viscous_heating[i] = heating;
+      if constexpr (Viscous) {
+        P.drho[i] = P.rho[i] * (div_interface - L.trace());
+        if (walls) {
+          P.drho[i] += P.rho[i] * div_wall;
+          L += L_wall;
+        }
+        const double mu = K.viscosity[P.material[i]];
+        const Mat3 D = 0.5 * (L + L.transpose());
+        W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
+      } else {
+        P.drho[i] = P.rho[i] * (div + div_interface);
+        if (walls) P.drho[i] += P.rho[i] * div_wall;
+      }
     }
   }
 }
@@ -290,7 +439,9 @@ void wall_force_pass(const ParticleSet& P, const PairConstants& K, const RateWor
 template <bool Viscous, bool Periodic, class Neighbours>
 void pair_passes(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const Neighbours& neighbours,
                  WallParticles* walls) {
-  force_pass<Viscous, Periodic>(P, K, W, neighbours, walls);
+  const bool single_material =
+      std::all_of(P.material.begin(), P.material.end(), [&](std::uint16_t m) { return m == P.material.front(); });
+  force_pass<Viscous, Periodic>(P, K, W, neighbours, walls, single_material);
   if (walls) wall_force_pass<Viscous, Periodic>(P, K, W, neighbours, *walls);
 }
 
