@@ -1,12 +1,16 @@
-// Micro-benchmark of one explicit step of the C1 bird (docs/cases.md C1) at a
-// given pitch: particle-steps per second and bytes per particle. The full
-// cost table of the README comes from bench/c1_cost.sh (whole runs).
+// Micro-benchmarks of one explicit step: the C1 bird (docs/cases.md C1) at a
+// given pitch (particle-steps per second) and the shell element loop of the
+// bird on the composite plate (element-ply-points per second). The README's
+// table of whole runs comes from bench/compare.sh.
 #include <benchmark/benchmark.h>
 #include <omp.h>
+
+#include <chrono>
 
 #include <string>
 
 #include "cases/scene_loader.h"
+#include "cases/shell_stage.h"
 #include "cases/simulation.h"
 
 namespace {
@@ -29,7 +33,33 @@ void BM_C1Step(benchmark::State& state) {
   state.counters["neighbour_pairs_per_particle"] = static_cast<double>(sim.summary()["neighbour_pairs"]) / n;
 }
 
+/// The shell element loop of the bird on the composite plate
+/// (cases/scenes/bird_plate_composite.toml) in the impact phase: element-
+/// ply-points per second of the shells stage alone (elements x plies x
+/// in-plane points, per second of that stage's wall time).
+void BM_ShellStep(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate_composite.toml");
+  foisph::cases::Simulation sim(scene);
+  while (sim.time() < 0.1e-3) sim.step();
+  double points = 0.0;
+  for (const auto& part : sim.shells()->parts())
+    for (int e = 0; e < part.n_elements(); ++e)
+      points += static_cast<double>(part.n_layers(part.element_section(e)) * part.n_inplane_points());
+  const double before = sim.stage_seconds("shells");
+  const auto start = std::chrono::steady_clock::now();
+  for (auto _ : state) sim.step();
+  const double step_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double shell_seconds = sim.stage_seconds("shells") - before;
+  const double point_steps = points * static_cast<double>(state.iterations());
+  state.counters["element_ply_points"] = points;
+  state.counters["element_ply_points_per_s"] = point_steps / shell_seconds;
+  state.counters["ns_per_element_ply_point"] = 1e9 * shell_seconds / point_steps;
+  state.counters["shell_share_of_step"] = shell_seconds / step_seconds;
+}
+
 }  // namespace
 
 BENCHMARK(BM_C1Step)->Args({8, 1})->Args({8, 2})->Args({4, 1})->Args({4, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

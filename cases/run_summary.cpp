@@ -25,6 +25,7 @@ void for_each_field(Summary& s, F&& f) {
   f("wall_s", s.wall_s);
   f("cpu_s", s.cpu_s);
   f("ns_per_particle_step", s.ns_per_particle_step);
+  f("peak_rss_bytes", s.peak_rss_bytes);
   f("stage_seconds", s.stage_seconds);
   f("sim_time_s", s.sim_time_s);
   f("mass_kg", s.mass_kg);

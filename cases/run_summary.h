@@ -14,8 +14,9 @@
 
 namespace foisph::cases {
 
-/// Version of the summary.json layout. 2: schema_version and pitch_m added.
-inline constexpr int kSummarySchemaVersion = 2;
+/// Version of the summary.json layout. 2: schema_version and pitch_m added;
+/// 3: peak_rss_bytes.
+inline constexpr int kSummarySchemaVersion = 3;
 
 /// One particle body as built.
 struct BodySummary {
@@ -34,6 +35,7 @@ struct RunSummary {
   std::uint64_t particles = 0, steps = 0, snapshots = 0;
   int threads = 0;
   double wall_s = 0.0, cpu_s = 0.0, ns_per_particle_step = 0.0;
+  std::uint64_t peak_rss_bytes = 0;             ///< the process's peak resident memory so far (getrusage)
   std::map<std::string, double> stage_seconds;  ///< wall seconds per stage of the loop
   // What happened
   double sim_time_s = 0.0, mass_kg = 0.0, momentum_Ns = 0.0;
@@ -50,6 +52,14 @@ struct RunSummary {
   /// ingestion probes, counters), as the stages write them.
   nlohmann::json figures = nlohmann::json::object();
 };
+
+/// The summary keys that measure the machine, not the physics (timings,
+/// memory, thread count): two runs of one scene agree on every other key.
+inline const std::vector<std::string>& cost_keys() {
+  static const std::vector<std::string> keys{"wall_s",        "cpu_s",   "ns_per_particle_step",
+                                             "stage_seconds", "threads", "peak_rss_bytes"};
+  return keys;
+}
 
 nlohmann::json to_json(const RunSummary& s);
 /// Throws std::runtime_error for a summary of a newer schema, or one whose

@@ -513,6 +513,7 @@ RunSummary Simulation::run_summary() const {
   getrusage(RUSAGE_SELF, &usage);
   s.cpu_s = static_cast<double>(usage.ru_utime.tv_sec + usage.ru_stime.tv_sec) +
             1e-6 * static_cast<double>(usage.ru_utime.tv_usec + usage.ru_stime.tv_usec);
+  s.peak_rss_bytes = static_cast<std::uint64_t>(usage.ru_maxrss) * 1024;  // ru_maxrss is in KiB on Linux
   const double particle_steps = static_cast<double>(state_.steps) * static_cast<double>(particles_.size());
   s.ns_per_particle_step = particle_steps > 0 ? 1e9 * state_.wall_seconds / particle_steps : 0.0;
   for (std::size_t k = 0; k < stages_.size(); ++k) s.stage_seconds[stages_[k]->name()] = stage_seconds_[k];

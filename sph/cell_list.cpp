@@ -6,8 +6,12 @@
 
 namespace foisph::sph {
 
-void CellList::build(std::span<const Eigen::Vector3d> x, double cell_size, const PeriodicBox& box) {
-  if (!(cell_size > 0.0)) throw std::invalid_argument("CellList: cell size must be > 0");
+void CellList::build(std::span<const Eigen::Vector3d> x, double radius, const PeriodicBox& box, int subdivisions) {
+  if (!(radius > 0.0)) throw std::invalid_argument("CellList: search radius must be > 0");
+  if (subdivisions < 1 || subdivisions > kMaxSubdivisions)
+    throw std::invalid_argument("CellList: subdivisions must be 1 to 3");
+  subdivisions_ = subdivisions;
+  const double cell_size = radius / subdivisions;
   Eigen::Vector3d lo = Eigen::Vector3d::Constant(0.0), hi = lo;
   if (!x.empty()) {
     lo = hi = x[0];

@@ -19,7 +19,7 @@ struct ParticleSet {
   std::vector<Vec3> x, v;
   std::vector<double> m, rho, h, p, c;
   std::vector<std::uint16_t> material;
-  std::vector<Mat3> S;  ///< deviatoric (viscous) stress, Pa; only with a viscous material
+  std::vector<Mat3> S;  ///< deviatoric (viscous) stress, Pa, symmetric; only with a viscous material
 
   // written by pair loops
   std::vector<Vec3> a;           ///< acceleration from SPH forces, m/s^2

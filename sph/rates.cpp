@@ -23,6 +23,14 @@ struct PairConstants {
   }
 };
 
+/// S_i/rho_i^2 as a matrix from the workspace's packed upper triangle.
+inline Mat3 stress_over_rho2(const RateWorkspace& W, std::size_t i) {
+  const double* s = W.S_over_rho2.data() + 6 * i;
+  Mat3 S;
+  S << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
+  return S;
+}
+
 /// Neighbour sources: the candidates of particle i.
 struct ListNeighbours {
   const NeighbourList& list;
@@ -108,7 +116,7 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
   const double pressure = std::max(W.p_over_rho2[i] + W.wall_p_over_rho2[w], 0.0);
   out.Tg = -(pressure + Pi) * out.grad;
   if constexpr (Viscous) {
-    if (B.no_slip[w]) out.Tg.noalias() += (W.S_over_rho2[i] + P.S[i] / (B.rho[w] * B.rho[w])) * out.grad;
+    if (B.no_slip[w]) out.Tg.noalias() += (stress_over_rho2(W, i) + P.S[i] / (B.rho[w] * B.rho[w])) * out.grad;
   }
   return true;
 }
@@ -146,16 +154,16 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
   const double* M = P.m.data();
   const double* PR2 = W.p_over_rho2.data();
   const double* VOL = W.volume.data();
-  const double* SR2 = Viscous ? W.S_over_rho2.front().data() : nullptr;
+  const double* SR2 = Viscous ? W.S_over_rho2.data() : nullptr;
   const double xi = X[3 * i], yi = X[3 * i + 1], zi = X[3 * i + 2];
   const double ui = V[3 * i], vi = V[3 * i + 1], wi = V[3 * i + 2];
   const double hi = H[i], ci = C[i], rho_i = R[i], pr2_i = PR2[i];
   const std::uint16_t mat = P.material[i];
   const double av_a = K.av_a[mat], av_b = K.av_b[mat];
-  const double* Si = Viscous ? SR2 + 9 * i : nullptr;
-  const double s0 = Viscous ? Si[0] : 0, s1 = Viscous ? Si[1] : 0, s2 = Viscous ? Si[2] : 0;
-  const double s3 = Viscous ? Si[3] : 0, s4 = Viscous ? Si[4] : 0, s5 = Viscous ? Si[5] : 0;
-  const double s6 = Viscous ? Si[6] : 0, s7 = Viscous ? Si[7] : 0, s8 = Viscous ? Si[8] : 0;
+  // S_i/rho_i^2 (xx, yy, zz, xy, xz, yz).
+  const double* Si = Viscous ? SR2 + 6 * i : nullptr;
+  const double sxx = Viscous ? Si[0] : 0, syy = Viscous ? Si[1] : 0, szz = Viscous ? Si[2] : 0;
+  const double sxy = Viscous ? Si[3] : 0, sxz = Viscous ? Si[4] : 0, syz = Viscous ? Si[5] : 0;
   // Minimum image as d - L round(d / L), with 1/L = 0 on the axes that do
   // not wrap (round(0) = 0 leaves d exactly as it is).
   const double lx = box.length()[0], ly = box.length()[1], lz = box.length()[2];
@@ -180,8 +188,9 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     count += (r2 < support * support) & (r2 > 0.0);
   }
   double ax = 0, ay = 0, az = 0, de = 0, div = 0, heating = 0;
-  double L0 = 0, L1 = 0, L2 = 0, L3 = 0, L4 = 0, L5 = 0, L6 = 0, L7 = 0, L8 = 0;
-#pragma omp simd reduction(+ : ax, ay, az, de, div, heating, L0, L1, L2, L3, L4, L5, L6, L7, L8)
+  // The symmetric part D of the velocity gradient: all the stress update uses.
+  double Dxx = 0, Dyy = 0, Dzz = 0, Dxy = 0, Dxz = 0, Dyz = 0;
+#pragma omp simd reduction(+ : ax, ay, az, de, div, heating, Dxx, Dyy, Dzz, Dxy, Dxz, Dyz)
   for (std::size_t k = 0; k < count; ++k) {
     const std::size_t j = nb[k];
     double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
@@ -212,15 +221,17 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const double T = -(pr2_i + PR2[j] + Pi);
     double tx = T * gx, ty = T * gy, tz = T * gz;
     if constexpr (Viscous) {
-      const std::size_t sj = 9 * j;  // S_j/rho_j^2, column-major
-      tx += (s0 + SR2[sj]) * gx + (s3 + SR2[sj + 3]) * gy + (s6 + SR2[sj + 6]) * gz;
-      ty += (s1 + SR2[sj + 1]) * gx + (s4 + SR2[sj + 4]) * gy + (s7 + SR2[sj + 7]) * gz;
-      tz += (s2 + SR2[sj + 2]) * gx + (s5 + SR2[sj + 5]) * gy + (s8 + SR2[sj + 8]) * gz;
+      const std::size_t sj = 6 * j;  // S_j/rho_j^2
+      const double Sxy = sxy + SR2[sj + 3], Sxz = sxz + SR2[sj + 4], Syz = syz + SR2[sj + 5];
+      tx += (sxx + SR2[sj]) * gx + Sxy * gy + Sxz * gz;
+      ty += Sxy * gx + (syy + SR2[sj + 1]) * gy + Syz * gz;
+      tz += Sxz * gx + Syz * gy + (szz + SR2[sj + 2]) * gz;
       const double vol = VOL[j];
       // L -= (vol dv) grad^T, column-major.
-      L0 -= vol * du * gx, L1 -= vol * dv * gx, L2 -= vol * dw * gx;
-      L3 -= vol * du * gy, L4 -= vol * dv * gy, L5 -= vol * dw * gy;
-      L6 -= vol * du * gz, L7 -= vol * dv * gz, L8 -= vol * dw * gz;
+      Dxx -= vol * du * gx, Dyy -= vol * dv * gy, Dzz -= vol * dw * gz;
+      Dxy -= 0.5 * vol * (du * gy + dv * gx);
+      Dxz -= 0.5 * vol * (du * gz + dw * gx);
+      Dyz -= 0.5 * vol * (dv * gz + dw * gy);
     } else {
       div += VOL[j] * vg;
     }
@@ -229,7 +240,7 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
   }
   out.acc = Vec3(ax, ay, az);
   out.de = de, out.div = div, out.heating = heating;
-  if constexpr (Viscous) out.L << L0, L3, L6, L1, L4, L7, L2, L5, L8;
+  if constexpr (Viscous) out.L << Dxx, Dxy, Dxz, Dxy, Dyy, Dyz, Dxz, Dyz, Dzz;
 }
 
 /// The same sums one pair at a time for a particle with neighbours of
@@ -264,7 +275,7 @@ inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, co
     }
     if (P.material[j] == mat_i) [[likely]] {
       Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
-      if constexpr (Viscous) Tg.noalias() += (W.S_over_rho2[i] + W.S_over_rho2[j]) * grad;
+      if constexpr (Viscous) Tg.noalias() += (stress_over_rho2(W, i) + stress_over_rho2(W, j)) * grad;
       acc += P.m[j] * Tg;
       de -= 0.5 * P.m[j] * dv.dot(Tg);
     } else {
@@ -470,9 +481,13 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
   const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
   const bool periodic = neighbours.box().any();
   if (viscous) {
-    W.S_over_rho2.resize(n);
+    W.S_over_rho2.resize(6 * n);
     W.S_next.resize(n);
-    for (std::size_t i = 0; i < n; ++i) W.S_over_rho2[i] = P.S[i] / (P.rho[i] * P.rho[i]);
+    for (std::size_t i = 0; i < n; ++i) {
+      const Mat3 S = P.S[i] / (P.rho[i] * P.rho[i]);
+      const double packed[6] = {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
+      std::copy(packed, packed + 6, W.S_over_rho2.begin() + 6 * i);
+    }
     if (periodic)
       pair_passes<true, true>(P, K, W, neighbours, walls);
     else

@@ -12,6 +12,9 @@ include(GoogleTest)
 # PROCESSORS property, so `ctest -jN` never starts more threads than N
 # cores, and OMP_NUM_THREADS gives a test that takes OpenMP's default the
 # count it declared. A test that sets its own count keeps it.
+# OMP_WAIT_POLICY=PASSIVE: a thread that waits at a barrier sleeps instead
+# of spinning, so tests that share the cores under `ctest -j` (or beside
+# another job) do not take each other's time slices.
 function(foisph_test name)
   cmake_parse_arguments(T "" "LABEL;TIMEOUT;THREADS" "SOURCES;LIBS" ${ARGN})
   if(NOT T_LABEL)
@@ -34,7 +37,7 @@ function(foisph_test name)
     FOISPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
   gtest_discover_tests(${name}
     PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-               PROCESSORS ${T_THREADS} ENVIRONMENT "OMP_NUM_THREADS=${T_THREADS}"
+               PROCESSORS ${T_THREADS} ENVIRONMENT "OMP_NUM_THREADS=${T_THREADS};OMP_WAIT_POLICY=PASSIVE"
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

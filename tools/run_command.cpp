@@ -117,6 +117,7 @@ void print_summary(const nlohmann::json& s) {
   std::printf("  steps             %llu\n", s["steps"].get<unsigned long long>());
   std::printf("  simulated time    %.6g s\n", num("sim_time_s"));
   std::printf("  wall time         %.3f s  (%.1f ns per particle-step)\n", num("wall_s"), num("ns_per_particle_step"));
+  std::printf("  peak memory       %.1f MB\n", 1e-6 * num("peak_rss_bytes"));
   std::printf("  mass, momentum    %.6g kg, %.6g N s\n", num("mass_kg"), num("momentum_Ns"));
   // Walls and shell parts together (per-part impulses: summary.json "shells").
   std::printf("  target impulse    %.6g N s  (%.2f%% of momentum)\n", num("impulse_Ns"),

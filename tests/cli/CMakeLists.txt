@@ -31,5 +31,6 @@ if(TARGET foisph)
     LIBS nlohmann_json::nlohmann_json
     TIMEOUT 300)
   target_compile_definitions(test_run_safety PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
+  target_include_directories(test_run_safety PRIVATE ${PROJECT_SOURCE_DIR})  # cases/run_summary.h cost_keys()
   add_dependencies(test_run_safety foisph)
 endif()

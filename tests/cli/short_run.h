@@ -14,6 +14,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/run_summary.h"
+
 namespace foisph::test {
 
 inline const std::string kScene = std::string(FOISPH_SOURCE_DIR) + "/cases/scenes/bird_plate.toml";
@@ -38,7 +40,7 @@ inline nlohmann::json summary(const std::filesystem::path& dir) {
 /// strings too; only the cost of the run (timings, thread count) may differ.
 /// A restart continues the uninterrupted run bit for bit.
 inline void expect_same_figures(nlohmann::json a, nlohmann::json b) {
-  for (const char* cost : {"wall_s", "cpu_s", "ns_per_particle_step", "stage_seconds", "threads"}) {
+  for (const std::string& cost : foisph::cases::cost_keys()) {
     a.erase(cost);
     b.erase(cost);
   }

@@ -39,6 +39,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/run_summary.h"
 #include "cases/scene_loader.h"
 
 namespace {
@@ -245,9 +246,9 @@ TEST_F(Cli, BadCommandLineExitsWithCode2AndWritesNothing) {
 // A short run and its files.
 
 const std::vector<std::string> kSummaryKeys{
-    "scene",         "particles",      "steps",      "wall_s",       "ns_per_particle_step", "sim_time_s",
-    "mass_kg",       "momentum_Ns",    "impulse_Ns", "peak_force_N", "max_wall_pressure_Pa", "energy_error",
-    "stage_seconds", "schema_version", "pitch_m"};
+    "scene",         "particles",      "steps",      "wall_s",        "ns_per_particle_step", "sim_time_s",
+    "mass_kg",       "momentum_Ns",    "impulse_Ns", "peak_force_N",  "max_wall_pressure_Pa", "energy_error",
+    "stage_seconds", "schema_version", "pitch_m",    "peak_rss_bytes"};
 const std::vector<std::string> kStages{"neighbour_search", "eos",         "wall_contact", "sph_rates",
                                        "guards",           "integration", "output"};
 
@@ -375,7 +376,7 @@ void expect_same_figures(const json& a, const json& b) {
     ASSERT_TRUE(a.contains(key)) << key;
     EXPECT_TRUE(same(a[key], b[key], 1e-10)) << key << ": " << a[key] << " vs " << b[key];
   }
-  const std::set<std::string> timing{"wall_s", "cpu_s", "ns_per_particle_step", "stage_seconds", "threads"};
+  const std::set<std::string> timing(foisph::cases::cost_keys().begin(), foisph::cases::cost_keys().end());
   std::size_t n_compared = 0;
   for (const auto& [key, value] : a.items()) {
     if (timing.count(key)) continue;
@@ -558,19 +559,25 @@ TEST_F(Cli, HelpTopics) {
   const Result bad = foisph({"help", "foo"});
   EXPECT_EQ(bad.code, 2);
   EXPECT_TRUE(bad.out.empty()) << bad.out;
-  EXPECT_NE(bad.err.find("unknown topic 'foo' (allowed: scene, run, converge, gci, filter, compare, fragments, import, export)"),
+  EXPECT_NE(bad.err.find(
+                "unknown topic 'foo' (allowed: scene, run, converge, gci, filter, compare, fragments, import, export)"),
             std::string::npos)
       << bad.err;
 }
 
 // --quiet prints no progress lines (issue 17 item 12). The progress bar
 // appears once a run has taken 2 s: the same run without --quiet must show
-// it, or the check says nothing (skipped on a machine that fast).
+// it, or the check says nothing. So a first short run measures the
+// machine, and the run is made long enough to take about 4 s.
 TEST_F(Cli, QuietPrintsNoProgress) {
-  const std::vector<std::string> overrides{"run.end_time=\"0.3 ms\""};
+  const Result probe = run(kBirdScene, tmp_ / "probe", {"run.end_time=\"0.1 ms\""});
+  ASSERT_EQ(probe.code, 0) << probe.err;
+  const double wall_per_ms = read_summary(tmp_ / "probe")["wall_s"].get<double>() / 0.1;
+  const double end_ms = std::clamp(4.0 / std::max(wall_per_ms, 1e-9), 0.3, 20.0);
+  const std::vector<std::string> overrides{"run.end_time=" + std::to_string(end_ms * 1e-3)};
   const Result loud = run(kBirdScene, tmp_ / "loud", overrides);
   ASSERT_EQ(loud.code, 0) << loud.err;
-  if (loud.err.find("ETA") == std::string::npos) GTEST_SKIP() << "the run took under 2 s: no progress to silence";
+  ASSERT_NE(loud.err.find("ETA"), std::string::npos) << "no progress shown in " << end_ms << " ms of simulated time";
 
   std::vector<std::string> args{"run", kBirdScene, "--out", (tmp_ / "quiet").string(), "--threads",
                                 "1",   "--quiet",  "--set", "output.plots=false"};

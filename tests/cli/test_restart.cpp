@@ -66,14 +66,17 @@ struct TempDir {
 };
 
 /// Starts the short run into `cut`, stops it with `signal` once its first
-/// restart point exists and returns the exit code.
-int stop_after_first_restart_point(const fs::path& cut, int signal) {
+/// restart point exists and returns the exit code. full_wall_s: the wall
+/// time of the same run uninterrupted, which sets how long to let it go on.
+int stop_after_first_restart_point(const fs::path& cut, int signal, double full_wall_s) {
   const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
-  // Interrupt once the first restart point (0.1 ms) exists.
-  for (int i = 0; i < 6000 && !fs::exists(cut / "restart.h5"); ++i)
-    std::this_thread::sleep_for(std::chrono::milliseconds(10));
-  // Some steps past it, so the continued run recomputes rows the stopped one wrote.
-  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  // Interrupt once the first restart point (0.1 ms of 0.6) exists.
+  for (int i = 0; i < 60000 && !fs::exists(cut / "restart.h5"); ++i)
+    std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  // Some steps past it, so the continued run recomputes rows the stopped
+  // one wrote: a tenth of the whole run's wall time (a fixed delay outlasts
+  // the run on a fast machine).
+  std::this_thread::sleep_for(std::chrono::duration<double>(0.1 * full_wall_s));
   kill(pid, signal);
   return wait_exit(pid);
 }
@@ -159,7 +162,7 @@ TEST(Restart, SigintLeavesARestartableRun) {
   TempDir tmp;
   const fs::path full = tmp.path / "full", cut = tmp.path / "cut";
   ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
-  const int code = stop_after_first_restart_point(cut, SIGINT);
+  const int code = stop_after_first_restart_point(cut, SIGINT, summary(full)["wall_s"].get<double>());
   if (code == 0) GTEST_SKIP() << "the run finished before the interrupt arrived";
   ASSERT_EQ(code, 3);
   const json s = summary(cut);
@@ -173,7 +176,7 @@ TEST(Restart, SigkillContinuesFromTheLastRestartPoint) {
   TempDir tmp;
   const fs::path full = tmp.path / "full", cut = tmp.path / "cut";
   ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", full.string()}))), 0);
-  const int code = stop_after_first_restart_point(cut, SIGKILL);
+  const int code = stop_after_first_restart_point(cut, SIGKILL, summary(full)["wall_s"].get<double>());
   if (code == 0) GTEST_SKIP() << "the run finished before the kill arrived";
   ASSERT_EQ(code, 128 + SIGKILL);
   ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);

@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <unistd.h>
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,6 +21,7 @@
 #include <toml++/toml.h>
 #include <nlohmann/json.hpp>
 
+#include "cases/run_summary.h"
 #include "shells/mesh.h"
 
 namespace fs = std::filesystem;
@@ -54,9 +56,8 @@ void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, const
     for (const auto& [key, value] : a.items()) {
       // The cost of a run, and the generator's own twist record (a meshed
       // part is built as it is read, with no twist to compare).
-      if (key == "wall_s" || key == "cpu_s" || key == "ns_per_particle_step" || key == "stage_seconds" ||
-          key == "threads" || key == "running_twist_error_deg")
-        continue;
+      const auto& cost = foisph::cases::cost_keys();
+      if (std::find(cost.begin(), cost.end(), key) != cost.end() || key == "running_twist_error_deg") continue;
       ASSERT_TRUE(b.contains(key)) << path << "." << key;
       expect_same_numbers(value, b[key], path + "." + key, tol, compared);
     }
@@ -137,8 +138,8 @@ TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
   std::ofstream(dir / "generated.toml") << t;
   const std::string generated_scene = (dir / "generated.toml").string();
   ASSERT_EQ(run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_ascii.msh").string()), 0);
-  ASSERT_EQ(run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_binary.msh").string() + " --binary"),
-            0);
+  ASSERT_EQ(
+      run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_binary.msh").string() + " --binary"), 0);
   for (const char* key : {"generator", "element_size", "r_root", "r_tip", "chord_root", "chord_tip", "twist_rule",
                           "design_axial_speed", "incidence", "radial"})
     shell.erase(key);
@@ -149,7 +150,9 @@ TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
   }
   const std::string options = " --threads 2 --quiet --out ";
   for (const char* name : {"generated", "meshed_ascii", "meshed_binary"})
-    ASSERT_EQ(run("run " + (dir / (std::string(name) + ".toml")).string() + options + (dir / ("run_" + std::string(name))).string()), 0)
+    ASSERT_EQ(run("run " + (dir / (std::string(name) + ".toml")).string() + options +
+                  (dir / ("run_" + std::string(name))).string()),
+              0)
         << name;
   const nlohmann::json generated = summary(dir / "run_generated");
   ASSERT_EQ(generated["shells"].size(), 18u);
@@ -163,7 +166,8 @@ TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
     EXPECT_GT(compared, 100);
     double worst = 0.0;
     for (std::size_t k = 0; k < 18; ++k) {
-      const double a = generated["shells"][k]["impulse_Ns"].get<double>(), b = meshed["shells"][k]["impulse_Ns"].get<double>();
+      const double a = generated["shells"][k]["impulse_Ns"].get<double>(),
+                   b = meshed["shells"][k]["impulse_Ns"].get<double>();
       if (a > 0.0) worst = std::max(worst, std::abs(a - b) / a);
     }
     std::cout << name << ": blade impulses within " << worst << " relative (" << loaded << " blades loaded)\n";

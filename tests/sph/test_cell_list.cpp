@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "sph/cell_list.h"
+#include "tests/sph/cell_candidates.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
 #include "sph/particles.h"
@@ -38,20 +39,15 @@ bool is_permutation_of_iota(const std::vector<std::uint32_t>& order, std::size_t
   return true;
 }
 
-void check_finds_all_pairs(const std::vector<Vec3>& x, double radius) {
+void check_finds_all_pairs(const std::vector<Vec3>& x, double radius, int subdivisions) {
   CellList cells;
-  cells.build(x, radius);
+  cells.build(x, radius, {}, subdivisions);
   ASSERT_TRUE(is_permutation_of_iota(cells.order(), x.size()));
-  EXPECT_GE(cells.cell_size(), radius);
+  EXPECT_GE(cells.cell_size(), radius / subdivisions);
   const double r2 = radius * radius;
   std::size_t n_pairs = 0;
   for (std::size_t i = 0; i < x.size(); ++i) {
-    std::vector<std::uint32_t> found;
-    cells.for_each_candidate(x[i], [&](std::uint32_t j) {
-      if (j != i && (x[j] - x[i]).squaredNorm() < r2) found.push_back(j);
-    });
-    std::sort(found.begin(), found.end());
-    ASSERT_TRUE(std::adjacent_find(found.begin(), found.end()) == found.end()) << "candidate visited twice";
+    const std::vector<std::uint32_t> found = neighbours_from_cells(cells, x, i, radius);
     std::vector<std::uint32_t> brute;
     for (std::size_t j = 0; j < x.size(); ++j)
       if (j != i && (x[j] - x[i]).squaredNorm() < r2) brute.push_back(static_cast<std::uint32_t>(j));
@@ -63,10 +59,12 @@ void check_finds_all_pairs(const std::vector<Vec3>& x, double radius) {
 
 TEST(CellList, FindsEveryPairWithinTheRadius) {
   const auto x = random_points(3000, 0.1, 1);
-  for (double radius : {0.004, 0.0093, 0.021}) {
-    SCOPED_TRACE(radius);
-    check_finds_all_pairs(x, radius);
-  }
+  for (int subdivisions = 1; subdivisions <= CellList::kMaxSubdivisions; ++subdivisions)
+    for (double radius : {0.004, 0.0093, 0.021}) {
+      SCOPED_TRACE(radius);
+      SCOPED_TRACE(subdivisions);
+      check_finds_all_pairs(x, radius, subdivisions);
+    }
 }
 
 TEST(CellList, FarFlungDebrisWidensTheCellsButMissesNoPair) {
@@ -79,7 +77,8 @@ TEST(CellList, FarFlungDebrisWidensTheCellsButMissesNoPair) {
   cells.build(x, 0.003);
   EXPECT_GT(cells.cell_size(), 0.003);
   EXPECT_LE(cells.n_cells(), std::max<std::size_t>(1u << 20, 4 * x.size()));
-  check_finds_all_pairs(x, 0.003);
+  check_finds_all_pairs(x, 0.003, 1);
+  check_finds_all_pairs(x, 0.003, 2);
 }
 
 TEST(CellList, OrderSortsByCellAndIsStable) {

@@ -32,6 +32,7 @@
 #include "sph/neighbour_list.h"
 #include "sph/periodic_box.h"
 #include "sph/rates.h"
+#include "tests/sph/cell_candidates.h"
 
 namespace foisph::sph {
 namespace {
@@ -144,17 +145,17 @@ TEST(Periodic, CellListWrapsAcrossTheFaces) {
   for (auto& p : x) p = Vec3(ux(rng), uy(rng), uz(rng));
   x[0] = Vec3(-0.11 + 1e-3, 0.2, 1e-3);  // at a corner of two periodic faces
   x[1] = Vec3(-1e-3, 0.2, 0.3 - 1e-3);   // its image neighbour across both faces
-  CellList cells;
-  cells.build(x, radius, box);
   const auto brute = brute_force_neighbours(x, box, radius);
-  for (std::size_t i = 0; i < x.size(); ++i) {
-    std::vector<std::uint32_t> found;
-    cells.for_each_candidate(x[i], [&](std::uint32_t j) {
-      if (j != i && box.minimum_image(x[j] - x[i]).squaredNorm() < radius * radius) found.push_back(j);
-    });
-    std::sort(found.begin(), found.end());
-    ASSERT_TRUE(std::adjacent_find(found.begin(), found.end()) == found.end()) << "candidate visited twice";
-    ASSERT_EQ(found, brute[i]) << "point " << i;
+  // One to three cells per radius: the x axis then has 2, 4 and 6 cells,
+  // fewer than the 3, 5 and 7 a point's block spans.
+  for (int subdivisions = 1; subdivisions <= CellList::kMaxSubdivisions; ++subdivisions) {
+    SCOPED_TRACE(subdivisions);
+    CellList cells;
+    cells.build(x, radius, box, subdivisions);
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      const std::vector<std::uint32_t> found = neighbours_from_cells(cells, x, i, radius, box);
+      ASSERT_EQ(found, brute[i]) << "point " << i;
+    }
   }
   EXPECT_NE(std::find(brute[0].begin(), brute[0].end(), 1u), brute[0].end());
 }
