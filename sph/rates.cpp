@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numeric>
 #include <stdexcept>
+#include <type_traits>
 
 #include "sph/kernel.h"
 
@@ -202,6 +203,8 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const double h = 0.5 * (hi + H[j]);
     const double r2 = dx * dx + dy * dy + dz * dz;
     // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
+    // (Its four divisions taken from one reciprocal were slower: longer
+    // dependency chains.)
     const double r = std::sqrt(r2);
     const double inv_h = 1.0 / h;
     const double q = r * inv_h;
@@ -377,10 +380,13 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
       const Vec3 vi = P.v[i];
       const auto candidates = neighbours(i);
       const std::uint16_t mat_i = P.material[i];
+      // The brute-force reference sums one pair at a time (the scalar form),
+      // so that the tests compare the SIMD loop against an independent one.
+      constexpr bool kReference = std::is_same_v<Neighbours, AllNeighbours>;
       const bool one_material = single_material || std::all_of(candidates.begin(), candidates.end(),
                                                                [&](std::uint32_t j) { return P.material[j] == mat_i; });
       FluidSums sums;
-      if (one_material)
+      if (one_material && !kReference)
         same_material_sums<Viscous, Periodic>(P, K, W, box, i, candidates, within, sums);
       else
         mixed_material_sums<Viscous, Periodic>(P, K, W, box, i, candidates, sums);

@@ -60,8 +60,10 @@ void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, cons
 void compute_rates(ParticleSet& particles, const NeighbourList& neighbours, const std::vector<Material>& materials,
                    RateWorkspace& workspace, RateCounters& counters, WallParticles& walls);
 
-/// Same rates by brute force over all pairs, O(N^2): the reference for
-/// testing the neighbour-list loop. With periodic axes every pair is taken
+/// Same rates by brute force over all pairs, O(N^2), one pair at a time in
+/// the scalar form (not the SIMD loop compute_rates runs for particles
+/// among their own material): the reference for testing the neighbour-list
+/// loop. With periodic axes every pair is taken
 /// at its nearest image (the box must be at least two supports wide).
 void compute_rates_brute_force(ParticleSet& particles, const std::vector<Material>& materials,
                                const PeriodicBox& box = {}, WallParticles* walls = nullptr);
