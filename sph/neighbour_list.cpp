@@ -43,8 +43,7 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
   if (x_at_build.size() != particles.size()) {
     // Particles were removed since the build: the next needs_rebuild asks
     // for a build, as it did in the uninterrupted run.
-    offsets_.clear();
-    indices_.clear();
+    pairs_.clear();
     return;
   }
   // The pairs listed from the reference positions and radius, as the last
@@ -59,84 +58,84 @@ namespace {
 /// Compressed-row lists, for each query point, of the points `from` within
 /// radius (cells: a cell list binned over `from` for that radius);
 /// exclude_self drops j == i when queries and from are one set.
-/// One pass over fixed blocks of query points, each filling its own
-/// buffer; the blocks are joined in order, so the list does not depend on
-/// the thread count. The cells are visited in increasing cell index and
-/// sorted points are sorted by cell, so each point's neighbours come out in
-/// increasing index (memory order) without a sort.
+/// One pass over fixed blocks of query points, each filled in a thread's
+/// scratch buffer and copied into its own block of `rows` (sized exactly;
+/// a block keeps its capacity for the next build), so the list does not
+/// depend on the thread count and is never held twice. The cells are
+/// visited in increasing cell index and sorted points are sorted by cell,
+/// so each point's neighbours come out in increasing index (memory order)
+/// without a sort.
 void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, const CellList& cells,
-                 const PeriodicBox& box, double radius, bool exclude_self, std::vector<std::size_t>& offsets,
-                 std::vector<std::uint32_t>& indices) {
+                 const PeriodicBox& box, double radius, bool exclude_self, BlockedRows& rows) {
   const std::size_t n = queries.size();
   const double radius2 = radius * radius;
-  constexpr std::size_t kBlock = 512;
+  constexpr std::size_t kBlock = BlockedRows::kRowsPerBlock;
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
-  std::vector<std::vector<std::uint32_t>> block_indices(n_blocks);
-  std::vector<std::uint32_t> counts(n, 0);
+  rows.blocks.resize(n_blocks);
+  rows.begin.resize(n);
+  rows.count.resize(n);
   const bool periodic = box.any();
   const std::vector<std::uint32_t>& sorted = cells.order();
-#pragma omp parallel for schedule(dynamic, 4)
-  for (std::size_t b = 0; b < n_blocks; ++b) {
-    std::vector<std::uint32_t>& out = block_indices[b];
-    out.reserve(kBlock * 96);
-    std::vector<std::uint32_t> found;  // this point's neighbours, written without a branch per candidate
-    for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
-      const Vec3 xi = queries[i];
-      std::size_t n_candidates = 0;
-      cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) { n_candidates += end - begin; });
-      if (found.size() < n_candidates) found.resize(n_candidates);
-      std::uint32_t* dst = found.data();
-      std::size_t n_found = 0;
-      cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
-        for (std::uint32_t k = begin; k < end; ++k) {
-          const std::uint32_t j = sorted[k];
-          Vec3 d = from[j] - xi;
-          if (periodic) d = box.minimum_image(d);
-          dst[n_found] = j;
-          n_found += (d.squaredNorm() < radius2) & (!exclude_self || j != i);
-        }
-      });
-      out.insert(out.end(), dst, dst + n_found);
-      counts[i] = static_cast<std::uint32_t>(n_found);
+#pragma omp parallel
+  {
+    std::vector<std::uint32_t> block;  // the block being filled
+    std::vector<std::uint32_t> found;  // one point's neighbours, written without a branch per candidate
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t b = 0; b < n_blocks; ++b) {
+      block.clear();
+      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+        const Vec3 xi = queries[i];
+        std::size_t n_candidates = 0;
+        cells.for_each_candidate_range(xi,
+                                       [&](std::uint32_t begin, std::uint32_t end) { n_candidates += end - begin; });
+        if (found.size() < n_candidates) found.resize(n_candidates);
+        std::uint32_t* dst = found.data();
+        std::size_t n_found = 0;
+        cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
+          for (std::uint32_t k = begin; k < end; ++k) {
+            const std::uint32_t j = sorted[k];
+            Vec3 d = from[j] - xi;
+            if (periodic) d = box.minimum_image(d);
+            dst[n_found] = j;
+            n_found += (d.squaredNorm() < radius2) & (!exclude_self || j != i);
+          }
+        });
+        rows.begin[i] = static_cast<std::uint32_t>(block.size());
+        rows.count[i] = static_cast<std::uint32_t>(n_found);
+        block.insert(block.end(), dst, dst + n_found);
+      }
+      rows.blocks[b].assign(block.begin(), block.end());
     }
   }
-  offsets.assign(n + 1, 0);
-  for (std::size_t i = 0; i < n; ++i) offsets[i + 1] = offsets[i] + counts[i];
-  indices.resize(offsets[n]);
-#pragma omp parallel for schedule(static)
-  for (std::size_t b = 0; b < n_blocks; ++b)
-    std::copy(block_indices[b].begin(), block_indices[b].end(), indices.begin() + offsets[b * kBlock]);
 }
 }  // namespace
 
 void NeighbourList::set_walls(std::span<const Vec3> x, double h_max) {
   wall_x_.assign(x.begin(), x.end());
   wall_h_max_ = h_max;
-  offsets_.clear();  // the next needs_rebuild asks for a build
+  pairs_.clear();  // the next needs_rebuild asks for a build
 }
 
 void NeighbourList::list_pairs(const std::vector<Vec3>& x, double radius) {
   cells_.build(x, radius, box_, kCellSubdivisions);  // bins the particles in their current order
-  list_within(x, x, cells_, box_, radius, true, offsets_, indices_);
-  wall_offsets_.clear();
-  wall_indices_.clear();
-  fluid_offsets_.clear();
-  fluid_indices_.clear();
+  list_within(x, x, cells_, box_, radius, true, pairs_);
+  walls_near_.clear();
+  fluid_near_wall_.clear();
   if (wall_x_.empty()) return;
   // A fluid-wall pair has h = (h_f + h_w)/2 <= max(h_f, h_w).
   const double wall_radius = std::max(radius, Kernel3D::kSupport * wall_h_max_ + skin_);
   box_.check_width(wall_radius);
   CellList wall_cells;
   wall_cells.build(wall_x_, wall_radius, box_, kCellSubdivisions);
-  list_within(x, wall_x_, wall_cells, box_, wall_radius, false, wall_offsets_, wall_indices_);
+  list_within(x, wall_x_, wall_cells, box_, wall_radius, false, walls_near_);
   CellList wider_fluid_cells;
   if (wall_radius > radius) wider_fluid_cells.build(x, wall_radius, box_, kCellSubdivisions);
-  list_within(wall_x_, x, wall_radius > radius ? wider_fluid_cells : cells_, box_, wall_radius, false, fluid_offsets_,
-              fluid_indices_);
+  list_within(wall_x_, x, wall_radius > radius ? wider_fluid_cells : cells_, box_, wall_radius, false,
+              fluid_near_wall_);
 }
 
 bool NeighbourList::needs_rebuild(const ParticleSet& particles) const {
-  if (offsets_.empty() || particles.size() + 1 != offsets_.size()) return true;
+  if (pairs_.empty() || particles.size() != pairs_.rows()) return true;
   // |d_i - d_j| <= |d_i - d_ref| + |d_j - d_ref| for any d_ref: measuring
   // displacements against the mean keeps a body in rigid flight from
   // forcing rebuilds.

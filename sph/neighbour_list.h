@@ -9,6 +9,33 @@
 
 namespace foisph::sph {
 
+/// Compressed rows of neighbour indices, stored in the blocks of rows that
+/// filled them (one block per thread's share of the search): a build
+/// writes each block in place, so the list is never held twice (a joined
+/// copy doubled the list's memory at every build). Row i is the span
+/// blocks[i / kRowsPerBlock][begin[i] .. begin[i] + count[i]).
+struct BlockedRows {
+  static constexpr std::size_t kRowsPerBlock = 512;
+  std::vector<std::vector<std::uint32_t>> blocks;
+  std::vector<std::uint32_t> begin, count;
+
+  std::span<const std::uint32_t> row(std::size_t i) const {
+    return {blocks[i / kRowsPerBlock].data() + begin[i], count[i]};
+  }
+  std::size_t rows() const { return count.size(); }
+  bool empty() const { return count.empty(); }
+  std::size_t entries() const {
+    std::size_t n = 0;
+    for (const auto& b : blocks) n += b.size();
+    return n;
+  }
+  void clear() {
+    blocks.clear();
+    begin.clear();
+    count.clear();
+  }
+};
+
 /// Verlet neighbour list in compressed-row form, built from a cell list
 /// with a skin so it can be reused for several steps (architecture.md
 /// "The step", stage 1). Pairs are listed from both sides, so a gather
@@ -59,36 +86,31 @@ class NeighbourList {
 
   /// Wall particles near fluid particle i (empty without walls).
   std::span<const std::uint32_t> walls_near(std::size_t i) const {
-    if (wall_offsets_.empty()) return {};
-    return {wall_indices_.data() + wall_offsets_[i], wall_indices_.data() + wall_offsets_[i + 1]};
+    if (walls_near_.empty()) return {};
+    return walls_near_.row(i);
   }
   /// Fluid particles near wall particle w.
   std::span<const std::uint32_t> fluid_near_wall(std::size_t w) const {
-    if (fluid_offsets_.empty()) return {};
-    return {fluid_indices_.data() + fluid_offsets_[w], fluid_indices_.data() + fluid_offsets_[w + 1]};
+    if (fluid_near_wall_.empty()) return {};
+    return fluid_near_wall_.row(w);
   }
   std::size_t n_wall_particles() const { return wall_x_.size(); }
 
-  std::span<const std::uint32_t> neighbours(std::size_t i) const {
-    return {indices_.data() + offsets_[i], indices_.data() + offsets_[i + 1]};
-  }
-  std::size_t offset(std::size_t i) const { return offsets_[i]; }
-  std::size_t n_pairs() const { return indices_.size(); }
+  std::span<const std::uint32_t> neighbours(std::size_t i) const { return pairs_.row(i); }
+  std::size_t n_pairs() const { return pairs_.entries(); }
   std::size_t n_builds() const { return n_builds_; }
-  bool empty() const { return offsets_.empty(); }
+  bool empty() const { return pairs_.empty(); }
 
  private:
   void list_pairs(const std::vector<Vec3>& x, double radius);
 
   PeriodicBox box_;
   CellList cells_;
-  std::vector<std::size_t> offsets_;
-  std::vector<std::uint32_t> indices_;
+  BlockedRows pairs_;
   std::vector<Vec3> x_at_build_;
   std::vector<Vec3> wall_x_;
   double wall_h_max_ = 0.0;
-  std::vector<std::size_t> wall_offsets_, fluid_offsets_;  // fluid -> walls, walls -> fluid
-  std::vector<std::uint32_t> wall_indices_, fluid_indices_;
+  BlockedRows walls_near_, fluid_near_wall_;  // fluid -> walls, walls -> fluid
   double h_max_at_build_ = 0.0;
   double skin_ = 0.0;
   std::size_t n_builds_ = 0;
