@@ -102,6 +102,20 @@ inline PlyStiffness ply_stiffness(const OrthotropicPly& p, std::uint8_t flags) {
 }
 
 /// Zero the stress components a newly failed mode can no longer carry.
+/// A ply material with its stiffness in each failure state, computed once
+/// (ply_stiffness divides four times; the element loop asks at every ply
+/// point of every step). A fibre-failed ply carries nothing and is not
+/// updated, so the intact and matrix-failed states are all it needs.
+struct PlyLaw {
+  OrthotropicPly ply;
+  PlyStiffness intact, matrix_failed;
+  PlyLaw(const OrthotropicPly& p)  // NOLINT(google-explicit-constructor): a ply is its law
+      : ply(p), intact(ply_stiffness(p, 0)), matrix_failed(ply_stiffness(p, matrix_tension)) {}
+  const PlyStiffness& stiffness(std::uint8_t flags) const {
+    return (flags & matrix_failed_bits) ? matrix_failed : intact;
+  }
+};
+
 inline void release_failed_stress(std::uint8_t new_modes, PlyStress& s) {
   if (new_modes & fibre_failed_bits) {
     s = PlyStress{};

@@ -28,9 +28,10 @@ struct PointState {
 /// Ply update in the ply frame: s += Q(flags) de, then failure check; newly
 /// failed modes release their stress. Returns the mid-step work density
 /// 0.5 (s_old + s_new) . de (J/m^3).
-inline double update_ply_point(const OrthotropicPly& p, PointState& st, const double de[5]) {
+inline double update_ply_point(const PlyLaw& law, PointState& st, const double de[5]) {
   if (st.flags & fibre_failed_bits) return 0.0;
-  const PlyStiffness q = ply_stiffness(p, st.flags);
+  const OrthotropicPly& p = law.ply;
+  const PlyStiffness& q = law.stiffness(st.flags);
   double s_old[5];
   std::copy(st.s, st.s + 5, s_old);
   st.s[0] += q.Q11 * de[0] + q.Q12 * de[1];

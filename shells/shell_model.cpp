@@ -112,7 +112,7 @@ double ShellModel::update_layer(const Law& law, const Layer& L, PointState& st, 
     const double dp[5] = {cc * de[0] + ss * de[1] + cs * de[2], ss * de[0] + cc * de[1] - cs * de[2],
                           -2 * cs * de[0] + 2 * cs * de[1] + (cc - ss) * de[2], -s * de[4] + c * de[3],
                           c * de[4] + s * de[3]};
-    const double w = update_ply_point(plies_[L.ply_material], st, dp);
+    const double w = update_ply_point(ply_laws_[L.ply_material], st, dp);
     const double* p = st.s;  // s11 s22 s12 s23 s13
     so[0] = cc * p[0] + ss * p[1] - 2 * cs * p[2];
     so[1] = ss * p[0] + cc * p[1] + 2 * cs * p[2];
@@ -841,7 +841,7 @@ std::vector<int> select_nodes(const NodeSelection& s, const QuadMesh& mesh, cons
 /// Layers (bottom to top), law and wave/hourglass moduli of one section;
 /// ply materials are added to `plies` (shared by the part's sections).
 ShellModel::Section ShellModel::make_section(const SectionSpec& spec, const MaterialLibrary& lib,
-                                             std::vector<OrthotropicPly>& plies) {
+                                             std::vector<PlyLaw>& plies) {
   Section S;
   if (const auto* iso = std::get_if<IsotropicSection>(&spec)) {
     const Material& mat = lib.find(iso->material)->second;
@@ -907,11 +907,11 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
 
   // sections: the part's own, and a blade's leading-edge strip
   const int ne = static_cast<int>(mesh.conn.size());
-  m.sections_.push_back(ShellModel::make_section(spec.section, lib, m.plies_));
+  m.sections_.push_back(ShellModel::make_section(spec.section, lib, m.ply_laws_));
   m.sections_[0].strain_limit = spec.erosion.strain_limit;
   m.elem_section_.assign(ne, 0);
   if (spec.leading_edge) {
-    m.sections_.push_back(ShellModel::make_section(spec.leading_edge->section, lib, m.plies_));
+    m.sections_.push_back(ShellModel::make_section(spec.leading_edge->section, lib, m.ply_laws_));
     m.sections_[1].strain_limit = spec.leading_edge->strain_limit;
     const auto& b = std::get<FanBlade>(spec.geometry);
     for (int e = 0; e < ne; ++e) {

@@ -158,7 +158,7 @@ class ShellModel {
   struct Layer {
     double z = 0.0, w = 0.0;  ///< position from mid-surface and weight (m)
     double c = 1.0, s = 0.0;  ///< cos, sin of the ply angle
-    int ply_material = -1;    ///< index into plies_ (laminates)
+    int ply_material = -1;    ///< index into ply_laws_ (laminates)
   };
   struct LaminateLaw {};
   using MetalLaw = std::variant<ElasticLinearHardening, JohnsonCook>;
@@ -174,7 +174,7 @@ class ShellModel {
     std::vector<int> elements;            ///< elements of this section, ascending
   };
 
-  static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<OrthotropicPly>& plies);
+  static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<PlyLaw>& plies);
   template <class Law, bool kFull>
   void element_forces(int e, double dt, const Law& law, const Section& S);
   template <class Law>
@@ -213,8 +213,8 @@ class ShellModel {
   double hg_coef_ = 0.1;
   std::vector<Section> sections_;
   std::vector<int> elem_section_;
-  std::vector<OrthotropicPly> plies_;  ///< ply materials of all laminate sections
-  int n_z_ = 1, n_gp_ = 1;             ///< point stride: largest layer count, in-plane points
+  std::vector<PlyLaw> ply_laws_;  ///< ply materials of all laminate sections, with their stiffness per state
+  int n_z_ = 1, n_gp_ = 1;        ///< point stride: largest layer count, in-plane points
   ErosionSpec erosion_;
   double alpha_ = 0.0;
   int parallel_min_ = 1024;

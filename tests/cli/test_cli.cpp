@@ -437,6 +437,15 @@ TEST_F(Cli, SameFiguresAtOneAndTwoThreads) {
   ASSERT_GT(a["peak_force_N"].get<double>(), 0.0) << "the short run must reach the plate";
   expect_same_figures(a, b);
   expect_same_history(tmp_ / "t1", tmp_ / "t2");
+  // Bit for bit, too: each particle's pair sums run in one thread in a
+  // fixed order (sph/rates.cpp), and no sum over particles is split by thread.
+  EXPECT_EQ(read_file(tmp_ / "t1" / "history.csv"), read_file(tmp_ / "t2" / "history.csv"));
+  json a_figures = a, b_figures = b;
+  for (const std::string& cost : foisph::cases::cost_keys()) {
+    a_figures.erase(cost);
+    b_figures.erase(cost);
+  }
+  EXPECT_EQ(a_figures, b_figures);
 }
 
 TEST_F(Cli, SameFiguresAtOneAndTwoThreadsInviscidTabulatedIce) {
