@@ -125,7 +125,7 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
 /// A fluid particle's sums over its fluid neighbours (force_pass).
 struct FluidSums {
   Vec3 acc = Vec3::Zero();
-  Mat3 L = Mat3::Zero();  ///< velocity gradient (viscous kernel only)
+  Mat3 L = Mat3::Zero();  ///< velocity gradient, or its symmetric part (viscous kernel only)
   double de = 0.0, div = 0.0, div_interface = 0.0, heating = 0.0;
 };
 
@@ -230,7 +230,7 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
       ty += Sxy * gx + (syy + SR2[sj + 1]) * gy + Syz * gz;
       tz += Sxz * gx + Syz * gy + (szz + SR2[sj + 2]) * gz;
       const double vol = VOL[j];
-      // L -= (vol dv) grad^T, column-major.
+      // D -= vol sym(dv grad^T): only the symmetric part enters S and drho.
       Dxx -= vol * du * gx, Dyy -= vol * dv * gy, Dzz -= vol * dw * gz;
       Dxy -= 0.5 * vol * (du * gy + dv * gx);
       Dxz -= 0.5 * vol * (du * gz + dw * gx);
