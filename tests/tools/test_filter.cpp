@@ -150,6 +150,42 @@ TEST(LowPassFilter, TruncatedBirdForceMatchesLongRecord) {
   EXPECT_NEAR(s.values[index_of_peak(s.values)], peak, 1e-3 * peak);
 }
 
+// An ice-like wall force whose record starts 2.5 us before contact (the nose
+// a fraction of a millimetre from the plate): a 100 kN spike falling to
+// zero in 3 us, then a 5 kN flow force to the end, filtered at C2's
+// 25.6 kHz (a quarter cut-off period is 9.8 us, longer than the lead).
+// Reference: the same filter on the record with 1 ms of rest before it,
+// where the start is far away. Before the record the force is at rest, so
+// the short record must give the same filtered force: within 0.1% of the
+// peak everywhere but the last two cut-off periods (the end pad is the same
+// guess in both).
+TEST(LowPassFilter, ContactSoonAfterTheRecordStartsMatchesLongLead) {
+  constexpr double ice_cutoff = 25.6e3, contact = 2.5e-6, dt = 0.1e-6, end = 0.15e-3;
+  auto force = [&](double t) {
+    if (t < contact) return 0.0;
+    const double s = t - contact;
+    return 5e3 + std::max(0.0, 95e3 * (1.0 - s / 3e-6));
+  };
+  std::vector<double> t_short, f_short, t_long, f_long;
+  const int lead = 10000;  // 1 ms at dt
+  for (int i = -lead; dt * i <= end + 0.5 * dt; ++i) {
+    const double t = i * dt;
+    t_long.push_back(t);
+    f_long.push_back(force(t));
+    if (i >= 0) {
+      t_short.push_back(t);
+      f_short.push_back(force(t));
+    }
+  }
+  const UniformSeries s = low_pass_filter(t_short, f_short, ice_cutoff, {.dt = dt});
+  const UniformSeries l = low_pass_filter(t_long, f_long, ice_cutoff, {.dt = dt});
+  const double peak = l.values[index_of_peak(l.values)];
+  for (std::size_t i = 0; i < s.size(); ++i) {
+    if (s.time(i) > end - 2.0 / ice_cutoff) break;
+    ASSERT_NEAR(s.values[i], l.values[i + lead], 1e-3 * peak) << "t = " << s.time(i);
+  }
+}
+
 TEST(LowPassFilter, BadInputThrows) {
   const History h = sum_of_sines(false);
   EXPECT_THROW(low_pass_filter(h.t, h.f, 0.0), std::invalid_argument);

@@ -79,13 +79,18 @@ UniformSeries low_pass_filter(std::span<const double> t, std::span<const double>
   // cosine in the middle of the pad, far from the data, so the periodic
   // signal the FFT sees has no jump. Mirroring would add an image of the
   // first-contact spike; reflecting about the end sample turns content above
-  // the cut-off there into a step that rings through the record. Each end
-  // value is the median over a quarter cut-off period: exact for a signal at
-  // rest, and one odd sample at an end cannot set the level of the pad.
+  // the cut-off there into a step that rings through the record. The start
+  // level is the first sample: a force history starts at rest, often only a
+  // few microseconds before contact, and any window longer than that lead
+  // would take the spike into the level before the record (a median over a
+  // quarter period did, at C2's 25.6 kHz, whenever the nose started less
+  // than about 5 us from the plate). The end level is the median over a
+  // quarter cut-off period: a truncated run ends on a noisy plateau, and one
+  // odd last sample cannot set the level of the pad.
   const double samples_per_period = 1.0 / (cutoff_hz * u.dt);
   const std::size_t n_end =
       std::clamp<std::size_t>(static_cast<std::size_t>(std::min(0.25 * samples_per_period, 1e9) + 0.5), 1, n / 4);
-  const double first = median_of(u.values.begin(), u.values.begin() + static_cast<std::ptrdiff_t>(n_end));
+  const double first = u.values.front();
   const double last = median_of(u.values.end() - static_cast<std::ptrdiff_t>(n_end), u.values.end());
   const std::size_t n_pad = pad_length(n, samples_per_period);
   check_sample_count(static_cast<double>(n + n_pad), "low_pass_filter");

@@ -16,9 +16,10 @@ struct LowPassOptions {
 };
 
 /// FFT low-pass with a real gain (so no phase shift): resample to a uniform
-/// step, pad with the end values (a constant continuation of each end at the
-/// median of its last quarter cut-off period, joined smoothly far from the
-/// data, so no wrap-around jump), gain 1 below
+/// step, pad with the end values (a constant continuation of the first
+/// sample before the record and of the median of the last quarter cut-off
+/// period after it, joined smoothly far from the data, so no wrap-around
+/// jump), gain 1 below
 /// cutoff·(1−taper), raised cosine to 0 at cutoff·(1+taper) (½ at the
 /// cut-off), inverse FFT. Within ~2 cut-off periods of an end where the
 /// signal is not at rest the result depends on that guess of the signal
