@@ -12,7 +12,8 @@ runs = Path(sys.argv[1])
 
 
 def impulse_drift(run, summary):
-    """Impulse at the end minus the impulse at 1.5 L/v after first contact, over m v (C1: L/v = 1.06 ms, C2: 0.28 ms)."""
+    """Impulse at the end (3 L/v after first contact in run_sensitivity.sh) minus the impulse at 1.5 L/v, over m v
+    (C1: L/v = 1.06 ms, C2: 0.28 ms): what the contact layer adds once the projectile is spent."""
     rows = list(csv.DictReader(line for line in open(run / "history.csv") if not line.startswith("#")))
     body = summary["bodies"][0]
     speed = summary["momentum_Ns"] / summary["mass_kg"]
@@ -25,19 +26,52 @@ def impulse_drift(run, summary):
     return (impulse - (at_hit if at_hit is not None else impulse)) / summary["momentum_Ns"]
 
 
-print("| run | raw peak MN | 10 us peak MN | filtered peak MN | disc pressure MPa | impulse / m v "
-      "| drift after 1.5 L/v, % of m v | spring max, % of KE0 | damper, % of KE0 | AV heat, % of KE0 "
+VARIANTS = ["shipped", "damping_0", "damping_0.1", "sf_0.25", "sf_1", "fixed", "fixed_damping_0", "particles"]
+SETS = ["c1_8mm", "c1_6mm", "c2_2mm", "c2_1mm"]
+
+
+def order(run):
+    name = run.name
+    s = next((k for k, x in enumerate(SETS) if name.startswith(x + "_")), len(SETS))
+    v = name[len(SETS[s]) + 1:] if s < len(SETS) else name
+    return s, VARIANTS.index(v) if v in VARIANTS else len(VARIANTS), name
+
+
+print("| run | raw peak kN | 10 us peak kN | filtered peak kN | disc pressure MPa | impulse / m v "
+      "| drift 1.5 -> 3 L/v, % of m v | spring max, % of KE0 | damper, % of KE0 | AV heat, % of KE0 "
       "| contact unbooked, % of KE0 | energy error % |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|")
-for run in sorted(p for p in runs.iterdir() if (p / "summary.json").exists()):
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+for run in sorted((p for p in runs.iterdir() if (p / "summary.json").exists()), key=order):
     s = json.load(open(run / "summary.json"))
     filtered = s.get("peak_force_filtered_N")
-    filtered_text = f"{filtered / 1e6:.4f}" if filtered is not None else "-"
+    filtered_text = f"{filtered / 1e3:.1f}" if filtered is not None else "-"
     e = s["energy_final_J"]
     ke0 = 0.5 * s["momentum_Ns"] ** 2 / s["mass_kg"]  # the projectile's kinetic energy at t = 0
     budget = [100 * s["contact_spring_max_J"] / ke0, 100 * e["contact_damper"] / ke0, 100 * e["viscous_heat"] / ke0,
               100 * e["contact_unbooked"] / ke0]
-    print(f"| {run.name} | {s['peak_force_N'] / 1e6:.3f} | {s['peak_force_windowed_N'] / 1e6:.3f} | {filtered_text} | "
+    print(f"| {run.name} | {s['peak_force_N'] / 1e3:.1f} | {s['peak_force_windowed_N'] / 1e3:.1f} | {filtered_text} | "
           f"{s['max_wall_pressure_Pa'] / 1e6:.1f} | {s['impulse_Ns'] / s['momentum_Ns']:.4f} | "
           f"{100 * impulse_drift(run, s):.2f} | " + " | ".join(f"{b:.2f}" for b in budget) +
           f" | {100 * s['energy_error']:.2f} |")
+
+# How far each knob moves the figures from the shipped scene at the same pitch.
+print()
+print("Change from the shipped scene at the same pitch, % (10 us / filtered peak / disc pressure):")
+print()
+print("| variant | " + " | ".join(SETS) + " |")
+print("|---|" + "---:|" * len(SETS))
+shipped = {}
+moved = {}
+for run in (p for p in runs.iterdir() if (p / "summary.json").exists()):
+    s_index, v_index, _ = order(run)
+    if s_index >= len(SETS) or v_index >= len(VARIANTS):
+        continue
+    s = json.load(open(run / "summary.json"))
+    figures = (s["peak_force_windowed_N"], s["peak_force_filtered_N"], s["max_wall_pressure_Pa"])
+    (shipped if VARIANTS[v_index] == "shipped" else moved)[(SETS[s_index], VARIANTS[v_index])] = figures
+for variant in VARIANTS[1:]:
+    cells = []
+    for case in SETS:
+        base, this = shipped.get((case, "shipped")), moved.get((case, variant))
+        cells.append(" / ".join(f"{100 * (b - a) / a:+.0f}" for a, b in zip(base, this)) if base and this else "-")
+    print(f"| {variant} | " + " | ".join(cells) + " |")
