@@ -7,6 +7,8 @@
 
 #include "cases/body_geometry.h"
 #include "cases/scene_loader.h"
+#include "shells/materials.h"
+#include "shells/mesh.h"
 #include "tools/import/keyword_reader.h"
 #include "tools/import/scene_text.h"
 
@@ -34,7 +36,11 @@ const std::set<std::string>& card_keys(const std::string& table) {
       {"eos", {"type", "C", "S1", "S2", "S3", "gamma0", "a"}},
       {"artificial_viscosity", {"a", "b"}},
       {"wall", {"name", "point", "normal", "treatment"}},
-      {"contact", {"slave", "master", "penalty_scale", "offset_factor", "friction"}}};
+      {"contact", {"slave", "master", "penalty_scale", "offset_factor", "friction"}},
+      // the mesh (*NODE, *ELEMENT_SHELL), *SECTION_SHELL, MAT_054 and the clamps (*BOUNDARY_SPC_SET)
+      {"shell",
+       {"name", "generator", "length", "width", "origin", "element_size", "mesh", "mesh_units", "material", "layup",
+        "ply_thickness", "formulation", "clamp"}}};
   return keys.at(table);
 }
 
@@ -49,8 +55,6 @@ class DeckWriter {
   }
 
   std::string write() {
-    if (!scene_.shells.empty())
-      throw DeckError(path_ + ": [[shell]] parts are not exported (the deck export holds SPH bodies and rigid walls)");
     if (!scene_.probes.empty()) throw DeckError(path_ + ": [[probe]] tables have no keyword of the subset");
     out_ << "*KEYWORD\n$ units: m kg s\n*TITLE\n" << scene_.run.name << "\n";
     out_ << "*CONTROL_TERMINATION\n$ ENDTIM\n" << format_number(scene_.run.end_time) << "\n";
@@ -61,7 +65,9 @@ class DeckWriter {
     }
     long node = 0;
     for (std::size_t b = 0; b < scene_.bodies.size(); ++b) body(b, node);
+    for (const shells::ScenePart& part : scene_.shells) shell(part, node);
     walls();
+    shell_contacts();
     settings();
     out_ << "*END\n";
     return out_.str();
@@ -121,6 +127,92 @@ class DeckWriter {
     settings_.push_back("body." + spec.name + ".pitch = " + format_number(spec.pitch));
   }
 
+  /// A composite [[shell]] part: its mesh as *NODE + *ELEMENT_SHELL, one
+  /// *SECTION_SHELL with a point per ply (ICOMP = 1, the ply angles), the
+  /// ply material as MAT_054 and each clamp as a node set with
+  /// *BOUNDARY_SPC_SET. Nodes are numbered in the mesh's order, which
+  /// `foisph import` keeps.
+  void shell(const shells::ScenePart& scene_part, long& node) {
+    const shells::ShellPartSpec& p = scene_part.part;
+    const std::string where = path_ + ": [[shell]] '" + p.name + "': ";
+    if (!scene_part.group.empty() || p.rotation || !p.prescribed.empty())
+      throw DeckError(where + "a blade row, a turning hub or prescribed nodes have no keyword of the subset");
+    if (p.leading_edge) throw DeckError(where + "a leading-edge strip has no keyword of the subset");
+    const auto* layup = std::get_if<shells::LayupSection>(&p.section);
+    if (!layup || layup->plies.empty())
+      throw DeckError(where + "only a composite lay-up (MAT_054) has a keyword of the subset");
+    const shells::PlySpec& first = layup->plies.front();
+    for (const shells::PlySpec& ply : layup->plies)
+      if (ply.material != first.material || ply.thickness_m != first.thickness_m)
+        throw DeckError(where + "one *SECTION_SHELL holds plies of one material and one thickness");
+    const shells::MaterialLibrary library = shells::builtin_materials();
+    const auto lib = library.find(first.material);
+    const auto* ply = lib == library.end() ? nullptr : std::get_if<shells::OrthotropicPly>(&lib->second);
+    if (!ply) throw DeckError(where + "material '" + first.material + "' is not a ply of the built-in library");
+    const shells::QuadMesh mesh = shells::generate_mesh(p.geometry);
+    const long id = static_cast<long>(scene_.bodies.size()) + static_cast<long>(++shell_count_);
+    const std::size_t nip = layup->plies.size();
+    const double t = first.thickness_m * static_cast<double>(nip);
+    out_ << "*PART\n" << p.name << "\n$ PID, SECID, MID, EOSID\n" << id << ", " << id << ", " << id << ", 0\n";
+    const int elform = p.formulation.kind == shells::ElementFormulation::full_2x2 ? 16 : 2;
+    out_ << "*SECTION_SHELL\n$ SECID, ELFORM, SHRF, NIP, PROPT, QR, ICOMP\n"
+         << id << ", " << elform << ", 0.0, " << nip << ", 0.0, 0.0, 1\n$ T1, T2, T3, T4\n"
+         << join({t, t, t, t}) << "\n$ B1 ... B8: ply angles, bottom to top\n";
+    for (std::size_t k = 0; k < nip; ++k)
+      out_ << format_number(layup->plies[k].angle_deg) << (k % 8 == 7 || k + 1 == nip ? "\n" : ", ");
+    out_ << "*MAT_ENHANCED_COMPOSITE_DAMAGE\n$ " << first.material << "\n$ MID, RO, EA, EB, EC, PRBA, PRCA, PRCB\n"
+         << id << ", " << join({ply->rho, ply->E1, ply->E2, 0.0, ply->nu21(), 0.0, 0.0})
+         << "\n$ GAB, GBC, GCA, KFAIL, AOPT, 2WAY, TI\n"
+         << join({ply->G12, ply->G23, ply->g13(), 0.0, 0.0, 0.0, 0.0})
+         << "\n$ XP, YP, ZP, A1, A2, A3, MANGLE\n0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0\n"
+         << "$ V1, V2, V3, D1, D2, D3, DFAILM, DFAILS\n0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0\n"
+         << "$ TFAIL, ALPH, SOFT, FBRT, YCFAC, DFAILT, DFAILC, EFS\n0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0\n"
+         << "$ XC, XT, YC, YT, SC, CRIT, BETA\n"
+         << join({ply->Xc, ply->Xt, ply->Yc, ply->Yt, ply->Sc, 54.0, ply->beta}) << "\n";
+    const long first_node = node + 1;
+    out_ << "*NODE\n$ NID, X, Y, Z\n";
+    for (const auto& x : mesh.x) out_ << ++node << ", " << join({x.x(), x.y(), x.z()}) << "\n";
+    out_ << "*ELEMENT_SHELL\n$ EID, PID, N1, N2, N3, N4\n";
+    for (const auto& q : mesh.conn) {
+      out_ << ++element_ << ", " << id;
+      for (int n : q) out_ << ", " << first_node + n;
+      out_ << "\n";
+    }
+    for (const shells::FixedBoundary& f : p.fixed) {
+      const auto set = mesh.node_sets.find(f.nodes.set);
+      if (f.nodes.box || !f.nodes.ids.empty() || set == mesh.node_sets.end())
+        throw DeckError(where + "a clamp is exported by node-set name only");
+      const long sid = ++node_set_;
+      out_ << "*SET_NODE_LIST\n$ " << f.nodes.set << "\n" << sid << "\n";
+      const std::vector<int>& nodes = set->second;
+      for (std::size_t k = 0; k < nodes.size(); ++k)
+        out_ << first_node + nodes[k] << (k % 8 == 7 || k + 1 == nodes.size() ? "\n" : ", ");
+      out_ << "*BOUNDARY_SPC_SET\n$ NSID, CID, DOFX, DOFY, DOFZ, DOFRX, DOFRY, DOFRZ\n" << sid << ", 0";
+      for (bool dof : f.dofs) out_ << ", " << (dof ? 1 : 0);
+      out_ << "\n";
+    }
+    shell_part_[p.name] = id;
+  }
+
+  /// Particle-to-shell contacts as *CONTACT_AUTOMATIC_NODES_TO_SURFACE: the
+  /// body's node set (SSTYP 4) on the shell part (MSTYP 3); FS friction,
+  /// VDC the damping in % of critical, SFS the penalty scale, SST the gap.
+  void shell_contacts() {
+    for (const cases::ContactSpec& c : scene_.contacts) {
+      const auto part = shell_part_.find(c.master);
+      if (part == shell_part_.end()) continue;
+      double pitch = 0.0;
+      for (const auto& b : scene_.bodies)
+        if (b.name == c.slave) pitch = b.pitch;
+      out_ << "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n$ SSID, MSID, SSTYP, MSTYP\n"
+           << body_set_.at(c.slave) << ", " << part->second << ", 4, 3\n"
+           << "$ FS, FD, DC, VC, VDC\n"
+           << join({c.penalty.friction, 0.0, 0.0, 0.0, 100.0 * c.penalty.damping}) << "\n"
+           << "$ SFS, SFM, SST, MST\n"
+           << join({c.penalty.penalty_scale, 1.0, c.offset_factor * pitch, 0.0}) << "\n";
+    }
+  }
+
   void walls() {
     long id = 0;
     for (const cases::WallSpec& w : scene_.walls) {
@@ -151,7 +243,7 @@ class DeckWriter {
         for (const auto& [k, v] : *node.as_table())
           if (!card_keys(kind).contains(std::string(k.str())))
             settings_.push_back(kind + "." + std::string(k.str()) + " = " + toml_value(v));
-      } else if (kind == "material" || kind == "wall" || kind == "contact") {
+      } else if (kind == "material" || kind == "wall" || kind == "contact" || kind == "shell") {
         for (const auto& element : *node.as_array()) {
           const toml::table& t = *element.as_table();
           const std::string name = kind == "contact"
@@ -183,6 +275,10 @@ class DeckWriter {
   toml::table table_;
   std::ostringstream out_;
   std::map<std::string, long> body_set_;
+  std::map<std::string, long> shell_part_;  ///< [[shell]] name -> its *PART id
+  std::size_t shell_count_ = 0;
+  long element_ = 0;
+  long node_set_ = 1000;  ///< clamp node sets, apart from the bodies' (their part ids)
   std::vector<std::string> settings_;
 };
 

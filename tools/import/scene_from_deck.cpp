@@ -252,18 +252,20 @@ class SceneBuilder {
     const std::string tag = "*PART " + std::to_string(p.id) + " '" + name + "'";
     const ShellSection& s = d_.shell_sections.at(p.section);
     const Material& m = d_.materials.at(p.material);
+    // The part's nodes in the deck's id order (a mesh numbered as it was
+    // built, as `foisph export` writes it, comes back in its own order).
     shells::QuadMesh mesh;
     std::map<long, int> local;
-    for (const ShellElement& e : d_.shells) {
-      if (e.part != p.id) continue;
-      std::array<int, 4> q{};
-      for (int i = 0; i < 4; ++i) {
-        const auto [it, added] = local.try_emplace(e.nodes[i], static_cast<int>(mesh.x.size()));
-        if (added) mesh.x.push_back(d_.nodes.at(e.nodes[i]));
-        q[i] = it->second;
-      }
-      mesh.conn.push_back(q);
+    for (const ShellElement& e : d_.shells)
+      if (e.part == p.id)
+        for (long n : e.nodes) local.emplace(n, 0);
+    for (auto& [id, index] : local) {
+      index = static_cast<int>(mesh.x.size());
+      mesh.x.push_back(d_.nodes.at(id));
     }
+    for (const ShellElement& e : d_.shells)
+      if (e.part == p.id)
+        mesh.conn.push_back({local.at(e.nodes[0]), local.at(e.nodes[1]), local.at(e.nodes[2]), local.at(e.nodes[3])});
     if (mesh.conn.empty()) fail(p.where, "PART", "shell part " + std::to_string(p.id) + " has no *ELEMENT_SHELL");
     std::vector<std::string> clamp;
     for (const Spc& spc : d_.spcs) {
