@@ -222,14 +222,15 @@ TEST(ImportRuns, TriangulatedRigidPlateGivesTheQuadPlatesImpulse) {
   fs::remove_all(dir);
 }
 
-// Issue 20's deck criterion: bird_plate.toml (case C1 of docs/cases.md, the
-// bird on a rigid planar wall), coarse (16 mm pitch) and short (0.3 ms),
-// written by `foisph export --deck`, read back by `foisph import` and run
-// gives the TOML scene's summary figures to a relative 1e-12: the deck holds
-// the generated particles' doubles, so the two runs are the same arithmetic.
-TEST(ImportRuns, ExportedBirdPlateDeckRunsAsTheTomlScene) {
-  const fs::path dir = temp_dir("bird_plate_deck");
-  toml::table t = toml::parse_file((kSource / "cases/scenes/bird_plate.toml").string());
+namespace {
+
+/// Writes the scene `t` made coarse and short (16 mm pitch, 0.3 ms) to DIR,
+/// exports it as a deck, imports that under --strict and runs both; the
+/// summaries agree to a relative 1e-12 in more than `min_compared` numbers.
+/// The body's nominal cylinder (diameter, length and its cross-section)
+/// belongs to the generator; a file body reports its particles' extent
+/// instead. Its particles, pitch, particle mass and volume are compared.
+void expect_deck_runs_as_the_toml_scene(toml::table t, const fs::path& dir, int min_compared) {
   t["body"][0].as_table()->insert_or_assign("pitch", 0.016);
   t["run"].as_table()->insert_or_assign("end_time", 0.0003);
   t["output"].as_table()->insert_or_assign("plots", false);
@@ -242,49 +243,39 @@ TEST(ImportRuns, ExportedBirdPlateDeckRunsAsTheTomlScene) {
   ASSERT_EQ(run("run " + (dir / "imported" / "scene.toml").string() + options + (dir / "run_deck").string()), 0);
   nlohmann::json toml_run = summary(dir / "run_toml"), deck_run = summary(dir / "run_deck");
   ASSERT_GT(toml_run["impulse_Ns"].get<double>(), 0.0);
-  // The body's nominal cylinder (diameter, length and its cross-section)
-  // belongs to the generator; a file body reports its particles' extent
-  // instead. Its particles, pitch, particle mass and volume are compared.
   for (nlohmann::json* s : {&toml_run, &deck_run})
     for (nlohmann::json& body : (*s)["bodies"])
       for (const char* key : {"diameter_m", "length_m", "cross_section_m2"}) body.erase(key);
   int compared = 0;
   expect_same_numbers(toml_run, deck_run, "summary", 1e-12, compared);
-  EXPECT_GT(compared, 30);
+  EXPECT_GT(compared, min_compared);
+}
+
+}  // namespace
+
+// Issue 20's deck criterion: bird_plate.toml (case C1 of docs/cases.md, the
+// bird on a rigid planar wall), coarse and short, written by `foisph export
+// --deck`, read back by `foisph import` and run gives the TOML scene's
+// summary figures to a relative 1e-12: the deck holds the generated
+// particles' doubles, so the two runs are the same arithmetic.
+TEST(ImportRuns, ExportedBirdPlateDeckRunsAsTheTomlScene) {
+  const fs::path dir = temp_dir("bird_plate_deck");
+  expect_deck_runs_as_the_toml_scene(toml::parse_file((kSource / "cases/scenes/bird_plate.toml").string()), dir, 30);
   fs::remove_all(dir);
 }
 
 // The same for a composite plate: bird_plate_composite.toml (case C1 on the
-// 16-ply graphite-epoxy plate, docs/cases.md), coarse (16 mm pitch, 25 mm
-// elements) and short (0.3 ms, the plate loaded), written as a deck with
-// the plate as *NODE + *ELEMENT_SHELL, *SECTION_SHELL (a point per ply),
-// MAT_054, *BOUNDARY_SPC_SET clamps and *CONTACT_AUTOMATIC_NODES_TO_SURFACE,
-// imported under --strict and run: every summary figure, the plate's
+// 16-ply graphite-epoxy plate, docs/cases.md) with 25 mm elements, written
+// as a deck with the plate as *NODE + *ELEMENT_SHELL, *SECTION_SHELL (a
+// point per ply), MAT_054, *BOUNDARY_SPC_SET clamps and
+// *CONTACT_AUTOMATIC_NODES_TO_SURFACE: every summary figure, the plate's
 // included, within a relative 1e-12 of the TOML scene's (the mesh comes back
 // in its own node order, so the two runs are the same arithmetic).
 TEST(ImportRuns, ExportedCompositePlateDeckRunsAsTheTomlScene) {
   const fs::path dir = temp_dir("composite_deck");
   toml::table t = toml::parse_file((kSource / "cases/scenes/bird_plate_composite.toml").string());
-  t["body"][0].as_table()->insert_or_assign("pitch", 0.016);
   t["shell"][0].as_table()->insert_or_assign("element_size", 0.025);
-  t["run"].as_table()->insert_or_assign("end_time", 0.0003);
-  t["output"].as_table()->insert_or_assign("plots", false);
-  t["output"].as_table()->insert_or_assign("snapshot_interval", 0.0);
-  std::ofstream(dir / "coarse.toml") << t;
-  ASSERT_EQ(run("export " + (dir / "coarse.toml").string() + " --deck " + (dir / "coarse.k").string()), 0);
-  ASSERT_EQ(run("import " + (dir / "coarse.k").string() + " --out " + (dir / "imported").string() + " --strict"), 0);
-  const std::string options = " --threads 2 --quiet --out ";
-  ASSERT_EQ(run("run " + (dir / "coarse.toml").string() + options + (dir / "run_toml").string()), 0);
-  ASSERT_EQ(run("run " + (dir / "imported" / "scene.toml").string() + options + (dir / "run_deck").string()), 0);
-  nlohmann::json toml_run = summary(dir / "run_toml"), deck_run = summary(dir / "run_deck");
-  ASSERT_GT(toml_run["impulse_Ns"].get<double>(), 0.0);
-  ASSERT_TRUE(toml_run.contains("shells"));
-  for (nlohmann::json* s : {&toml_run, &deck_run})
-    for (nlohmann::json& body : (*s)["bodies"])
-      for (const char* key : {"diameter_m", "length_m", "cross_section_m2"}) body.erase(key);
-  int compared = 0;
-  expect_same_numbers(toml_run, deck_run, "summary", 1e-12, compared);
-  EXPECT_GT(compared, 40);
+  expect_deck_runs_as_the_toml_scene(t, dir, 40);
   fs::remove_all(dir);
 }
 
