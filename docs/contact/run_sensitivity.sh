@@ -3,8 +3,9 @@
 # C2 (cases/scenes/ice_plate_gruneisen_152.toml at 2 and 1 mm), one knob
 # at a time from the shipped scene (time-step spring, SF 0.1, damping 0.25):
 #   shipped, damping_0, damping_0.1, sf_0.25, sf_1 (time-step spring),
-#   fixed, fixed_damping_0 (fixed spring), particles (the plate as
-#   free-slip boundary particles, no penalty contact).
+#   fixed, fixed_damping_0, fixed_sf_0.25, fixed_sf_1 (fixed spring),
+#   particles (the plate as free-slip boundary particles, no penalty
+#   contact).
 # Every run names its stiffness, so the rows do not depend on the default.
 # Each runs to 3 L/v after first contact (C1 3.3 ms, C2 0.9 ms), so the
 # drift column covers the "honest contact" criterion. The nose starts one
@@ -30,7 +31,7 @@ for set in "${sets[@]}"; do
   esac
   pitch=$("$python" -c "print(float('${set#*_}'.removesuffix('mm')) / 1000)")
   "$python" docs/verification/walls.py variant "$scene" "$out/${set%%_*}_particles.toml" $extent free_slip
-  for variant in shipped damping_0 damping_0.1 sf_0.25 sf_1 fixed fixed_damping_0 particles; do
+  for variant in shipped damping_0 damping_0.1 sf_0.25 sf_1 fixed fixed_damping_0 fixed_sf_0.25 fixed_sf_1 particles; do
     file=$scene
     args=(--set "$contact.stiffness=\"time_step\"")
     case $variant in
@@ -38,6 +39,7 @@ for set in "${sets[@]}"; do
       sf_*) args+=(--set "$contact.penalty_scale=${variant#sf_}") ;;
       fixed) args=(--set "$contact.stiffness=\"fixed\"") ;;
       fixed_damping_0) args=(--set "$contact.stiffness=\"fixed\"" --set "$contact.damping=0") ;;
+      fixed_sf_*) args=(--set "$contact.stiffness=\"fixed\"" --set "$contact.penalty_scale=${variant#fixed_sf_}") ;;
       particles) file=$out/${set%%_*}_particles.toml; args=() ;;
     esac
     dir=$out/${set}_$variant

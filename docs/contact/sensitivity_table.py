@@ -26,7 +26,8 @@ def impulse_drift(run, summary):
     return (impulse - (at_hit if at_hit is not None else impulse)) / summary["momentum_Ns"]
 
 
-VARIANTS = ["shipped", "damping_0", "damping_0.1", "sf_0.25", "sf_1", "fixed", "fixed_damping_0", "particles"]
+VARIANTS = ["shipped", "damping_0", "damping_0.1", "sf_0.25", "sf_1", "fixed", "fixed_damping_0", "fixed_sf_0.25",
+            "fixed_sf_1", "particles"]
 SETS = ["c1_8mm", "c1_6mm", "c2_2mm", "c2_1mm"]
 
 
