@@ -1,6 +1,7 @@
 #include "shells/mesh.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -37,6 +38,23 @@ QuadMesh grid(int n1, int n2, Position pos, const char* s1min, const char* s1max
 
 }  // namespace
 
+std::vector<int> leading_edge_elements(const ShellPartSpec& spec, const QuadMesh& mesh) {
+  std::vector<int> strip;
+  if (!spec.leading_edge) return strip;
+  if (std::holds_alternative<MeshedSurface>(spec.geometry)) {
+    strip = mesh.element_sets.at(spec.leading_edge->element_group);
+    std::sort(strip.begin(), strip.end());
+    return strip;
+  }
+  const auto& b = std::get<FanBlade>(spec.geometry);
+  for (int e = 0; e < static_cast<int>(mesh.conn.size()); ++e) {
+    const auto [u, v] = mesh.element_uv[e];
+    const double chord = b.chord_root + v * (b.chord_tip - b.chord_root);
+    if (u * chord < spec.leading_edge->width) strip.push_back(e);
+  }
+  return strip;
+}
+
 QuadMesh generate_mesh(const Geometry& geometry) {
   if (const auto* p = std::get_if<RectangularPlate>(&geometry)) {
     const Eigen::Vector3d a = p->e_length.normalized();
@@ -47,7 +65,11 @@ QuadMesh generate_mesh(const Geometry& geometry) {
         "x_min", "x_max", "y_min", "y_max");
   }
   if (const auto* read = std::get_if<MeshedSurface>(&geometry))
-    return QuadMesh{.x = read->x, .conn = read->conn, .node_sets = read->node_sets, .element_uv = {}};
+    return QuadMesh{.x = read->x,
+                    .conn = read->conn,
+                    .node_sets = read->node_sets,
+                    .element_sets = read->element_sets,
+                    .element_uv = {}};
   const auto& bl = std::get<FanBlade>(geometry);
   const Eigen::Vector3d ea = bl.e_axis.normalized();
   const Eigen::Vector3d er = (bl.e_radial - bl.e_radial.dot(ea) * ea).normalized();

@@ -15,6 +15,9 @@ struct QuadMesh {
   std::vector<Eigen::Vector3d> x;
   std::vector<std::array<int, 4>> conn;  ///< counter-clockwise about the normal
   std::map<std::string, std::vector<int>> node_sets;
+  /// Elements of each named group (a read mesh's physical surface groups;
+  /// written to a .msh as such).
+  std::map<std::string, std::vector<int>> element_sets;
   /// Grid parameters (u along direction 1, v along 2, each in [0, 1]) of
   /// each element's centre; on a blade u runs from the leading edge. Empty
   /// for a mesh read from a file.
@@ -25,6 +28,13 @@ struct QuadMesh {
 /// along each side is rounded up, so elements are at most element_size), or
 /// the nodes and elements of a mesh read from a file.
 QuadMesh generate_mesh(const Geometry& geometry);
+
+/// The elements of `mesh` (generate_mesh of the part's geometry) in the
+/// part's leading-edge strip, ascending: on a generated blade those whose
+/// centre lies within the strip's width of the leading edge along the
+/// chord, on a meshed part those of its physical surface group. Empty
+/// without a strip.
+std::vector<int> leading_edge_elements(const ShellPartSpec& spec, const QuadMesh& mesh);
 
 /// Node rows of a blade mesh: chordwise divisions (nodes per row - 1) and
 /// spanwise divisions (rows - 1); node (i, j) is j * (n_chord + 1) + i,

@@ -131,6 +131,9 @@ const ParameterSchema& shell_schema() {
         .real("leading_edge_strain_limit", D::dimensionless, strip.strain_limit, Range::non_negative(),
               "blade: erode a leading-edge element at this effective surface strain (0 = off; the metal's own "
               "failure strain still applies)")
+        .string("leading_edge_group", "", {},
+                "mesh: physical surface group of the file whose elements are the metal leading-edge strip (with "
+                "the leading_edge_material, _thickness, _thickness_points and _strain_limit keys); \"\" = none")
         .string("formulation", formulation_name(formulation.kind), {"reduced_bt", "full_2x2"},
                 "element formulation (docs/physics.md §6)")
         .string("hourglass", hourglass_name(formulation.hourglass), {"viscous", "stiffness"},
@@ -245,26 +248,55 @@ MeshedSurface read_mesh(const ParameterReader& r, const schema::SceneSource& src
   }
 }
 
-/// The metal leading-edge strip of a blade (leading_edge_* keys), if its width is set.
-std::optional<LeadingEdgeStrip> read_leading_edge(const ParameterReader& r, const FanBlade& blade) {
-  const double width = r.real("leading_edge_width");
+/// The strip's metal keys (leading_edge_material, _thickness,
+/// _thickness_points, _strain_limit); `chosen` names the key that made the
+/// strip (leading_edge_width or leading_edge_group), "" when there is none.
+std::optional<LeadingEdgeStrip> read_strip_metal(const ParameterReader& r, const char* chosen) {
+  constexpr const char* kMetalKeys[] = {"leading_edge_material", "leading_edge_thickness",
+                                        "leading_edge_thickness_points", "leading_edge_strain_limit"};
+  if (*chosen == '\0') {
+    for (const char* k : kMetalKeys)
+      if (r.has(k))
+        r.fail_at(k, "key '" + std::string(k) +
+                         "' needs leading_edge_width > 0 (a generated blade) or "
+                         "leading_edge_group (a part read from a mesh)");
+    return std::nullopt;
+  }
   IsotropicSection metal;
   metal.material = r.string("leading_edge_material");
   metal.thickness_m = r.real("leading_edge_thickness");
   metal.n_points = static_cast<int>(r.integer("leading_edge_thickness_points"));
-  const double strain_limit = r.real("leading_edge_strain_limit");
-  if (!(width > 0.0)) {
-    for (const char* k : {"leading_edge_material", "leading_edge_thickness", "leading_edge_thickness_points",
-                          "leading_edge_strain_limit"})
-      if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' needs leading_edge_width > 0");
-    return std::nullopt;
-  }
+  if (!(metal.thickness_m > 0.0))
+    r.fail_value("leading_edge_thickness", "must be > 0 m when " + std::string(chosen) + " is set");
+  return LeadingEdgeStrip{.section = metal, .strain_limit = r.real("leading_edge_strain_limit")};
+}
+
+/// The metal leading-edge strip of a blade (leading_edge_* keys), if its width is set.
+std::optional<LeadingEdgeStrip> read_leading_edge(const ParameterReader& r, const FanBlade& blade) {
+  const double width = r.real("leading_edge_width");
+  std::optional<LeadingEdgeStrip> strip = read_strip_metal(r, width > 0.0 ? "leading_edge_width" : "");
+  if (!strip) return strip;
   const double chord = std::max(blade.chord_root, blade.chord_tip);
   if (!(width < chord))
     r.fail_value("leading_edge_width", "must be below the blade's chord (" + format_number(chord) + " m)");
-  if (!(metal.thickness_m > 0.0))
-    r.fail_value("leading_edge_thickness", "must be > 0 m when leading_edge_width is set");
-  return LeadingEdgeStrip{.width = width, .section = metal, .strain_limit = strain_limit};
+  strip->width = width;
+  return strip;
+}
+
+/// The metal leading-edge strip of a part read from a mesh: the elements of
+/// its physical surface group leading_edge_group, if that key is set.
+std::optional<LeadingEdgeStrip> read_mesh_leading_edge(const ParameterReader& r, const MeshedSurface& mesh) {
+  const std::string group = r.string("leading_edge_group");
+  std::optional<LeadingEdgeStrip> strip = read_strip_metal(r, group.empty() ? "" : "leading_edge_group");
+  if (!strip) return strip;
+  if (!mesh.element_sets.contains(group)) {
+    std::string names;
+    for (const auto& [name, elements] : mesh.element_sets) names += (names.empty() ? "" : ", ") + name;
+    r.fail_value("leading_edge_group", "'" + group + "' is not a physical surface group of " + mesh.file +
+                                           " (its surface groups: " + (names.empty() ? "none" : names) + ")");
+  }
+  strip->element_group = group;
+  return strip;
 }
 
 /// The preload keys of a turning part (preload, preload_damping,
@@ -291,11 +323,11 @@ void read_preload(const ParameterReader& r, ScenePart& s, const toml::table& t, 
 void read_mesh_rotor(const ParameterReader& r, ScenePart& s, const toml::table& t, const schema::SceneSource& src) {
   const double omega = r.real("omega");
   if (omega == 0.0) {
-    for (const char* k : {"hub_centre", "axis", "count", "preload", "preload_damping", "preload_tolerance",
-                          "preload_file"})
+    for (const char* k :
+         {"hub_centre", "axis", "count", "preload", "preload_damping", "preload_tolerance", "preload_file"})
       if (r.has(k))
-        r.fail_at(k, "key '" + std::string(k) +
-                         "' of a part read from a mesh needs omega != 0 (a turning part on its hub)");
+        r.fail_at(
+            k, "key '" + std::string(k) + "' of a part read from a mesh needs omega != 0 (a turning part on its hub)");
     return;
   }
   const Vec3 axis = schema::unit_vector(r, "axis");
@@ -419,9 +451,12 @@ constexpr const char* kBladeKeys[] = {"r_root",
                                       "leading_edge_thickness_points",
                                       "leading_edge_strain_limit"};
 
-/// The hub keys that a part read from a mesh takes too (a meshed blade row).
-constexpr const char* kRotorKeys[] = {"hub_centre",      "axis",          "omega",        "preload",
-                                      "preload_damping", "preload_tolerance", "preload_file", "count"};
+/// The blade keys that a part read from a mesh takes too: the hub (a meshed
+/// blade row) and the strip's metal (its elements a physical group).
+constexpr const char* kRotorKeys[] = {"hub_centre",        "axis",         "omega", "preload", "preload_damping",
+                                      "preload_tolerance", "preload_file", "count"};
+constexpr const char* kMeshStripKeys[] = {"leading_edge_material", "leading_edge_thickness",
+                                          "leading_edge_thickness_points", "leading_edge_strain_limit"};
 
 }  // namespace
 
@@ -441,14 +476,17 @@ std::vector<ScenePart> read_shell(const toml::table& t, const schema::SceneSourc
       if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
     for (auto keys : {std::span<const char* const>(kBladeKeys), std::span<const char* const>(kPlateKeys)})
       for (const char* k : keys)
-        if (r.has(k) && std::find(std::begin(kRotorKeys), std::end(kRotorKeys), std::string_view(k)) ==
-                            std::end(kRotorKeys))
+        if (r.has(k) &&
+            std::find(std::begin(kRotorKeys), std::end(kRotorKeys), std::string_view(k)) == std::end(kRotorKeys) &&
+            std::find(std::begin(kMeshStripKeys), std::end(kMeshStripKeys), std::string_view(k)) ==
+                std::end(kMeshStripKeys))
           r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
     p.geometry = read_mesh(r, src);
+    p.leading_edge = read_mesh_leading_edge(r, std::get<MeshedSurface>(p.geometry));
     if (std::any_of(std::begin(kRotorKeys), std::end(kRotorKeys), [&r](const char* k) { return r.has(k); }))
       read_mesh_rotor(r, s, t, src);
   } else {
-    for (const char* k : {"mesh_units", "mesh_group"})
+    for (const char* k : {"mesh_units", "mesh_group", "leading_edge_group"})
       if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' needs 'mesh'");
     if (!r.has("element_size")) r.fail_table("missing key 'element_size' in [[shell]] '" + p.name + "'");
     const double element_size = r.real("element_size");

@@ -913,12 +913,7 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   if (spec.leading_edge) {
     m.sections_.push_back(ShellModel::make_section(spec.leading_edge->section, lib, m.ply_laws_));
     m.sections_[1].strain_limit = spec.leading_edge->strain_limit;
-    const auto& b = std::get<FanBlade>(spec.geometry);
-    for (int e = 0; e < ne; ++e) {
-      const auto [u, v] = mesh.element_uv[e];
-      const double chord = b.chord_root + v * (b.chord_tip - b.chord_root);
-      if (u * chord < spec.leading_edge->width) m.elem_section_[e] = 1;
-    }
+    for (int e : leading_edge_elements(spec, mesh)) m.elem_section_[e] = 1;
   }
   m.n_z_ = 0;
   for (int e = 0; e < ne; ++e) m.sections_[m.elem_section_[e]].elements.push_back(e);

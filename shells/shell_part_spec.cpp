@@ -215,10 +215,15 @@ void validate(const ShellPartSpec& spec, const MaterialLibrary& lib) {
 
   const int n_layers = check_section(c, "section", spec.section, lib);
   if (spec.leading_edge) {
-    if (!std::holds_alternative<FanBlade>(spec.geometry))
-      c.fail("leading_edge", "is for fan blades only (this part is a plate)");
-    const auto& b = std::get<FanBlade>(spec.geometry);
-    c.range("leading_edge.width", spec.leading_edge->width, 0.0, std::max(b.chord_root, b.chord_tip), true);
+    if (const auto* mesh = std::get_if<MeshedSurface>(&spec.geometry)) {
+      if (!mesh->element_sets.contains(spec.leading_edge->element_group))
+        c.fail("leading_edge.element_group",
+               "'" + spec.leading_edge->element_group + "' is not a physical surface group of " + mesh->file);
+    } else if (const auto* b = std::get_if<FanBlade>(&spec.geometry)) {
+      c.range("leading_edge.width", spec.leading_edge->width, 0.0, std::max(b->chord_root, b->chord_tip), true);
+    } else {
+      c.fail("leading_edge", "is for fan blades and meshed parts only (this part is a plate)");
+    }
     check_section(c, "leading_edge.section", spec.leading_edge->section, lib);
     c.non_negative("leading_edge.strain_limit", spec.leading_edge->strain_limit);
   }

@@ -68,6 +68,8 @@ struct MeshedSurface {
   std::vector<Eigen::Vector3d> x;
   std::vector<std::array<int, 4>> conn;  ///< counter-clockwise about the normal
   std::map<std::string, std::vector<int>> node_sets;
+  /// The elements (indices into conn) of each named physical surface group.
+  std::map<std::string, std::vector<int>> element_sets;
 };
 
 /// The names of a read mesh's node sets, comma separated (for messages).
@@ -152,14 +154,17 @@ struct ErosionSpec {
 };
 
 /// A blade's strip along its leading edge with a section of its own (a
-/// metal sheath on a composite blade): the elements whose centre lies
-/// within `width` of the leading edge, measured along the chord. Its
-/// elements erode by their own rules (failed points of the metal, its own
-/// surface strain limit) and by the part's time-step ratio.
+/// metal sheath on a composite blade): on a generated blade the elements
+/// whose centre lies within `width` of the leading edge, measured along the
+/// chord; on a part read from a mesh the elements of its physical surface
+/// group `element_group`. Its elements erode by their own rules (failed
+/// points of the metal, its own surface strain limit) and by the part's
+/// time-step ratio.
 struct LeadingEdgeStrip {
-  double width = 0.0;  ///< m along the chord
+  double width = 0.0;  ///< m along the chord (a generated blade)
   SectionSpec section = IsotropicSection{};
-  double strain_limit = 0.0;  ///< erosion surface strain of the strip (0: off)
+  double strain_limit = 0.0;       ///< erosion surface strain of the strip (0: off)
+  std::string element_group = {};  ///< physical surface group of the mesh (a meshed part)
 };
 
 struct ShellPartSpec {

@@ -391,6 +391,7 @@ MeshedSurface read_msh(const std::string& path, const MshReadOptions& options) {
   };
   for (const ElementBlock& b : c.blocks) {
     if (!in_part(b)) continue;
+    const int first = static_cast<int>(mesh.conn.size());
     for (std::size_t e = 0; e < b.element_tags.size(); ++e) {
       const std::array<int, 4> q = element_nodes(b, e);
       if (b.type == 3) {
@@ -404,6 +405,11 @@ MeshedSurface read_msh(const std::string& path, const MshReadOptions& options) {
       mesh.conn.push_back({bb, m_bc, g, m_ab});
       mesh.conn.push_back({cc, m_ca, g, m_bc});
     }
+    // Element sets: the block's elements (a triangle's three quads) in each
+    // named physical surface group of its entity.
+    for (int g : groups_of(b))
+      if (const std::string* name = named(2, g))
+        for (int e = first; e < static_cast<int>(mesh.conn.size()); ++e) mesh.element_sets[*name].push_back(e);
   }
   if (mesh.conn.empty())
     throw MshError(path + ": no triangles or quadrangles" +
@@ -495,6 +501,25 @@ void write_msh(const std::string& path, const QuadMesh& mesh, const std::string&
   std::vector<NodeSet> sets;
   for (const auto& [name, nodes] : mesh.node_sets)
     if (name != "all" && !nodes.empty()) sets.push_back({&name, &nodes});
+  // Element sets become physical surface groups. An element's groups are
+  // those of its surface entity, so the elements are cut, in their own
+  // order, into runs of the same membership, one surface entity each.
+  std::vector<std::pair<const std::string*, const std::vector<int>*>> element_sets;
+  for (const auto& [name, elements] : mesh.element_sets)
+    if (name != part_name && !elements.empty()) element_sets.emplace_back(&name, &elements);
+  std::vector<std::vector<int>> membership(mesh.conn.size());
+  for (std::size_t j = 0; j < element_sets.size(); ++j)
+    for (int e : *element_sets[j].second) membership.at(static_cast<std::size_t>(e)).push_back(static_cast<int>(j));
+  struct Run {
+    std::size_t begin, end;
+  };
+  std::vector<Run> runs;
+  for (std::size_t e = 0; e < mesh.conn.size(); ++e)
+    if (runs.empty() || membership[e] != membership[runs.back().begin])
+      runs.push_back({e, e + 1});
+    else
+      runs.back().end = e + 1;
+  const int first_element_tag = static_cast<int>(sets.size()) + 2;  // physical tags of the element sets
 
   out << "$MeshFormat\n4.1 " << (binary ? 1 : 0) << " 8\n";
   if (binary) {
@@ -502,10 +527,12 @@ void write_msh(const std::string& path, const QuadMesh& mesh, const std::string&
     out.write(reinterpret_cast<const char*>(&one), sizeof one);
     out << '\n';
   }
-  out << "$EndMeshFormat\n$PhysicalNames\n" << sets.size() + 1 << '\n';
+  out << "$EndMeshFormat\n$PhysicalNames\n" << sets.size() + element_sets.size() + 1 << '\n';
   out << "2 1 \"" << part_name << "\"\n";
   for (std::size_t k = 0; k < sets.size(); ++k)
     out << (sets[k].nodes->size() == 1 ? 0 : 1) << ' ' << k + 2 << " \"" << *sets[k].name << "\"\n";
+  for (std::size_t j = 0; j < element_sets.size(); ++j)
+    out << "2 " << first_element_tag + static_cast<int>(j) << " \"" << *element_sets[j].first << "\"\n";
   out << "$EndPhysicalNames\n";
 
   MshWriter w(out, binary);
@@ -520,11 +547,11 @@ void write_msh(const std::string& path, const QuadMesh& mesh, const std::string&
   };
   std::vector<int> all(mesh.x.size());
   for (std::size_t i = 0; i < all.size(); ++i) all[i] = static_cast<int>(i);
-  // Entity k + 1 of dimension 0 or 1 holds set k, surface 1 the elements.
+  // Entity k + 1 of dimension 0 or 1 holds set k, surface r + 1 the run r of elements.
   w.section("Entities");
   std::uint64_t n_points = 0, n_curves = 0;
   for (const NodeSet& s : sets) (s.nodes->size() == 1 ? n_points : n_curves) += 1;
-  w.u64(n_points), w.u64(n_curves), w.u64(1), w.u64(0), w.newline();
+  w.u64(n_points), w.u64(n_curves), w.u64(runs.size()), w.u64(0), w.newline();
   for (int dim : {0, 1})
     for (std::size_t k = 0; k < sets.size(); ++k) {
       if ((sets[k].nodes->size() == 1) != (dim == 0)) continue;
@@ -537,7 +564,12 @@ void write_msh(const std::string& path, const QuadMesh& mesh, const std::string&
       if (dim == 1) w.u64(0);
       w.newline();
     }
-  w.i32(1), box(all), w.u64(1), w.i32(1), w.u64(0), w.newline();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    const std::vector<int>& groups = membership[runs[r].begin];
+    w.i32(static_cast<int>(r + 1)), box(all), w.u64(1 + groups.size()), w.i32(1);
+    for (int j : groups) w.i32(first_element_tag + j);
+    w.u64(0), w.newline();
+  }
   w.end("Entities");
 
   const std::uint64_t nn = mesh.x.size();
@@ -551,13 +583,15 @@ void write_msh(const std::string& path, const QuadMesh& mesh, const std::string&
   std::uint64_t n_elements = mesh.conn.size();
   for (const NodeSet& s : sets) n_elements += s.nodes->size() == 1 ? 1 : s.nodes->size() - 1;
   w.section("Elements");
-  w.u64(1 + sets.size()), w.u64(n_elements), w.u64(1), w.u64(n_elements), w.newline();
+  w.u64(runs.size() + sets.size()), w.u64(n_elements), w.u64(1), w.u64(n_elements), w.newline();
   std::uint64_t tag = 0;
-  w.i32(2), w.i32(1), w.i32(3), w.u64(mesh.conn.size()), w.newline();
-  for (const auto& q : mesh.conn) {
-    w.u64(++tag);
-    for (int i : q) w.u64(static_cast<std::uint64_t>(i) + 1);
-    w.newline();
+  for (std::size_t r = 0; r < runs.size(); ++r) {
+    w.i32(2), w.i32(static_cast<int>(r + 1)), w.i32(3), w.u64(runs[r].end - runs[r].begin), w.newline();
+    for (std::size_t e = runs[r].begin; e < runs[r].end; ++e) {
+      w.u64(++tag);
+      for (int i : mesh.conn[e]) w.u64(static_cast<std::uint64_t>(i) + 1);
+      w.newline();
+    }
   }
   for (std::size_t k = 0; k < sets.size(); ++k) {
     const std::vector<int>& ids = *sets[k].nodes;

@@ -35,14 +35,17 @@ struct MshReadOptions {
 /// triangulated rigid plate did not stay stable (its energy grew a hundredfold
 /// in 0.1 ms). A node set per named physical group of
 /// any dimension (the nodes of its elements that belong to the part, with the
-/// midpoints of its lines and triangles) plus "all". Throws MshError.
+/// midpoints of its lines and triangles) plus "all", and an element set per
+/// named physical surface group (the quads of its elements). Throws MshError.
 MeshedSurface read_msh(const std::string& path, const MshReadOptions& options = {});
 
 enum class MshEncoding { ascii, binary };
 
 /// Writes `mesh` (nodes in m) as MSH 4.1: node k gets tag k + 1, element e
-/// tag e + 1, all on one surface entity in the physical surface group
-/// `part_name`; every node set but "all" becomes a curve entity of 2-node
+/// tag e + 1, all in the physical surface group `part_name`, and each
+/// element set in a physical surface group of its name (the elements cut,
+/// in their order, into surface entities of one membership each, so they
+/// read back in the same order); every node set but "all" becomes a curve entity of 2-node
 /// lines between its consecutive nodes (the generators' sets are edge
 /// chains) in a physical curve group of its name, a one-node set a point.
 /// Coordinates are written to 17 digits, so reading back gives the same

@@ -22,6 +22,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cases/run_summary.h"
+#include "shells/gmsh/msh_file.h"
 #include "shells/mesh.h"
 
 namespace fs = std::filesystem;
@@ -71,6 +72,24 @@ void expect_same_numbers(const nlohmann::json& a, const nlohmann::json& b, const
 nlohmann::json summary(const fs::path& dir) {
   std::ifstream in(dir / "summary.json");
   return nlohmann::json::parse(in);
+}
+
+/// The C5 fan of fan_bird.toml (docs/cases.md C5) coarse and short: 50 mm
+/// elements, 8 plies of the same 18 mm, the bird at 20 mm, 1.5 ms (the first
+/// two blades loaded); the twist as built (manufactured), which is what an
+/// exported mesh holds.
+toml::table coarse_fan() {
+  toml::table t = toml::parse_file((kSource / "cases/scenes/fan_bird.toml").string());
+  t["run"].as_table()->insert_or_assign("end_time", 0.0015);
+  t["output"].as_table()->insert_or_assign("plots", false);
+  t["output"].as_table()->insert_or_assign("snapshot_interval", 0.0);
+  t["body"][0].as_table()->insert_or_assign("pitch", 0.02);
+  toml::table& shell = *t["shell"][0].as_table();
+  shell.erase("twist_shape");
+  shell.insert_or_assign("element_size", 0.05);
+  shell.insert_or_assign("layup", toml::array{0, 90, 90, 0, 0, 90, 90, 0});
+  shell.insert_or_assign("ply_thickness", 0.00225);
+  return t;
 }
 
 }  // namespace
@@ -125,16 +144,8 @@ TEST(ImportRuns, GeneratedPlateWrittenAsMshGivesTheSameC1OnPlateFigures) {
 // with at least two blades loaded.
 TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
   const fs::path dir = temp_dir("fan_row");
-  toml::table t = toml::parse_file((kSource / "cases/scenes/fan_bird.toml").string());
-  t["run"].as_table()->insert_or_assign("end_time", 0.0015);
-  t["output"].as_table()->insert_or_assign("plots", false);
-  t["output"].as_table()->insert_or_assign("snapshot_interval", 0.0);
-  t["body"][0].as_table()->insert_or_assign("pitch", 0.02);
+  toml::table t = coarse_fan();
   toml::table& shell = *t["shell"][0].as_table();
-  shell.erase("twist_shape");  // manufactured: the exported mesh is the blade as built
-  shell.insert_or_assign("element_size", 0.05);
-  shell.insert_or_assign("layup", toml::array{0, 90, 90, 0, 0, 90, 90, 0});
-  shell.insert_or_assign("ply_thickness", 0.00225);
   std::ofstream(dir / "generated.toml") << t;
   const std::string generated_scene = (dir / "generated.toml").string();
   ASSERT_EQ(run("export " + generated_scene + " --part fan_1 --msh " + (dir / "fan_1_ascii.msh").string()), 0);
@@ -172,6 +183,50 @@ TEST(ImportRuns, GeneratedBladeRowWrittenAsMshGivesTheSameFanRecords) {
     }
     std::cout << name << ": blade impulses within " << worst << " relative (" << loaded << " blades loaded)\n";
   }
+  fs::remove_all(dir);
+}
+
+// Issue 20's sections per physical group: the same coarse fan with a 25 mm
+// Ti-6Al-4V leading-edge strip 8 mm thick (fan_bird.toml's titanium
+// option), generated, and with fan_1 written by `foisph export --part fan_1
+// --msh` (its strip as the physical surface group "leading_edge_strip") and
+// read back as a meshed row whose strip is that group (leading_edge_group).
+// The strip must hold elements and not all of them; every per-blade record
+// and summary figure within 1e-9 relative (as the row without a strip):
+// the blades' masses agree only if the same elements carry the metal.
+TEST(ImportRuns, MeshedBladeRowTakesItsLeadingEdgeStripFromAPhysicalGroup) {
+  const fs::path dir = temp_dir("fan_strip");
+  toml::table t = coarse_fan();
+  toml::table& shell = *t["shell"][0].as_table();
+  shell.insert_or_assign("leading_edge_width", 0.025);
+  shell.insert_or_assign("leading_edge_material", "Ti-6Al-4V");
+  shell.insert_or_assign("leading_edge_thickness", 0.008);
+  std::ofstream(dir / "generated.toml") << t;
+  ASSERT_EQ(run("export " + (dir / "generated.toml").string() + " --part fan_1 --msh " + (dir / "fan_1.msh").string()),
+            0);
+  const foisph::shells::MeshedSurface read = foisph::shells::gmsh::read_msh((dir / "fan_1.msh").string());
+  ASSERT_TRUE(read.element_sets.contains("leading_edge_strip"));
+  const std::size_t strip = read.element_sets.at("leading_edge_strip").size();
+  EXPECT_GT(strip, 0u);
+  EXPECT_LT(strip, read.conn.size());
+  for (const char* key : {"generator", "element_size", "r_root", "r_tip", "chord_root", "chord_tip", "twist_rule",
+                          "design_axial_speed", "incidence", "radial", "leading_edge_width"})
+    shell.erase(key);
+  shell.insert("mesh_units", "m");
+  shell.insert_or_assign("mesh", "fan_1.msh");
+  shell.insert_or_assign("leading_edge_group", "leading_edge_strip");
+  std::ofstream(dir / "meshed.toml") << t;
+  const std::string options = " --threads 2 --quiet --out ";
+  for (const char* name : {"generated", "meshed"})
+    ASSERT_EQ(run("run " + (dir / (std::string(name) + ".toml")).string() + options +
+                  (dir / ("run_" + std::string(name))).string()),
+              0)
+        << name;
+  const nlohmann::json generated = summary(dir / "run_generated"), meshed = summary(dir / "run_meshed");
+  ASSERT_EQ(generated["shells"].size(), 18u);
+  int compared = 0;
+  expect_same_numbers(generated, meshed, "meshed", 1e-9, compared);
+  EXPECT_GT(compared, 100);
   fs::remove_all(dir);
 }
 

@@ -194,6 +194,19 @@ thickness = "1 mm"
   EXPECT_NE(error("mesh_units = \"mm\"\nomega = 100.0\n").find("physical group \"root\""), std::string::npos);
   EXPECT_NE(error("mesh_units = \"mm\"\ncount = 3\n").find("needs omega != 0"), std::string::npos);
   EXPECT_NE(error("mesh_units = \"mm\"\nomega = 100.0\nradial = [1, 0, 0]\n").find("radial"), std::string::npos);
+  // A leading-edge strip on a meshed part is one of its physical surface
+  // groups ("skin" is tri.msh's only one), and the strip's metal keys need it.
+  EXPECT_NE(error("mesh_units = \"mm\"\nleading_edge_group = \"sheath\"\nleading_edge_thickness = \"1 mm\"\n")
+                .find("'sheath' is not a physical surface group"),
+            std::string::npos);
+  EXPECT_NE(error("mesh_units = \"mm\"\nleading_edge_thickness = \"1 mm\"\n").find("needs leading_edge_width > 0"),
+            std::string::npos);
+  EXPECT_NE(error("mesh_units = \"mm\"\nleading_edge_width = \"5 mm\"\n").find("does not apply"), std::string::npos);
+  const auto strip = foisph::cases::load_scene_from_string(
+      head + "mesh_units = \"mm\"\nleading_edge_group = \"skin\"\nleading_edge_thickness = \"1 mm\"\n",
+      (dir / "s.toml").string());
+  ASSERT_TRUE(strip.shells[0].part.leading_edge);
+  EXPECT_EQ(std::get<MeshedSurface>(strip.shells[0].part.geometry).element_sets.at("skin").size(), 6u);
   const auto scene = foisph::cases::load_scene_from_string(head + "mesh_units = \"mm\"\nclamp = [\"edge\"]\n",
                                                            (dir / "s.toml").string());
   ASSERT_EQ(scene.shells.size(), 1u);

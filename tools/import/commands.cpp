@@ -59,7 +59,11 @@ int run_export(const ExportOptions& o) {
   for (const shells::ScenePart& p : scene.shells) {
     names += (names.empty() ? "" : ", ") + p.part.name;
     if (p.part.name != o.part) continue;
-    shells::gmsh::write_msh(o.msh, shells::generate_mesh(p.part.geometry), p.part.name,
+    shells::QuadMesh mesh = shells::generate_mesh(p.part.geometry);
+    // A blade's leading-edge strip goes with it as a physical surface group,
+    // which a meshed part names in leading_edge_group.
+    if (p.part.leading_edge) mesh.element_sets["leading_edge_strip"] = shells::leading_edge_elements(p.part, mesh);
+    shells::gmsh::write_msh(o.msh, mesh, p.part.name,
                             o.binary ? shells::gmsh::MshEncoding::binary : shells::gmsh::MshEncoding::ascii);
     std::cout << "wrote " << o.msh << '\n';
     return 0;
@@ -107,7 +111,8 @@ void add_export_command(cli::CommandLine& line) {
       "export",
       "foisph export SCENE (--deck OUT.k | --part NAME --msh OUT.msh [--binary])\n"
       "  --deck OUT.k    the scene as a keyword deck of the subset `foisph import` reads (SPH bodies, rigid walls)\n"
-      "  --part NAME     the generated mesh of [[shell]] NAME, written as Gmsh MSH 4.1 to --msh\n"
+      "  --part NAME     the generated mesh of [[shell]] NAME, written as Gmsh MSH 4.1 to --msh (a blade's\n"
+      "                  leading-edge strip as the physical surface group \"leading_edge_strip\")\n"
       "  --binary        write the .msh binary (default ASCII)\n",
       [o] { return guarded("export", [&] { return run_export(*o); }); });
   app.add_option("SCENE", o->scene);
