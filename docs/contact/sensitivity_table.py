@@ -2,7 +2,9 @@
 """Markdown table of the contact sensitivity runs (run_sensitivity.sh):
 raw, 10 us and filtered peaks, wall-disc pressure, impulse at the end and
 its drift after the hit, the energy budget (docs/contact/README.md "Energy
-budget") and its error, from each run's summary.json and history.csv."""
+budget") and its error, from each run's summary.json and history.csv, then
+how far each knob moves the figures from the shipped scene, as a table and
+as RUNS/../sensitivity.png."""
 import csv
 import json
 import sys
@@ -76,3 +78,35 @@ for variant in VARIANTS[1:]:
         base, this = shipped.get((case, "shipped")), moved.get((case, variant))
         cells.append(" / ".join(f"{100 * (b - a) / a:+.0f}" for a, b in zip(base, this)) if base and this else "-")
     print(f"| {variant} | " + " | ".join(cells) + " |")
+
+# The same changes as a plot (sensitivity.png beside the table), when matplotlib is there.
+try:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+except ImportError:
+    sys.exit(0)
+labels = ("10 us peak", "filtered peak", "disc pressure")
+fig, axes = plt.subplots(1, 3, figsize=(15, 5), sharey=True)
+variants = VARIANTS[1:]
+width = 0.8 / len(SETS)
+for k, (ax, label) in enumerate(zip(axes, labels)):
+    for j, case in enumerate(SETS):
+        base = shipped.get((case, "shipped"))
+        values = [100 * (moved[(case, v)][k] - base[k]) / base[k] if base and (case, v) in moved else 0.0
+                  for v in variants]
+        ax.barh([i + (j - (len(SETS) - 1) / 2) * width for i in range(len(variants))], values, height=width,
+                label=case)
+    ax.axvline(0.0, color="k", lw=0.8)
+    ax.set_title(label)
+    ax.set_xlabel("change from the shipped scene, %")
+    ax.set_xscale("symlog", linthresh=10)
+    ax.grid(axis="x", alpha=0.3)
+axes[0].set_yticks(range(len(variants)))
+axes[0].set_yticklabels(variants)
+axes[0].invert_yaxis()
+axes[0].legend(fontsize=8)
+fig.suptitle("How far each contact knob moves C1 and C2 (one knob at a time, docs/contact/run_sensitivity.sh)")
+fig.tight_layout()
+fig.savefig(runs.parent / "sensitivity.png", dpi=110)  # beside RUNS: docs/contact/
