@@ -47,7 +47,7 @@ def read(run):
 
 
 def observed_order(f1, f2, f3, r21, r32):
-    """Celik et al. 2008 Eq. 3 by fixed-point iteration; f1 finest."""
+    """The observed order of Celik et al. 2008 (docs/physics.md §8) by fixed-point iteration; f1 finest."""
     e21, e32 = f2 - f1, f3 - f2
     if e21 == 0 or e32 == 0 or e32 / e21 <= 0:
         return None  # oscillatory or exact: no order
