@@ -39,8 +39,8 @@ const std::set<std::string>& card_keys(const std::string& table) {
       {"contact", {"slave", "master", "penalty_scale", "offset_factor", "friction"}},
       // the mesh (*NODE, *ELEMENT_SHELL), *SECTION_SHELL, MAT_054 and the clamps (*BOUNDARY_SPC_SET)
       {"shell",
-       {"name", "generator", "length", "width", "origin", "element_size", "mesh", "mesh_units", "material", "layup",
-        "ply_thickness", "formulation", "clamp"}}};
+       {"name", "generator", "length", "width", "origin", "element_size", "mesh", "mesh_units", "mesh_group",
+        "material", "layup", "ply_thickness", "formulation", "clamp"}}};
   return keys.at(table);
 }
 
