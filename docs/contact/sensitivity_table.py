@@ -14,8 +14,8 @@ runs = Path(sys.argv[1])
 
 
 def impulse_drift(run, summary):
-    """Impulse at the end (3 L/v after first contact in run_sensitivity.sh) minus the impulse at 1.5 L/v, over m v
-    (C1: L/v = 1.06 ms, C2: 0.28 ms): what the contact layer adds once the projectile is spent."""
+    """The impulse at 1.5 L/v after first contact over m v, and the impulse from then to the end (3 L/v in
+    run_sensitivity.sh) over m v (C1: L/v = 1.06 ms, C2: 0.28 ms): what arrives once the projectile is spent."""
     rows = list(csv.DictReader(line for line in open(run / "history.csv") if not line.startswith("#")))
     body = summary["bodies"][0]
     speed = summary["momentum_Ns"] / summary["mass_kg"]
@@ -25,7 +25,8 @@ def impulse_drift(run, summary):
         if at_hit is None and float(r["time_s"]) >= t_hit:
             at_hit = impulse
         impulse += float(r["force_N"]) * float(r["dt_s"])
-    return (impulse - (at_hit if at_hit is not None else impulse)) / summary["momentum_Ns"]
+    at_hit = impulse if at_hit is None else at_hit
+    return at_hit / summary["momentum_Ns"], (impulse - at_hit) / summary["momentum_Ns"]
 
 
 VARIANTS = ["shipped", "damping_0", "damping_0.1", "sf_0.25", "sf_1", "fixed", "fixed_damping_0", "fixed_sf_0.25",
@@ -41,9 +42,9 @@ def order(run):
 
 
 print("| run | raw peak kN | 10 us peak kN | filtered peak kN | disc pressure MPa | impulse / m v "
-      "| drift 1.5 -> 3 L/v, % of m v | spring max, % of KE0 | damper, % of KE0 | AV heat, % of KE0 "
+      "| impulse at 1.5 L/v / m v | drift 1.5 -> 3 L/v, % of m v | spring max, % of KE0 | damper, % of KE0 | AV heat, % of KE0 "
       "| contact unbooked, % of KE0 | energy error % |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for run in sorted((p for p in runs.iterdir() if (p / "summary.json").exists()), key=order):
     s = json.load(open(run / "summary.json"))
     filtered = s.get("peak_force_filtered_N")
@@ -54,7 +55,7 @@ for run in sorted((p for p in runs.iterdir() if (p / "summary.json").exists()), 
               100 * e["contact_unbooked"] / ke0]
     print(f"| {run.name} | {s['peak_force_N'] / 1e3:.1f} | {s['peak_force_windowed_N'] / 1e3:.1f} | {filtered_text} | "
           f"{s['max_wall_pressure_Pa'] / 1e6:.1f} | {s['impulse_Ns'] / s['momentum_Ns']:.4f} | "
-          f"{100 * impulse_drift(run, s):.2f} | " + " | ".join(f"{b:.2f}" for b in budget) +
+          "{:.4f} | {:.2f} | ".format(*(lambda a, d: (a, 100 * d))(*impulse_drift(run, s))) + " | ".join(f"{b:.2f}" for b in budget) +
           f" | {100 * s['energy_error']:.2f} |")
 
 # How far each knob moves the figures from the shipped scene at the same pitch.
