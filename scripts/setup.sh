@@ -8,6 +8,7 @@ packages=(
   libeigen3-dev libfftw3-dev libhdf5-dev libopenvdb-dev libboost-iostreams-dev
   libtbb-dev libgsl-dev libtomlplusplus-dev libgtest-dev libgmock-dev
   libbenchmark-dev nlohmann-json3-dev libcli11-dev python3-matplotlib python3-h5py python3-numpy
+  gmsh  # the command that meshes a CAD file in a [[shell]] mesh (STEP, IGES)
 )
 if [ "${1:-}" = "--fuzz" ]; then
   packages+=(clang libclang-rt-14-dev libomp-14-dev)

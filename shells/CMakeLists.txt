@@ -10,8 +10,9 @@ add_library(foisph_shells
 target_include_directories(foisph_shells PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(foisph_shells PUBLIC Eigen3::Eigen OpenMP::OpenMP_CXX)
 
-# Gmsh MSH 4.1 files of shell surfaces, read and written without the Gmsh library.
-add_library(foisph_shells_gmsh gmsh/msh_file.cpp)
+# Gmsh MSH 4.1 files of shell surfaces, read and written without the Gmsh
+# library, and CAD files meshed by the gmsh command.
+add_library(foisph_shells_gmsh gmsh/msh_file.cpp gmsh/cad.cpp)
 target_link_libraries(foisph_shells_gmsh PUBLIC foisph_shells)
 
 # The [[shell]] scene keys, the shells' [run] key, and the parts built from

@@ -10,6 +10,7 @@
 
 #include <Eigen/Geometry>
 
+#include "shells/gmsh/cad.h"
 #include "shells/gmsh/msh_file.h"
 
 namespace foisph::shells {
@@ -64,13 +65,16 @@ const ParameterSchema& shell_schema() {
         .string("generator", "plate", {"plate", "blade"}, "mesh generator (not with mesh)")
         .optional_string("mesh", {},
                          "Gmsh MSH 4.1 file (ASCII or binary) of the part, relative to the scene file, instead of a "
-                         "generator; a triangle is split into three quads, named physical groups become node sets")
-        .optional_string("mesh_units", {"m", "mm"}, "unit of the mesh file's coordinates (required with mesh)")
+                         "generator; a triangle is split into three quads, named physical groups become node sets. A "
+                         "CAD file (.step, .stp, .iges, .igs, .brep) is meshed by the gmsh command at element_size "
+                         "(quads, its unit converted to m)")
+        .optional_string("mesh_units", {"m", "mm"},
+                         "unit of the mesh file's coordinates (required with a .msh mesh; a CAD file states its own)")
         .optional_string("mesh_group", {},
                          "mesh: the physical surface group that forms this part (default: every "
                          "triangle and quadrangle of the file)")
         .optional_real("element_size", D::length, Range::open_closed(0, 1),
-                       "target element edge length (required with a generator)")
+                       "target element edge length (required with a generator and with a CAD file in mesh)")
         .real("length", D::length, plate.length, Range::non_negative(), "plate: edge along e_length")
         .real("width", D::length, plate.width, Range::non_negative(), "plate: edge along e_width")
         .vector3("origin", D::length, to_array(plate.origin), "plate: corner of the plate")
@@ -234,14 +238,23 @@ RectangularPlate read_plate(const ParameterReader& r, double element_size) {
   return p;
 }
 
-/// The part read from the [[shell]]'s mesh file (mesh, mesh_units, mesh_group keys).
+/// The part read from the [[shell]]'s mesh file (mesh, mesh_units, mesh_group
+/// keys), or meshed from its CAD file at element_size.
 MeshedSurface read_mesh(const ParameterReader& r, const schema::SceneSource& src) {
-  if (!r.has("mesh_units")) r.fail_table("key 'mesh_units' (\"m\" or \"mm\") is required with 'mesh'");
-  gmsh::MshReadOptions options;
-  options.metres_per_unit = r.string("mesh_units") == "mm" ? 1e-3 : 1.0;
-  if (r.has("mesh_group")) options.surface_group = r.string("mesh_group");
   const std::filesystem::path file = std::filesystem::path(src.file).parent_path() / r.string("mesh");
+  const bool cad = gmsh::is_cad_file(file.string());
+  gmsh::MshReadOptions options;
+  if (r.has("mesh_group")) options.surface_group = r.string("mesh_group");
+  if (cad) {
+    if (r.has("mesh_units"))
+      r.fail_at("mesh_units", "a CAD file states its own unit (Gmsh converts it to m): leave out 'mesh_units'");
+    if (!r.has("element_size")) r.fail_table("key 'element_size' is required with a CAD file in 'mesh'");
+  } else {
+    if (!r.has("mesh_units")) r.fail_table("key 'mesh_units' (\"m\" or \"mm\") is required with 'mesh'");
+    options.metres_per_unit = r.string("mesh_units") == "mm" ? 1e-3 : 1.0;
+  }
   try {
+    if (cad) return gmsh::mesh_cad(file.lexically_normal().string(), r.real("element_size"), options);
     return gmsh::read_msh(file.lexically_normal().string(), options);
   } catch (const gmsh::MshError& e) {
     r.fail_value("mesh", e.what());
@@ -472,8 +485,11 @@ std::vector<ScenePart> read_shell(const toml::table& t, const schema::SceneSourc
   const std::string generator = meshed ? "mesh" : r.string("generator");
   const bool plate = generator == "plate";
   if (meshed) {
-    for (const char* k : {"generator", "element_size"})
-      if (r.has(k)) r.fail_at(k, "key '" + std::string(k) + "' does not apply to a part read from 'mesh'");
+    if (r.has("generator")) r.fail_at("generator", "key 'generator' does not apply to a part read from 'mesh'");
+    if (r.has("element_size") && !gmsh::is_cad_file(r.string("mesh")))
+      r.fail_at("element_size",
+                "key 'element_size' does not apply to a part read from a .msh 'mesh' (only to a "
+                "CAD file, which Gmsh meshes)");
     for (auto keys : {std::span<const char* const>(kBladeKeys), std::span<const char* const>(kPlateKeys)})
       for (const char* k : keys)
         if (r.has(k) &&

@@ -277,6 +277,45 @@ TEST(ImportRuns, TriangulatedRigidPlateGivesTheQuadPlatesImpulse) {
   fs::remove_all(dir);
 }
 
+// Issue 20's CAD item: the same rigid-clamped plate as a STEP file (a
+// 500 mm square, written by Gmsh's OpenCASCADE kernel in mm), meshed by the
+// gmsh command through `mesh = "plate.step"` at element_size 10 mm (Gmsh's
+// quads, the unit converted to m): the bird's impulse on it must match the
+// generated quad plate's to the 2% of bird_plate_shell_rigid.toml's header.
+// Needs the gmsh command (scripts/setup.sh installs it); without it the
+// scene must be refused naming the command.
+TEST(ImportRuns, CadPlateMeshedByGmshGivesTheQuadPlatesImpulse) {
+  const fs::path dir = temp_dir("cad");
+  const fs::path scene = kSource / "cases/scenes/bird_plate_shell_rigid.toml";
+  toml::table t = toml::parse_file(scene.string());
+  toml::table& shell = *t["shell"][0].as_table();
+  for (const char* key : {"generator", "length", "width", "origin"}) shell.erase(key);
+  shell.insert("mesh", "plate.step");
+  std::ofstream(dir / "cad.toml") << t;
+  if (std::system("gmsh --version > /dev/null 2>&1") != 0) {
+    EXPECT_EQ(run("run " + (dir / "cad.toml").string() + " --quiet --out " + (dir / "run_cad").string()), 2);
+    GTEST_SKIP() << "the gmsh command is not installed (apt-get install gmsh)";
+  }
+  std::ofstream(dir / "plate.geo") << "SetFactory(\"OpenCASCADE\");\nRectangle(1) = {-250, -250, 0, 500, 500};\n";
+  ASSERT_EQ(std::system(("gmsh " + (dir / "plate.geo").string() + " -0 -o " + (dir / "plate.step").string() +
+                         " > /dev/null 2>&1")
+                            .c_str()),
+            0);
+  const std::string options =
+      " --set body.bird.pitch=0.016 --set run.end_time=0.0006 --set output.plots=false"
+      " --set output.snapshot_interval=0 --threads 2 --quiet --out ";
+  ASSERT_EQ(run("run " + scene.string() + options + (dir / "run_quads").string()), 0);
+  ASSERT_EQ(run("run " + (dir / "cad.toml").string() + options + (dir / "run_cad").string()), 0);
+  const nlohmann::json quads = summary(dir / "run_quads"), cad = summary(dir / "run_cad");
+  EXPECT_GT(cad["shells"][0]["elements"].get<int>(), 2000);  // 500 mm at 10 mm: about 2500 quads
+  const double quad = quads["impulse_Ns"].get<double>(), meshed = cad["impulse_Ns"].get<double>();
+  EXPECT_GT(quad, 0.0);
+  EXPECT_NEAR(meshed, quad, 0.02 * quad) << "quads " << quad << " N s, CAD " << meshed << " N s";
+  std::cout << "impulse: quads " << quad << " N s, CAD plate meshed by Gmsh " << meshed << " N s ("
+            << cad["shells"][0]["elements"].get<int>() << " elements)\n";
+  fs::remove_all(dir);
+}
+
 namespace {
 
 /// Writes the scene `t` made coarse and short (16 mm pitch, 0.3 ms) to DIR,
