@@ -113,7 +113,9 @@ class DeckWriter {
     out_ << "*ELEMENT_SPH\n$ NID, PID, MASS\n";
     for (long n = first; n <= node; ++n) out_ << n << ", " << id << ", " << format_number(g.particle_mass) << "\n";
     out_ << "*SET_NODE_LIST\n" << id << "\n";
-    for (long n = first; n <= node; ++n) out_ << n << ((n - first) % 8 == 7 || n == node ? "\n" : ", ");
+    std::vector<long> members;
+    for (long n = first; n <= node; ++n) members.push_back(n);
+    node_list(members);
     if (spec.velocity_field == "rotation") {
       out_ << "*INITIAL_VELOCITY_GENERATION\n$ ID, STYP, OMEGA, VX, VY, VZ\n"
            << id << ", 2, " << join({spec.field_speed, 0.0, 0.0, 0.0}) << "\n$ XC, YC, ZC, NX, NY, NZ\n"
@@ -125,6 +127,18 @@ class DeckWriter {
     }
     body_set_[spec.name] = id;
     settings_.push_back("body." + spec.name + ".pitch = " + format_number(spec.pitch));
+  }
+
+  /// The node ids of a *SET_NODE_LIST, eight to a card.
+  void node_list(const std::vector<long>& ids) {
+    for (std::size_t k = 0; k < ids.size(); ++k) out_ << ids[k] << (k % 8 == 7 || k + 1 == ids.size() ? "\n" : ", ");
+  }
+
+  /// The pitch of body `name` (the contact gaps are offset_factor x pitch).
+  double pitch_of(const std::string& name) const {
+    for (const auto& b : scene_.bodies)
+      if (b.name == name) return b.pitch;
+    return 0.0;
   }
 
   /// A composite [[shell]] part: its mesh as *NODE + *ELEMENT_SHELL, one
@@ -184,9 +198,9 @@ class DeckWriter {
         throw DeckError(where + "a clamp is exported by node-set name only");
       const long sid = ++node_set_;
       out_ << "*SET_NODE_LIST\n$ " << f.nodes.set << "\n" << sid << "\n";
-      const std::vector<int>& nodes = set->second;
-      for (std::size_t k = 0; k < nodes.size(); ++k)
-        out_ << first_node + nodes[k] << (k % 8 == 7 || k + 1 == nodes.size() ? "\n" : ", ");
+      std::vector<long> members;
+      for (int n : set->second) members.push_back(first_node + n);
+      node_list(members);
       out_ << "*BOUNDARY_SPC_SET\n$ NSID, CID, DOFX, DOFY, DOFZ, DOFRX, DOFRY, DOFRZ\n" << sid << ", 0";
       for (bool dof : f.dofs) out_ << ", " << (dof ? 1 : 0);
       out_ << "\n";
@@ -201,9 +215,7 @@ class DeckWriter {
     for (const cases::ContactSpec& c : scene_.contacts) {
       const auto part = shell_part_.find(c.master);
       if (part == shell_part_.end()) continue;
-      double pitch = 0.0;
-      for (const auto& b : scene_.bodies)
-        if (b.name == c.slave) pitch = b.pitch;
+      const double pitch = pitch_of(c.slave);
       out_ << "*CONTACT_AUTOMATIC_NODES_TO_SURFACE\n$ SSID, MSID, SSTYP, MSTYP\n"
            << body_set_.at(c.slave) << ", " << part->second << ", 4, 3\n"
            << "$ FS, FD, DC, VC, VDC\n"
@@ -220,9 +232,7 @@ class DeckWriter {
         throw DeckError(path_ + ": wall '" + w.name + "': a particle wall has no keyword of the subset");
       for (const cases::ContactSpec& c : scene_.contacts) {
         if (c.master != w.name) continue;
-        double pitch = 0.0;
-        for (const auto& b : scene_.bodies)
-          if (b.name == c.slave) pitch = b.pitch;
+        const double pitch = pitch_of(c.slave);
         out_ << "*RIGIDWALL_PLANAR_ID\n$ ID, HEADING\n" << ++id << ", " << w.name << "\n";
         out_ << "$ NSID, NSIDEX, BOXID, OFFSET, BIRTH, DEATH, RWKSF\n"
              << body_set_.at(c.slave) << ", 0, 0, "
