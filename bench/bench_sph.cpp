@@ -33,15 +33,10 @@ void BM_C1Step(benchmark::State& state) {
   state.counters["neighbour_pairs_per_particle"] = static_cast<double>(sim.summary()["neighbour_pairs"]) / n;
 }
 
-/// The shell element loop of the bird on the composite plate
-/// (cases/scenes/bird_plate_composite.toml) in the impact phase: element-
-/// ply-points per second of the shells stage alone (elements x plies x
-/// in-plane points, per second of that stage's wall time).
-void BM_ShellStep(benchmark::State& state) {
-  omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate_composite.toml");
-  foisph::cases::Simulation sim(scene);
-  while (sim.time() < 0.1e-3) sim.step();
+/// Steps `sim` for the benchmark and records the shells stage's cost:
+/// element-ply-points (elements x plies x in-plane points) per second of
+/// that stage's wall time, its time per step and its share of the step.
+void time_shell_stage(benchmark::State& state, foisph::cases::Simulation& sim) {
   double points = 0.0;
   for (const auto& part : sim.shells()->parts())
     for (int e = 0; e < part.n_elements(); ++e)
@@ -55,11 +50,38 @@ void BM_ShellStep(benchmark::State& state) {
   state.counters["element_ply_points"] = points;
   state.counters["element_ply_points_per_s"] = point_steps / shell_seconds;
   state.counters["ns_per_element_ply_point"] = 1e9 * shell_seconds / point_steps;
+  state.counters["shell_ms_per_step"] = 1e3 * shell_seconds / static_cast<double>(state.iterations());
   state.counters["shell_share_of_step"] = shell_seconds / step_seconds;
+}
+
+/// The shell element loop of the bird on the composite plate
+/// (cases/scenes/bird_plate_composite.toml: 2,500 one-point elements of 16
+/// plies) in the impact phase.
+void BM_ShellStep(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate_composite.toml");
+  foisph::cases::Simulation sim(scene);
+  while (sim.time() < 0.1e-3) sim.step();
+  time_shell_stage(state, sim);
+}
+
+/// The shell element loop of the fan (cases/scenes/fan_bird.toml): 18
+/// blades of 480 fully integrated (2x2) elements and 36 IM7/8551-7 plies,
+/// turning at 2166 rpm from their manufactured shape without a preload
+/// (the centrifugal load builds up in the blades while the bird is still
+/// on its way).
+void BM_FanShellStep(benchmark::State& state) {
+  omp_set_num_threads(static_cast<int>(state.range(0)));
+  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/fan_bird.toml",
+                                         {"shell.fan.preload=false", "shell.fan.twist_shape=\"manufactured\""});
+  foisph::cases::Simulation sim(scene);
+  for (int i = 0; i < 20; ++i) sim.step();
+  time_shell_stage(state, sim);
 }
 
 }  // namespace
 
 BENCHMARK(BM_C1Step)->Args({8, 1})->Args({8, 2})->Args({4, 1})->Args({4, 2})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FanShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

@@ -118,12 +118,13 @@ void ShellMonitors::end_step(const std::vector<shells::ShellModel>& parts, std::
     FirstFailure& first = parts_[k].first;
     if (first.found) continue;
     const shells::ShellModel& m = parts[k];
-    for (int e = 0; e < m.n_elements() && !first.found; ++e)
-      for (int l = 0; l < m.n_layers(m.element_section(e)); ++l)
-        if (const std::uint8_t modes = m.layer_failure(e, l)) {
-          first = {true, step, time, e, l, modes};
-          break;
-        }
+    const int e = m.first_failed_element();
+    if (e < 0) continue;
+    for (int l = 0; l < m.n_layers(m.element_section(e)); ++l)
+      if (const std::uint8_t modes = m.layer_failure(e, l)) {
+        first = {true, step, time, e, l, modes};
+        break;
+      }
   }
 }
 

@@ -130,6 +130,7 @@ struct PartStateAccess {
 
   static void restore(ShellModel& m, const std::string& prefix, const NamedArrays& saved) {
     arrays(m, [&](const char* name, auto& a) { unpack(find_array(saved, prefix + name), a, prefix + name); });
+    m.refresh_element_flags();
     const std::vector<double>& s = find_array(saved, prefix + "scalars");
     std::size_t k = 0, n_scalars = 1;
     scalars(m, [&](const double&) { ++n_scalars; });

@@ -25,56 +25,6 @@ struct PlyStress {
   double s11 = 0.0, s22 = 0.0, s12 = 0.0, s23 = 0.0, s13 = 0.0;
 };
 
-/// Chang-Chang (Eq. 24-27, matrix compression with the linear middle term of
-/// the original criterion and LS-DYNA MAT_054): the modes whose index e^2
-/// reaches 1 for this stress. Returns mode bits (possibly several).
-inline std::uint8_t chang_chang_modes(const OrthotropicPly& p, const PlyStress& s) {
-  std::uint8_t modes = 0;
-  const double t12 = s.s12 / p.Sc;
-  if (s.s11 >= 0.0) {
-    const double e2 = (s.s11 / p.Xt) * (s.s11 / p.Xt) + p.beta * t12 * t12;
-    if (e2 >= 1.0) modes |= fibre_tension;
-  } else {
-    const double e2 = (s.s11 / p.Xc) * (s.s11 / p.Xc);
-    if (e2 >= 1.0) modes |= fibre_compression;
-  }
-  if (s.s22 >= 0.0) {
-    const double e2 = (s.s22 / p.Yt) * (s.s22 / p.Yt) + t12 * t12;
-    if (e2 >= 1.0) modes |= matrix_tension;
-  } else {
-    const double r = p.Yc / (2.0 * p.Sc);
-    const double e2 = (s.s22 / (2.0 * p.Sc)) * (s.s22 / (2.0 * p.Sc)) + (r * r - 1.0) * s.s22 / p.Yc + t12 * t12;
-    if (e2 >= 1.0) modes |= matrix_compression;
-  }
-  return modes;
-}
-
-/// Tsai-Wu index (Eq. 28): F1 s1 + F2 s2 + F11 s1^2 + F22 s2^2 + F66 t12^2
-/// - sqrt(F11 F22) s1 s2.
-inline double tsai_wu_index(const OrthotropicPly& p, const PlyStress& s) {
-  const double F1 = 1.0 / p.Xt - 1.0 / p.Xc, F11 = 1.0 / (p.Xt * p.Xc);
-  const double F2 = 1.0 / p.Yt - 1.0 / p.Yc, F22 = 1.0 / (p.Yt * p.Yc);
-  const double F66 = 1.0 / (p.Sc * p.Sc);
-  return F1 * s.s11 + F2 * s.s22 + F11 * s.s11 * s.s11 + F22 * s.s22 * s.s22 + F66 * s.s12 * s.s12 -
-         std::sqrt(F11 * F22) * s.s11 * s.s22;
-}
-
-/// Tsai-Wu failure with the mode named by the larger normalised stress: the
-/// fibre mode when |s11|/X >= max(|s22|/Y, |s12|/Sc), else the matrix mode
-/// (tension or compression by the sign of s22).
-inline std::uint8_t tsai_wu_modes(const OrthotropicPly& p, const PlyStress& s) {
-  if (tsai_wu_index(p, s) < 1.0) return 0;
-  const double f = std::abs(s.s11) / (s.s11 >= 0.0 ? p.Xt : p.Xc);
-  const double mt = std::abs(s.s22) / (s.s22 >= 0.0 ? p.Yt : p.Yc);
-  const double sh = std::abs(s.s12) / p.Sc;
-  if (f >= mt && f >= sh) return s.s11 >= 0.0 ? fibre_tension : fibre_compression;
-  return s.s22 >= 0.0 ? matrix_tension : matrix_compression;
-}
-
-inline std::uint8_t ply_failure_modes(const OrthotropicPly& p, const PlyStress& s) {
-  return p.criterion == PlyCriterion::chang_chang ? chang_chang_modes(p, s) : tsai_wu_modes(p, s);
-}
-
 /// Reduced plane-stress stiffness of a ply in its material frame
 /// (s11 = Q11 e11 + Q12 e22, s22 = Q12 e11 + Q22 e22, s12 = Q66 g12) and its
 /// transverse shear moduli. docs/physics.md §5: fibre failure sets E1, E2, G12,
@@ -101,20 +51,80 @@ inline PlyStiffness ply_stiffness(const OrthotropicPly& p, std::uint8_t flags) {
   return q;
 }
 
-/// Zero the stress components a newly failed mode can no longer carry.
-/// A ply material with its stiffness in each failure state, computed once
-/// (ply_stiffness divides four times; the element loop asks at every ply
-/// point of every step). A fibre-failed ply carries nothing and is not
-/// updated, so the intact and matrix-failed states are all it needs.
+/// A ply material with what the element loop asks of it at every ply
+/// point of every step, computed once: its stiffness in each failure state
+/// (ply_stiffness divides four times) and the reciprocals of its strengths
+/// (the criteria below would otherwise divide four to five times per
+/// point). A fibre-failed ply carries nothing and is not updated, so the
+/// intact and matrix-failed states are all it needs.
 struct PlyLaw {
   OrthotropicPly ply;
   PlyStiffness intact, matrix_failed;
+  double inv_Xt, inv_Xc, inv_Yt, inv_Yc, inv_Sc;
+  double mc_linear;                ///< ((Yc / 2Sc)^2 - 1) / Yc, the linear term of the matrix-compression index
   PlyLaw(const OrthotropicPly& p)  // NOLINT(google-explicit-constructor): a ply is its law
-      : ply(p), intact(ply_stiffness(p, 0)), matrix_failed(ply_stiffness(p, matrix_tension)) {}
+      : ply(p),
+        intact(ply_stiffness(p, 0)),
+        matrix_failed(ply_stiffness(p, matrix_tension)),
+        inv_Xt(1.0 / p.Xt),
+        inv_Xc(1.0 / p.Xc),
+        inv_Yt(1.0 / p.Yt),
+        inv_Yc(1.0 / p.Yc),
+        inv_Sc(1.0 / p.Sc),
+        mc_linear(((p.Yc / (2.0 * p.Sc)) * (p.Yc / (2.0 * p.Sc)) - 1.0) / p.Yc) {}
   const PlyStiffness& stiffness(std::uint8_t flags) const {
     return (flags & matrix_failed_bits) ? matrix_failed : intact;
   }
 };
+
+/// Chang-Chang (Eq. 24-27, matrix compression with the linear middle term of
+/// the original criterion and LS-DYNA MAT_054): the modes whose index e^2
+/// reaches 1 for this stress. Returns mode bits (possibly several).
+inline std::uint8_t chang_chang_modes(const PlyLaw& law, const PlyStress& s) {
+  std::uint8_t modes = 0;
+  const double t12 = s.s12 * law.inv_Sc;
+  if (s.s11 >= 0.0) {
+    const double f = s.s11 * law.inv_Xt;
+    if (f * f + law.ply.beta * t12 * t12 >= 1.0) modes |= fibre_tension;
+  } else {
+    const double f = s.s11 * law.inv_Xc;
+    if (f * f >= 1.0) modes |= fibre_compression;
+  }
+  if (s.s22 >= 0.0) {
+    const double m = s.s22 * law.inv_Yt;
+    if (m * m + t12 * t12 >= 1.0) modes |= matrix_tension;
+  } else {
+    const double m = 0.5 * s.s22 * law.inv_Sc;  // s22 / (2 Sc)
+    if (m * m + law.mc_linear * s.s22 + t12 * t12 >= 1.0) modes |= matrix_compression;
+  }
+  return modes;
+}
+
+/// Tsai-Wu index (Eq. 28): F1 s1 + F2 s2 + F11 s1^2 + F22 s2^2 + F66 t12^2
+/// - sqrt(F11 F22) s1 s2.
+inline double tsai_wu_index(const PlyLaw& law, const PlyStress& s) {
+  const double F1 = law.inv_Xt - law.inv_Xc, F11 = law.inv_Xt * law.inv_Xc;
+  const double F2 = law.inv_Yt - law.inv_Yc, F22 = law.inv_Yt * law.inv_Yc;
+  const double F66 = law.inv_Sc * law.inv_Sc;
+  return F1 * s.s11 + F2 * s.s22 + F11 * s.s11 * s.s11 + F22 * s.s22 * s.s22 + F66 * s.s12 * s.s12 -
+         std::sqrt(F11 * F22) * s.s11 * s.s22;
+}
+
+/// Tsai-Wu failure with the mode named by the larger normalised stress: the
+/// fibre mode when |s11|/X >= max(|s22|/Y, |s12|/Sc), else the matrix mode
+/// (tension or compression by the sign of s22).
+inline std::uint8_t tsai_wu_modes(const PlyLaw& law, const PlyStress& s) {
+  if (tsai_wu_index(law, s) < 1.0) return 0;
+  const double f = std::abs(s.s11) * (s.s11 >= 0.0 ? law.inv_Xt : law.inv_Xc);
+  const double mt = std::abs(s.s22) * (s.s22 >= 0.0 ? law.inv_Yt : law.inv_Yc);
+  const double sh = std::abs(s.s12) * law.inv_Sc;
+  if (f >= mt && f >= sh) return s.s11 >= 0.0 ? fibre_tension : fibre_compression;
+  return s.s22 >= 0.0 ? matrix_tension : matrix_compression;
+}
+
+inline std::uint8_t ply_failure_modes(const PlyLaw& law, const PlyStress& s) {
+  return law.ply.criterion == PlyCriterion::chang_chang ? chang_chang_modes(law, s) : tsai_wu_modes(law, s);
+}
 
 inline void release_failed_stress(std::uint8_t new_modes, PlyStress& s) {
   if (new_modes & fibre_failed_bits) {

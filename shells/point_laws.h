@@ -30,29 +30,31 @@ struct PointState {
 /// 0.5 (s_old + s_new) . de (J/m^3).
 inline double update_ply_point(const PlyLaw& law, PointState& st, const double de[5]) {
   if (st.flags & fibre_failed_bits) return 0.0;
-  const OrthotropicPly& p = law.ply;
   const PlyStiffness& q = law.stiffness(st.flags);
-  double s_old[5];
-  std::copy(st.s, st.s + 5, s_old);
-  st.s[0] += q.Q11 * de[0] + q.Q12 * de[1];
-  st.s[1] += q.Q12 * de[0] + q.Q22 * de[1];
-  st.s[2] += q.Q66 * de[2];
-  st.s[3] += kShearCorrection * q.G23 * de[3];
-  st.s[4] += kShearCorrection * q.G13 * de[4];
+  // The update runs on locals and stores the state once: the work sum read
+  // back the stress just stored, one component at a time, as one vector,
+  // which the processor cannot forward from the stores (a stall of the
+  // length of the rest of the update).
+  const double o0 = st.s[0], o1 = st.s[1], o2 = st.s[2], o3 = st.s[3], o4 = st.s[4];
+  PlyStress ps{o0 + (q.Q11 * de[0] + q.Q12 * de[1]), o1 + (q.Q12 * de[0] + q.Q22 * de[1]), o2 + q.Q66 * de[2],
+               o3 + kShearCorrection * q.G23 * de[3], o4 + kShearCorrection * q.G13 * de[4]};
   double w = 0.0;
-  for (int i = 0; i < 5; ++i) w += 0.5 * (s_old[i] + st.s[i]) * de[i];
-  PlyStress ps{st.s[0], st.s[1], st.s[2], st.s[3], st.s[4]};
-  const std::uint8_t modes = ply_failure_modes(p, ps) & static_cast<std::uint8_t>(~st.flags);
+  w += 0.5 * (o0 + ps.s11) * de[0];
+  w += 0.5 * (o1 + ps.s22) * de[1];
+  w += 0.5 * (o2 + ps.s12) * de[2];
+  w += 0.5 * (o3 + ps.s23) * de[3];
+  w += 0.5 * (o4 + ps.s13) * de[4];
+  const std::uint8_t modes = ply_failure_modes(law, ps) & static_cast<std::uint8_t>(~st.flags);
   if (modes) {
     st.flags |= modes;
     release_failed_stress(modes, ps);
     if (st.flags & fibre_failed_bits) ps = PlyStress{};
-    st.s[0] = ps.s11;
-    st.s[1] = ps.s22;
-    st.s[2] = ps.s12;
-    st.s[3] = ps.s23;
-    st.s[4] = ps.s13;
   }
+  st.s[0] = ps.s11;
+  st.s[1] = ps.s22;
+  st.s[2] = ps.s12;
+  st.s[3] = ps.s23;
+  st.s[4] = ps.s13;
   return w;
 }
 

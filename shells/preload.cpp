@@ -22,6 +22,7 @@ struct PreloadAccess {
     m.hg_ = s.hourglass;
     m.strain_ = s.strain;
     m.e_int_ = s.element_internal_energy;
+    m.refresh_element_flags();
   }
 };
 

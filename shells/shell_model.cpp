@@ -277,6 +277,7 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
   double fl[4][3] = {}, ml[4][2] = {};
   double dW_int = 0.0, dW_hg = 0.0;
   double strain_inc[6] = {};
+  std::uint8_t flags = 0;
 
   constexpr int n_gp = kFull ? 4 : 1;
   for (int q = 0; q < n_gp; ++q) {
@@ -310,6 +311,7 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
       const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
       double so[5];
       wz_energy += L.w * update_layer(law, L, pts[k], de, dt, so);
+      flags |= pts[k].flags;
       for (int c = 0; c < 3; ++c) {
         Nr[c] += L.w * so[c];
         Mr[c] += L.w * L.z * so[c];
@@ -415,6 +417,7 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
   }
   de_int_[e] = dW_int;
   de_hg_[e] = dW_hg;
+  elem_flags_[e] = flags;
   for (int k = 0; k < 6; ++k) strain_[e][k] += strain_inc[k];
 }
 
@@ -483,7 +486,10 @@ bool ShellModel::should_erode(int e, std::string* reason, std::vector<LayerFailu
   const int nz = static_cast<int>(S.layers.size());
   int n_failed = 0;
   const std::uint8_t fail_bits = S.laminate ? fibre_failed_bits : static_cast<std::uint8_t>(point_failed);
-  for (int k = 0; k < nz; ++k) {
+  // With no point failed in an eroding mode no layer has failed, and with
+  // no mode at all there is nothing to log.
+  const bool scan = (elem_flags_[e] & fail_bits) || (layers && elem_flags_[e]);
+  for (int k = 0; scan && k < nz; ++k) {
     bool all_gp = true;
     std::uint8_t modes = 0;
     for (int q = 0; q < n_gp_; ++q) {
@@ -770,6 +776,17 @@ std::uint8_t ShellModel::layer_failure(int e, int k) const {
   return f;
 }
 
+int ShellModel::first_failed_element() const {
+  const auto it = std::find_if(elem_flags_.begin(), elem_flags_.end(), [](std::uint8_t f) { return f != 0; });
+  return it == elem_flags_.end() ? -1 : static_cast<int>(it - elem_flags_.begin());
+}
+
+void ShellModel::refresh_element_flags() {
+  elem_flags_.assign(conn_.size(), 0);
+  for (int e = 0; e < n_elements(); ++e)
+    for (int k = 0; k < n_layers(elem_section_[e]); ++k) elem_flags_[e] |= layer_failure(e, k);
+}
+
 double ShellModel::element_surface_strain(int e) const {
   const auto& s = strain_[e];
   const double h = 0.5 * element_thickness(e);
@@ -938,6 +955,7 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   m.elem_active_.assign(ne, 1);
   m.erode_flag_.assign(ne, 0);
   m.points_.assign(static_cast<std::size_t>(ne) * m.n_gp_ * m.n_z_, PointState{});
+  m.elem_flags_.assign(ne, 0);
   m.hg_.assign(ne, {});
   m.strain_.assign(ne, {});
   m.e_int_.assign(ne, 0.0);

@@ -124,6 +124,8 @@ class ShellModel {
   /// Ply-frame (plies) or element-frame (metal) stress of one layer,
   /// averaged over in-plane points: s11/xx, s22/yy, s12/xy, s23/yz, s13/xz.
   std::array<double, 5> layer_stress(int e, int layer) const;
+  /// The lowest-numbered element with a failed point (any mode), -1 if none.
+  int first_failed_element() const;
   /// Effective strain at the more strained surface (used by the strain limit).
   double element_surface_strain(int e) const;
   /// Raw point state, index (e * n_inplane_points() + gp) * n_layers() + layer.
@@ -178,9 +180,11 @@ class ShellModel {
   template <class Law, bool kFull>
   void element_forces(int e, double dt, const Law& law, const Section& S);
   template <class Law>
-  double update_layer(const Law& law, const Layer& L, PointState& st, const double de[5], double dt,
-                      double s_out[5]) const;
+  [[gnu::always_inline]] inline double update_layer(const Law& law, const Layer& L, PointState& st, const double de[5],
+                                                    double dt, double s_out[5]) const;
   void gather_forces();
+  /// elem_flags_ from the point states (after they were set from outside the element loop).
+  void refresh_element_flags();
   void erode_flagged();
   void apply_boundary_conditions(double dt_half);
   bool should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const;
@@ -201,6 +205,10 @@ class ShellModel {
   std::vector<std::array<int, 4>> conn_;
   std::vector<std::uint8_t> elem_active_, erode_flag_;
   std::vector<PointState> points_;
+  /// OR of the failure flags of each element's points, kept by the element
+  /// loop: the erosion check and the first-failure record read one byte per
+  /// element instead of every point.
+  std::vector<std::uint8_t> elem_flags_;
   std::vector<std::array<double, 5>> hg_;      ///< stiffness hourglass resultants (local)
   std::vector<std::array<double, 6>> strain_;  ///< membrane strain, curvature (local)
   std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;
