@@ -3,6 +3,7 @@
 #include <hdf5.h>
 
 #include <cstdio>
+#include <cstring>
 #include <stdexcept>
 
 #include "cases/hdf5_io.h"
@@ -43,6 +44,26 @@ struct H5Type<sph::Mat3> {
 
 using h5::Handle;
 
+/// FNV-1a over 8-byte words in four interleaved lanes, the tail byte by
+/// byte, folded into the running value h. The byte-wise FNV-1a of the
+/// scene identity waits on one multiplication per byte: over a fan's
+/// 100 MB of shell state, written at every snapshot, that was a tenth of
+/// the run.
+std::uint64_t array_checksum(const void* data, std::size_t bytes, std::uint64_t h) {
+  constexpr std::uint64_t kPrime = 1099511628211ull;
+  const auto* p = static_cast<const unsigned char*>(data);
+  std::uint64_t lane[4] = {h, h ^ 1, h ^ 2, h ^ 3};
+  std::size_t i = 0;
+  for (; i + 32 <= bytes; i += 32)
+    for (int k = 0; k < 4; ++k) {
+      std::uint64_t w;
+      std::memcpy(&w, p + i + 8 * k, 8);
+      lane[k] = (lane[k] ^ w) * kPrime;
+    }
+  h = fnv1a(lane, sizeof lane, h);
+  return fnv1a(p + i, bytes - i, h);
+}
+
 /// Writes every array and keeps the running checksum of their bytes (the
 /// reader recomputes it over what it reads, in the same order).
 struct ArrayWriter {
@@ -50,7 +71,7 @@ struct ArrayWriter {
   template <class T>
   void operator()(hid_t loc, const std::string& name, const std::vector<T>& data) {
     h5::write_dataset(loc, name.c_str(), H5Type<T>::id(), data.data(), data.size(), H5Type<T>::cols);
-    checksum = fnv1a(data.data(), data.size() * sizeof(T), checksum);
+    checksum = array_checksum(data.data(), data.size() * sizeof(T), checksum);
   }
 };
 
@@ -70,7 +91,7 @@ struct ArrayReader {
     data.resize(dims[0]);
     if (dims[0] > 0 && H5Dread(set, H5Type<T>::id(), H5S_ALL, H5S_ALL, H5P_DEFAULT, data.data()) < 0)
       throw std::runtime_error(file + ": restart dataset '" + name + "' cannot be read (truncated file?)");
-    checksum = fnv1a(data.data(), data.size() * sizeof(T), checksum);
+    checksum = array_checksum(data.data(), data.size() * sizeof(T), checksum);
   }
 };
 
@@ -91,7 +112,8 @@ hid_t open_restart(const std::filesystem::path& path) {
   return file;
 }
 
-constexpr const char* kFormat = "foisph restart 4";  // 3: shell state; 4: the energy budget's lines and powers
+// 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise checksum
+constexpr const char* kFormat = "foisph restart 5";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>
