@@ -305,12 +305,25 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     // through-thickness integration -> resultants
     double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
     PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
+    // Plies in one vector pass where the section allows (shells/ply_batch.h);
+    // a ply it flags, and every layer otherwise, by the one-layer update.
+    constexpr bool kPlies = std::is_same_v<Law, LaminateLaw>;
+    const bool batched = kPlies && S.batch.usable;
+    PlyBatchResult batch;
+    if (batched) update_ply_batch(S.batch, pts, em, kc, gs, batch);
     double wz_energy = 0.0;
     for (std::size_t k = 0; k < S.layers.size(); ++k) {
       const Layer& L = S.layers[k];
-      const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
-      double so[5];
-      wz_energy += L.w * update_layer(law, L, pts[k], de, dt, so);
+      double so[5], w;
+      if (batched && !batch.redo[k]) {
+        batch.store(static_cast<int>(k), pts[k]);
+        w = batch.work[k];
+        for (int c = 0; c < 5; ++c) so[c] = batch.so[c][k];
+      } else {
+        const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
+        w = update_layer(law, L, pts[k], de, dt, so);
+      }
+      wz_energy += L.w * w;
       flags |= pts[k].flags;
       for (int c = 0; c < 3; ++c) {
         Nr[c] += L.w * so[c];
@@ -934,7 +947,16 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   }
   m.n_z_ = 0;
   for (int e = 0; e < ne; ++e) m.sections_[m.elem_section_[e]].elements.push_back(e);
-  for (const auto& S : m.sections_) m.n_z_ = std::max(m.n_z_, static_cast<int>(S.layers.size()));
+  for (auto& S : m.sections_) {
+    m.n_z_ = std::max(m.n_z_, static_cast<int>(S.layers.size()));
+    if (!S.laminate || S.layers.size() > static_cast<std::size_t>(kMaxBatchedPlies)) continue;
+    S.batch.usable = true;
+    for (const ShellModel::Layer& L : S.layers) {
+      const PlyLaw& law = m.ply_laws_[L.ply_material];
+      S.batch.usable = S.batch.usable && law.ply.criterion == PlyCriterion::chang_chang;
+      S.batch.add(L.z, L.w, L.c, L.s, law);
+    }
+  }
 
   // nodes and elements
   const int nn = static_cast<int>(mesh.x.size());

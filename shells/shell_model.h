@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "shells/materials.h"
+#include "shells/ply_batch.h"
 #include "shells/point_laws.h"
 #include "shells/shell_part_spec.h"
 
@@ -174,6 +175,7 @@ class ShellModel {
     double E_hg = 0.0, E_hg_twist = 0.0;  ///< hourglass moduli (membrane, twist-like modes)
     double strain_limit = 0.0;            ///< erosion at this surface strain (0: off)
     std::vector<int> elements;            ///< elements of this section, ascending
+    PlyBatch batch;                       ///< the plies as arrays, for the vector pass (laminates)
   };
 
   static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<PlyLaw>& plies);
