@@ -117,6 +117,18 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
   const double off_max = max_offset(shell), reach_d = reach(shell);
   cells_.build(centroid_, radius + reach_d);
   const double search2 = (radius + reach_d) * (radius + reach_d);
+  // The centroids' box grown by the search radius (and a margin for its
+  // rounding): a particle outside it is farther than that from every
+  // centroid, so it would find no candidate. On a fan most particles are
+  // outside most blades' boxes.
+  Vec3 box_lo = centroid_[0], box_hi = centroid_[0];
+  for (const Vec3& c : centroid_) {
+    box_lo = box_lo.cwiseMin(c);
+    box_hi = box_hi.cwiseMax(c);
+  }
+  const double box_grow = (radius + reach_d) * (1.0 + 1e-9);
+  box_lo.array() -= box_grow;
+  box_hi.array() += box_grow;
 
   // Scratch sized outside the particle loop.
   const std::size_t n = P.size();
@@ -137,6 +149,10 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     hit.spring_energy = hit.damper_power = hit.friction_power = 0.0;
     if (P.body[i] != body) continue;
     const Vec3 p = P.x[i];
+    if ((p.array() < box_lo.array()).any() || (p.array() > box_hi.array()).any()) {
+      side_[P.id[i]] = 0;  // out of reach, as below: the side is free again
+      continue;
+    }
     // Narrow phase: the nearest segment whose projection lies inside it;
     // failing that, the nearest point of a segment's boundary within the
     // offset (a free edge: the part's outline or an eroded hole's rim).
