@@ -15,8 +15,10 @@
 
 namespace {
 
+/// One step of the C1 bird in the impact phase; arguments: pitch in tenths
+/// of a millimetre, threads.
 void BM_C1Step(benchmark::State& state) {
-  const double pitch_mm = static_cast<double>(state.range(0));
+  const double pitch_mm = 0.1 * static_cast<double>(state.range(0));
   omp_set_num_threads(static_cast<int>(state.range(1)));
   auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate.toml",
                                          {"body.bird.pitch=" + std::to_string(pitch_mm * 1e-3)});
@@ -81,7 +83,9 @@ void BM_FanShellStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_C1Step)->Args({8, 1})->Args({8, 2})->Args({4, 1})->Args({4, 2})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_C1Step)->Args({80, 1})->Args({80, 2})->Args({40, 1})->Args({40, 2})->Unit(benchmark::kMillisecond);
+// The cost of a step against the particle count (5.4k to 820k), one thread.
+BENCHMARK(BM_C1Step)->Args({20, 1})->Args({15, 1})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FanShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();
