@@ -5,8 +5,11 @@
 // four plies at a time). The arithmetic is that of update_ply_point and
 // the ply-frame rotation in ShellModel::update_layer, operation for
 // operation, so a ply's stress, work and failure test come out the same
-// bit for bit; a ply that fails in this step, or failed in its fibres
-// before, is then redone by the one-ply update.
+// (bit for bit built without FMA contraction; with it the compiler may fuse
+// the vector loop's multiply-adds differently); a ply that fails in this
+// step, or failed in its fibres before, is then redone by the one-ply
+// update. The redo keeps the rare branches (failure, stress release) out of
+// the vector loop.
 #include <cstdint>
 
 #include "shells/ply_failure.h"
