@@ -238,3 +238,60 @@ TEST(Restart, BirdOnCompositePlateMatchesUninterruptedRun) {
                                 "output.snapshot_interval=0.0001", "--set", "output.plots=false"},
                                "0.00035", "0.0006");
 }
+
+// A restart file does not hold the [[probe]] crossing counts: a run with a
+// probe is not continued (exit 2, the file and the probe named), so it
+// cannot report only the crossings after the restart point as the whole;
+// the stopped run's outputs stay as they were.
+TEST(Restart, RunWithAnIngestionProbeIsNotContinued) {
+  TempDir tmp;
+  const fs::path scene = tmp.path / "probe.toml", part = tmp.path / "part";
+  std::ofstream(scene) << R"([run]
+end_time = "0.2 ms"
+[output]
+snapshot_interval = "0.1 ms"
+plots = false
+[[material]]
+name = "water"
+density = "1000 kg/m^3"
+[material.eos]
+type = "gruneisen"
+C = "1480 m/s"
+[[body]]
+name = "slug"
+material = "water"
+shape = "cylinder"
+mass = "0.1 kg"
+diameter = "40 mm"
+pitch = "5 mm"
+position = [0, 0, 0]
+direction = [0, 0, -1]
+speed = "200 m/s"
+[[probe]]
+name = "core_inlet"
+point = [0, 0, -0.01]
+normal = [0, 0, -1]
+splitter_radius = "12 mm"
+outer_radius = "50 mm"
+voxel_size = "2 mm"
+)";
+  ASSERT_EQ(run({scene.string(), "--out", part.string(), "--threads", "2", "--quiet"}), 0);
+  ASSERT_TRUE(fs::exists(part / "restart.h5"));
+  const std::string summary_before = [&] {
+    std::ifstream in(part / "summary.json");
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  }();
+  const std::string command = std::string(FOISPH_EXE) + " run --restart " + part.string() +
+                              " --set run.end_time=0.0004 --threads 2 --quiet 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string out;
+  for (char buf[256]; std::fgets(buf, sizeof buf, pipe);) out += buf;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
+  EXPECT_NE(out.find("restart.h5"), std::string::npos) << out;
+  EXPECT_NE(out.find("[[probe]]"), std::string::npos) << out;
+  EXPECT_NE(out.find("core_inlet"), std::string::npos) << out;
+  std::ifstream in(part / "summary.json");
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), summary_before);
+}

@@ -163,8 +163,8 @@ double c6_core_fraction(const fs::path& out, const std::vector<std::string>& set
 }
 
 // At 0.2 m at least a tenth of the two spheres' 0.294 kg must reach the
-// plane by 4 ms (at 0.6 m the ice flung outward reaches it later: 1.5 g by
-// 4 ms, docs/fragments).
+// plane by 4 ms (so the fraction is of the bulk of the ice, not of a few
+// early fragments).
 TEST(FanLong, C6CoreFractionInsideTheSplitterAt02m) {
   const double fraction = c6_core_fraction(kRuns / "c6_h020", {});
   const json p = summary_of(kRuns / "c6_h020")["ingestion_probes"]["inlet"];
