@@ -32,6 +32,16 @@ class ProbeStage : public Stage {
   }
   const std::vector<ingestion::IngestionProbe>& probes() const { return probes_; }
 
+  /// Each probe's tracks, crossings and history, its arrays named
+  /// "probe.NAME." (restart files).
+  void save_state(ingestion::IngestionProbe::NamedArrays& out) const {
+    for (std::size_t k = 0; k < probes_.size(); ++k) probes_[k].save_state("probe." + names_[k] + ".", out);
+  }
+  /// Throws std::invalid_argument naming an array that is missing or does not fit.
+  void restore_state(const ingestion::IngestionProbe::NamedArrays& saved) {
+    for (std::size_t k = 0; k < probes_.size(); ++k) probes_[k].restore_state("probe." + names_[k] + ".", saved);
+  }
+
  private:
   std::vector<ingestion::IngestionProbe> probes_;
   std::vector<std::string> names_;

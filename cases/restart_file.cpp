@@ -112,8 +112,9 @@ hid_t open_restart(const std::filesystem::path& path) {
   return file;
 }
 
-// 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise checksum
-constexpr const char* kFormat = "foisph restart 5";
+// 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise
+// checksum; 6: the stages' state (shells and ingestion probes) in group "stages"
+constexpr const char* kFormat = "foisph restart 6";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>
@@ -250,14 +251,14 @@ void write_restart(const std::filesystem::path& path, const Simulation& sim, con
       for (std::size_t k = 0; k < list.size(); ++k) write_array(history, name + "_" + std::to_string(k), list[k]);
     });
   }
-  if (sim.shells()) {
-    const Handle shells(h5::create_group(file, "shells"), H5Gclose);
+  if (const shells::NamedArrays stage_state = sim.stage_state(); !stage_state.empty()) {
+    const Handle stages(h5::create_group(file, "stages"), H5Gclose);
     std::string names;  // the arrays' names, in order, each ended by a newline
-    for (const auto& [name, values] : sim.shell_state()) {
-      write_array(shells, name, values);
+    for (const auto& [name, values] : stage_state) {
+      write_array(stages, name, values);
       names += name + '\n';
     }
-    h5::write_string_attribute(shells, "arrays", names);
+    h5::write_string_attribute(stages, "arrays", names);
   }
   h5::write_string_attribute(file, "checksum", hex(write_array.checksum));
   h5::close_file(file, tmp.string());
@@ -321,12 +322,12 @@ RestartData read_restart(const std::filesystem::path& path) try {
       for (std::size_t k = 0; k < list.size(); ++k) read_array(history, list_name + "_" + std::to_string(k), list[k]);
     });
   }
-  if (H5Lexists(file, "shells", H5P_DEFAULT) > 0) {
-    const Handle shells(H5Gopen2(file, "shells", H5P_DEFAULT), H5Gclose);
-    const std::string names = h5::read_string_attribute(shells, "arrays");
+  if (H5Lexists(file, "stages", H5P_DEFAULT) > 0) {
+    const Handle stages(H5Gopen2(file, "stages", H5P_DEFAULT), H5Gclose);
+    const std::string names = h5::read_string_attribute(stages, "arrays");
     for (std::size_t start = 0, end; (end = names.find('\n', start)) != std::string::npos; start = end + 1) {
-      d.shell_state.emplace_back(names.substr(start, end - start), std::vector<double>{});
-      read_array(shells, d.shell_state.back().first, d.shell_state.back().second);
+      d.stage_state.emplace_back(names.substr(start, end - start), std::vector<double>{});
+      read_array(stages, d.stage_state.back().first, d.stage_state.back().second);
     }
   }
   if (h5::read_string_attribute(file, "checksum") != hex(read_array.checksum))

@@ -27,9 +27,10 @@ struct RestartData {
   std::vector<sph::Vec3> neighbour_reference;
   double neighbour_h_max = 0.0;
   std::uint64_t neighbour_builds = 0;
-  /// Scenes with [[shell]] parts: every part's element, ply, node and
-  /// preload state, the contacts' and the monitors' (Simulation::shell_state()).
-  shells::NamedArrays shell_state;
+  /// Scenes with [[shell]] parts or [[probe]] tables: every part's element,
+  /// ply, node and preload state, the contacts' and the monitors', and the
+  /// probes' tracks and crossings (Simulation::stage_state()).
+  shells::NamedArrays stage_state;
 };
 
 /// Writes `path` through a temporary file that is synced and renamed, so a

@@ -257,9 +257,9 @@ void Simulation::build_stages(const std::function<void(const std::string&)>& log
   // never names one), layers for its initial smoothing length, each wall
   // particle with the rest density of the fluid it starts beside.
   const sph::PeriodicBox periodic_box =
-      scene_.run.periodic.empty() ? sph::PeriodicBox{}
-                                  : sph::PeriodicBox(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max),
-                                                     scene_.run.periodic_axes());
+      scene_.run.periodic.empty()
+          ? sph::PeriodicBox{}
+          : sph::PeriodicBox(to_vec(scene_.run.domain_min), to_vec(scene_.run.domain_max), scene_.run.periodic_axes());
   sph::WallParticles wall_particles;
   std::vector<std::size_t> wall_particle_index;
   for (std::size_t wi = 0; wi < scene_.walls.size(); ++wi) {
@@ -449,14 +449,15 @@ std::size_t Simulation::shell_bytes() const {
 
 void Simulation::restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
                          const std::vector<Vec3>& neighbour_reference, double neighbour_h_max,
-                         std::size_t neighbour_builds, const shells::NamedArrays& shell_state) {
+                         std::size_t neighbour_builds, const shells::NamedArrays& stage_state) {
   if (particles.size() != 0 && !neighbours_)
     throw std::invalid_argument("the saved run has particles, this scene has no [[body]]");
-  // Shells first: a state that does not fit throws before anything else changed.
+  // Stage state first: a state that does not fit throws before anything else changed.
   if (shells_) {
-    shells_->restore_state(shell_state);
-    shell_contact_->restore_state(shell_state);
+    shells_->restore_state(stage_state);
+    shell_contact_->restore_state(stage_state);
   }
+  if (probes_) probes_->restore_state(stage_state);
   particles_ = particles;
   state_ = state;
   history_ = history;
@@ -467,12 +468,13 @@ void Simulation::restore(const sph::ParticleSet& particles, const RunState& stat
                                 neighbour_builds);
 }
 
-shells::NamedArrays Simulation::shell_state() const {
+shells::NamedArrays Simulation::stage_state() const {
   shells::NamedArrays state;
   if (shells_) {
     shells_->save_state(state);
     shell_contact_->save_state(state);
   }
+  if (probes_) probes_->save_state(state);
   return state;
 }
 

@@ -82,13 +82,17 @@ class Simulation {
   /// saved order, scalars, history and the neighbour list of the last
   /// build (from its reference positions and h_max), so the continued run
   /// repeats the uninterrupted one bit for bit.
-  /// `shell_state`: what shell_state() gave (empty for a scene without shells).
-  /// Throws std::invalid_argument when the saved state does not fit the scene.
+  /// `stage_state`: what stage_state() gave (empty for a scene without
+  /// shells or probes). Throws std::invalid_argument when the saved state
+  /// does not fit the scene.
   void restore(const sph::ParticleSet& particles, const RunState& state, const History& history,
                const std::vector<sph::Vec3>& neighbour_reference, double neighbour_h_max, std::size_t neighbour_builds,
-               const shells::NamedArrays& shell_state = {});
-  /// The shell parts' state, their contacts' and monitors' (empty for a scene without shells).
-  shells::NamedArrays shell_state() const;
+               const shells::NamedArrays& stage_state = {});
+  /// What the stages keep between steps beyond the particles and the run's
+  /// scalars: the shell parts' state, their contacts' and monitors', and the
+  /// ingestion probes' tracks and crossings (empty for a scene without
+  /// shells or probes).
+  shells::NamedArrays stage_state() const;
   /// Shell data allocated for this scene (0 for a scene without shells).
   std::size_t shell_bytes() const;
   /// The shell parts; nullptr for a scene without shells.

@@ -247,17 +247,7 @@ int run_command(RunOptions options) {
     }
     const cases::Scene scene = cases::load_scene(options.scene, overrides);
     identity = cases::scene_identity(options.scene, overrides);
-    if (restart) {
-      const std::filesystem::path file = std::filesystem::path(options.restart) / "restart.h5";
-      check_restart_scene(file, restart->scene, identity);
-      // The probes' crossing counts and per-particle sides are not in the
-      // restart file: a continued run would count only what crosses after
-      // the restart point, and say nothing of the loss.
-      if (!scene.probes.empty())
-        throw cases::SceneError(file.string() + ": the scene has [[probe]] tables (" + scene.probes.front().name +
-                                "), whose crossing counts a restart file does not hold; a continued run would " +
-                                "count only the crossings after the restart point: run it again from the start");
-    }
+    if (restart) check_restart_scene(std::filesystem::path(options.restart) / "restart.h5", restart->scene, identity);
     if (options.out.empty()) options.out = "runs/" + scene.run.name;
     if (!lock) {
       lock = std::make_unique<cases::RunDirectoryLock>(options.out);
@@ -273,7 +263,7 @@ int run_command(RunOptions options) {
     });
     if (restart)
       sim->restore(restart->particles, restart->state, restart->history, restart->neighbour_reference,
-                   restart->neighbour_h_max, restart->neighbour_builds, restart->shell_state);
+                   restart->neighbour_h_max, restart->neighbour_builds, restart->stage_state);
     // From here on a stop is taken at the next step and closes the outputs cleanly.
     for (int signal : kStopSignals) std::signal(signal, on_stop_signal);
   } catch (const cases::SceneError& e) {

@@ -75,6 +75,19 @@ class IngestionProbe {
   /// std::runtime_error when the file cannot be written.
   void write_history_csv(const std::string& path) const;
 
+  /// (name, values) pairs, every value held exactly (ids and flags as
+  /// doubles): the same type as a shell part's saved state.
+  using NamedArrays = std::vector<std::pair<std::string, std::vector<double>>>;
+  /// Everything update() keeps between calls, as arrays whose names start
+  /// with `prefix`: each particle's last position and side, whether it was
+  /// counted, the crossings in the order they were counted and the history.
+  void save_state(const std::string& prefix, NamedArrays& out) const;
+  /// Puts a saved state back into a probe built from the same parameters
+  /// and never updated. The crossings are replayed in their order, so the
+  /// masses and the grid are those of the run that saved them, bit for bit.
+  /// Throws std::invalid_argument naming a missing or mis-sized array.
+  void restore_state(const std::string& prefix, const NamedArrays& saved);
+
  private:
   // Per original id: last position and side, and whether it was counted.
   struct Track {
@@ -84,9 +97,17 @@ class IngestionProbe {
     bool counted = false;
   };
 
+  // A counted crossing: where it met the plane, its mass and region.
+  struct Crossing {
+    Eigen::Vector3d x;
+    double m;
+    Region region;
+  };
+
   IngestionProbeParams params_;
   Eigen::Vector3d unit_normal_;
   Track& track(std::uint32_t id);
+  void count(const Crossing& c);
 
   // Ids below dense_limit_ (fixed at the first update, a few times the
   // particle count) index a vector; any larger id goes to a hash map, so a
@@ -97,6 +118,7 @@ class IngestionProbe {
   MassGrid grid_;
   double core_kg_ = 0.0, bypass_kg_ = 0.0, outside_kg_ = 0.0;
   std::size_t n_core_ = 0, n_bypass_ = 0, n_outside_ = 0;
+  std::vector<Crossing> crossings_;  // kept for a restart (a few per particle at most)
   std::vector<Sample> history_;
 };
 

@@ -239,13 +239,16 @@ TEST(Restart, BirdOnCompositePlateMatchesUninterruptedRun) {
                                "0.00035", "0.0006");
 }
 
-// A restart file does not hold the [[probe]] crossing counts: a run with a
-// probe is not continued (exit 2, the file and the probe named), so it
-// cannot report only the crossings after the restart point as the whole;
-// the stopped run's outputs stay as they were.
-TEST(Restart, RunWithAnIngestionProbeIsNotContinued) {
+// An ingestion probe's tracks and crossings are in restart.h5: a water slug
+// half across the probe plane at the restart point (0.2 ms, 40 mm of its
+// 80 mm length past the plane) is continued to 0.4 ms and gives the
+// uninterrupted run's summary (with the probe's core, bypass and outside
+// masses), history and probe history, ==, (the crossing-mass grid:
+// IngestionProbe.RestoredStateContinuesBitForBit). Before restart files held them, a continued run counted only what
+// crossed after the restart point.
+TEST(Restart, RunWithAnIngestionProbeMatchesUninterruptedRun) {
   TempDir tmp;
-  const fs::path scene = tmp.path / "probe.toml", part = tmp.path / "part";
+  const fs::path scene = tmp.path / "probe.toml", full = tmp.path / "full", part = tmp.path / "part";
   std::ofstream(scene) << R"([run]
 end_time = "0.2 ms"
 [output]
@@ -275,23 +278,17 @@ splitter_radius = "12 mm"
 outer_radius = "50 mm"
 voxel_size = "2 mm"
 )";
+  ASSERT_EQ(run({scene.string(), "--out", full.string(), "--set", "run.end_time=0.0004", "--threads", "2", "--quiet"}),
+            0);
   ASSERT_EQ(run({scene.string(), "--out", part.string(), "--threads", "2", "--quiet"}), 0);
   ASSERT_TRUE(fs::exists(part / "restart.h5"));
-  const std::string summary_before = [&] {
-    std::ifstream in(part / "summary.json");
-    return std::string(std::istreambuf_iterator<char>(in), {});
-  }();
-  const std::string command = std::string(FOISPH_EXE) + " run --restart " + part.string() +
-                              " --set run.end_time=0.0004 --threads 2 --quiet 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  ASSERT_NE(pipe, nullptr);
-  std::string out;
-  for (char buf[256]; std::fgets(buf, sizeof buf, pipe);) out += buf;
-  const int status = pclose(pipe);
-  EXPECT_EQ(WIFEXITED(status) ? WEXITSTATUS(status) : -1, 2);
-  EXPECT_NE(out.find("restart.h5"), std::string::npos) << out;
-  EXPECT_NE(out.find("[[probe]]"), std::string::npos) << out;
-  EXPECT_NE(out.find("core_inlet"), std::string::npos) << out;
-  std::ifstream in(part / "summary.json");
-  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), summary_before);
+  const json cut = summary(part)["ingestion_probes"]["core_inlet"];
+  ASSERT_GT(cut["core_kg"].get<double>(), 0.0) << "the slug had started to cross at the restart point";
+  ASSERT_EQ(run({"--restart", part.string(), "--set", "run.end_time=0.0004", "--threads", "2", "--quiet"}), 0);
+  expect_same_run(full, part);
+  const json a = summary(full)["ingestion_probes"]["core_inlet"], b = summary(part)["ingestion_probes"]["core_inlet"];
+  EXPECT_GT(a["core_kg"].get<double>(), cut["core_kg"].get<double>()) << "more crossed after the restart point";
+  for (const char* key : {"core_kg", "bypass_kg", "outside_kg"})
+    EXPECT_EQ(a[key].get<double>(), b[key].get<double>()) << key;
+  EXPECT_EQ(lines_of(full / "core_inlet_ingestion.csv"), lines_of(part / "core_inlet_ingestion.csv"));
 }

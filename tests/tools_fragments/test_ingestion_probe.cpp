@@ -193,3 +193,81 @@ TEST(IngestionProbe, RejectsBadParameters) {
   const std::vector<double> m{1.0, 1.0};
   EXPECT_THROW(probe.update(0, ids, x, m), std::invalid_argument);
 }
+
+// Restart files (cases/restart_file.cpp) keep a probe's state: a probe
+// saved after 8 of 20 calls and restored into a new one continues as the
+// probe that was never stopped, bit for bit. Masses that are not powers of
+// two, so the sums depend on their order; ids beyond the dense table; a
+// particle that is gone from the later calls; one that is still in flight.
+TEST(IngestionProbe, RestoredStateContinuesBitForBit) {
+  IngestionProbeParams p = inlet();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  const int n = 500, n_calls = 20, cut = 8;
+  std::vector<Vector3d> x0(n), v(n);
+  std::vector<double> m(n);
+  std::vector<std::uint32_t> ids(n);
+  for (int i = 0; i < n; ++i) {
+    ids[i] = i % 50 == 0 ? 4000000000u + i : 3 * i;
+    x0[i] = p.point + Vector3d(-0.3 + 0.1 * u(rng), 0.3 * u(rng), 0.3 * u(rng));
+    v[i] = Vector3d(0.5 + 0.2 * u(rng), 0.1 * u(rng), 0.1 * u(rng));
+    m[i] = 1e-3 * (1.0 + 0.37 * u(rng));
+  }
+  auto call = [&](IngestionProbe& probe, int c) {
+    // Particle 7 leaves the run after the cut (as one that left the domain).
+    std::vector<std::uint32_t> id;
+    std::vector<Vector3d> x;
+    std::vector<double> mass;
+    for (int i = 0; i < n; ++i) {
+      if (i == 7 && c > cut) continue;
+      id.push_back(ids[i]);
+      x.push_back(x0[i] + (static_cast<double>(c) / (n_calls - 1)) * v[i]);
+      mass.push_back(m[i]);
+    }
+    probe.update(1e-4 * c, id, x, mass);
+  };
+  IngestionProbe whole(p), first(p), continued(p);
+  for (int c = 0; c < n_calls; ++c) call(whole, c);
+  for (int c = 0; c < cut; ++c) call(first, c);
+  IngestionProbe::NamedArrays saved;
+  first.save_state("probe.core_inlet.", saved);
+  continued.restore_state("probe.core_inlet.", saved);
+  for (int c = cut; c < n_calls; ++c) call(continued, c);
+
+  ASSERT_GT(first.core_mass(), 0.0);
+  ASSERT_GT(whole.core_mass(), first.core_mass());
+  EXPECT_EQ(continued.core_mass(), whole.core_mass());
+  EXPECT_EQ(continued.bypass_mass(), whole.bypass_mass());
+  EXPECT_EQ(continued.outside_mass(), whole.outside_mass());
+  EXPECT_EQ(continued.n_core(), whole.n_core());
+  EXPECT_EQ(continued.n_bypass(), whole.n_bypass());
+  EXPECT_EQ(continued.n_outside(), whole.n_outside());
+  ASSERT_EQ(continued.history().size(), whole.history().size());
+  for (std::size_t k = 0; k < whole.history().size(); ++k) {
+    EXPECT_EQ(continued.history()[k].time, whole.history()[k].time);
+    EXPECT_EQ(continued.history()[k].core_kg, whole.history()[k].core_kg);
+    EXPECT_EQ(continued.history()[k].bypass_kg, whole.history()[k].bypass_kg);
+  }
+  EXPECT_EQ(continued.grid().total_mass(), whole.grid().total_mass());
+  EXPECT_EQ(continued.grid().grid_mass(), whole.grid().grid_mass());
+  EXPECT_EQ(continued.grid().active_voxels(), whole.grid().active_voxels());
+  for (int i = 0; i < n; ++i) {
+    const Vector3d y = x0[i] + 0.5 * v[i];
+    EXPECT_EQ(continued.grid().voxel_mass(y), whole.grid().voxel_mass(y));
+  }
+
+  // A saved state that lacks an array, or holds one of the wrong size, is refused by name.
+  IngestionProbe::NamedArrays short_of_one(saved.begin(), saved.end() - 1);
+  IngestionProbe fresh(p);
+  try {
+    fresh.restore_state("probe.core_inlet.", short_of_one);
+    ADD_FAILURE() << "a missing array was accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("probe.core_inlet.history_outside"), std::string::npos) << e.what();
+  }
+  IngestionProbe::NamedArrays wrong = saved;
+  for (auto& [name, values] : wrong)
+    if (name == "probe.core_inlet.track_x") values.pop_back();
+  IngestionProbe other(p);
+  EXPECT_THROW(other.restore_state("probe.core_inlet.", wrong), std::invalid_argument);
+}
