@@ -61,6 +61,42 @@ QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, co
   return q;
 }
 
+void ParticleShellContact::set_node_thickness(const shells::ShellModel& shell) {
+  const auto conn = shell.connectivity();
+  std::vector<double> sum(static_cast<std::size_t>(shell.n_nodes()), 0.0);
+  std::vector<int> count(sum.size(), 0);
+  for (int e = 0; e < shell.n_elements(); ++e)
+    for (int a = 0; a < 4; ++a) {
+      sum[conn[e][a]] += shell.element_thickness(e);
+      ++count[conn[e][a]];
+    }
+  node_thickness_.assign(sum.size(), 0.0);
+  for (std::size_t a = 0; a < sum.size(); ++a)
+    if (count[a] > 0) node_thickness_[a] = sum[a] / count[a];
+  graded_.assign(static_cast<std::size_t>(shell.n_elements()), 0);
+  // An element is graded when one of its nodes also belongs to an element of
+  // another thickness (compared exactly: the mean of equal values may round).
+  std::vector<double> first(sum.size(), -1.0);
+  std::vector<std::uint8_t> mixed(sum.size(), 0);
+  for (int e = 0; e < shell.n_elements(); ++e)
+    for (int a = 0; a < 4; ++a) {
+      double& f = first[conn[e][a]];
+      if (f < 0.0) f = shell.element_thickness(e);
+      if (f != shell.element_thickness(e)) mixed[conn[e][a]] = 1;
+    }
+  for (int e = 0; e < shell.n_elements(); ++e)
+    for (int a = 0; a < 4; ++a) graded_[e] |= mixed[conn[e][a]];
+}
+
+double ParticleShellContact::offset(const shells::ShellModel& shell, int e, double s, double t) const {
+  if (!graded_[e]) return 0.5 * shell.element_thickness(e) + params_.gap;
+  const auto& q = shell.connectivity()[e];
+  const auto N = quad_shape_functions(s, t);
+  double thickness = 0.0;
+  for (int a = 0; a < 4; ++a) thickness += N[a] * node_thickness_[q[a]];
+  return 0.5 * thickness + params_.gap;
+}
+
 double ParticleShellContact::reach(const shells::ShellModel& shell) const {
   // A margin of one offset beyond the contact surface: far more than a
   // particle moves in one step, so the side is set before contact.
@@ -114,6 +150,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     std::fill(side_.begin(), side_.end(), std::int8_t{0});
     return load;
   }
+  if (graded_.size() != static_cast<std::size_t>(shell.n_elements())) set_node_thickness(shell);
   const double off_max = max_offset(shell), reach_d = reach(shell);
   cells_.build(centroid_, radius + reach_d);
   const double search2 = (radius + reach_d) * (radius + reach_d);
@@ -171,7 +208,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
         const auto N = quad_shape_functions(on_edge.s, on_edge.t);
         on_edge.point = N[0] * xs[q[0]] + N[1] * xs[q[1]] + N[2] * xs[q[2]] + N[3] * xs[q[3]];
         const double dist = (p - on_edge.point).norm();
-        if (dist >= offset(shell, segment_element_[k])) return;
+        if (dist >= offset(shell, segment_element_[k], on_edge.s, on_edge.t)) return;
         if (dist < best_edge || (dist == best_edge && edge_seg >= 0 && static_cast<int>(k) < edge_seg)) {
           best_edge = dist;
           edge_seg = static_cast<int>(k);
@@ -196,7 +233,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
       if (side == 0) side = d >= 0.0 ? 1 : -1;
       n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
-      penetration = offset(shell, segment_element_[best_seg]) - static_cast<double>(side) * d;
+      penetration = offset(shell, segment_element_[best_seg], best_q.s, best_q.t) - static_cast<double>(side) * d;
       hit.far_side = static_cast<double>(side) * d < 0.0;
       if (penetration <= 0.0) {
         if (hit.far_side) hit.element = -2;  // counted, no force
@@ -210,7 +247,7 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       // particle met by a leading edge or an eroded rim is loaded from the
       // offset on, not first seen at depth when it reaches the face.
       n_out = (p - edge_q.point) / best_edge;
-      penetration = offset(shell, segment_element_[edge_seg]) - best_edge;
+      penetration = offset(shell, segment_element_[edge_seg], edge_q.s, edge_q.t) - best_edge;
       hit.far_side = false;
       // No side is held at an edge: the push is away from the edge line, and
       // a particle that goes round it takes the face it arrives at.

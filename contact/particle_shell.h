@@ -45,7 +45,13 @@ struct ShellLoad {
 /// Penalty contact of one particle body against one shell part.
 ///
 /// Contact surface: both faces of the mid-surface, offset by half the
-/// thickness plus the particle gap. The spring k = SF m / dt^2 (docs/physics.md
+/// thickness plus the particle gap. Where the section changes (a metal
+/// leading-edge strip beside the laminate) the offset is interpolated from
+/// the nodes' thickness (the mean over the elements at a node): the surface
+/// ramps over one element instead of stepping, so a particle sliding across
+/// the change is not found suddenly deep inside a thicker element (a step of
+/// 5 mm at SF 0.25 gave a particle ~700 m/s in one step). Over a uniform
+/// section it is the element's offset exactly. The spring k = SF m / dt^2 (docs/physics.md
 /// §7; dt_ref for a fixed stiffness, PenaltyParams) acts only in compression along the segment normal. m is the reduced
 /// mass of the particle and the segment point, m = m_i m_s / (m_i + m_s),
 /// with m_s = 1 / sum_a N_a^2 / m_a the mass a point force at the projection
@@ -89,8 +95,10 @@ class ParticleShellContact {
   /// Nodes held by a boundary condition (1 = fixed in translation): they
   /// count as infinitely heavy in the reduced mass. Empty: none.
   void set_fixed_nodes(std::vector<std::uint8_t> fixed) { fixed_ = std::move(fixed); }
-  /// Contact-surface offset from the mid-surface of element e: t_e/2 + gap.
-  double offset(const shells::ShellModel& shell, int e) const { return 0.5 * shell.element_thickness(e) + params_.gap; }
+  /// Contact-surface offset from the mid-surface of element e at its
+  /// parametric point (s, t): t/2 + gap, t interpolated from the nodes'
+  /// thickness (t_e itself where the element's nodes all have it).
+  double offset(const shells::ShellModel& shell, int e, double s, double t) const;
   /// The largest offset over the part's sections.
   double max_offset(const shells::ShellModel& shell) const { return 0.5 * shell.max_thickness() + params_.gap; }
   /// Distance from the mid-surface within which a particle's side is held.
@@ -123,10 +131,14 @@ class ParticleShellContact {
   std::vector<Vec3> centroid_;
   std::vector<int> segment_element_;
   sph::CellList cells_;
-  std::vector<std::int8_t> side_;    ///< by particle id
-  std::vector<Hit> hits_;            ///< by particle slot
-  std::vector<std::uint8_t> fixed_;  ///< by node
-  std::vector<Vec3> node_force_;     ///< by node, last evaluation
+  std::vector<std::int8_t> side_;       ///< by particle id
+  std::vector<Hit> hits_;               ///< by particle slot
+  std::vector<std::uint8_t> fixed_;     ///< by node
+  std::vector<Vec3> node_force_;        ///< by node, last evaluation
+  std::vector<double> node_thickness_;  ///< by node: mean thickness of its elements
+  /// Elements whose nodes differ in thickness (else the offset is the element's).
+  std::vector<std::uint8_t> graded_;
+  void set_node_thickness(const shells::ShellModel& shell);
 };
 
 /// Projection of point p onto the bilinear quad x[0..3] (Gauss-Newton on the

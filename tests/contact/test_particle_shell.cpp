@@ -208,10 +208,14 @@ TEST(ParticleShellContact, FreeEdgeIsRoundedWithTheOffset) {
   EXPECT_EQ(c.apply(P, m, dt).n_contacts, 0u);
 }
 
-// A blade with a thinner leading-edge strip: each segment's contact surface
-// is its own half-thickness plus the gap (docs/physics.md §7), so a particle at
-// the same height over the strip and over the blade body sees the two
-// offsets; at a height between them only the body pushes.
+// A blade with a thinner leading-edge strip (one element wide): the contact
+// surface is half the thickness plus the gap (docs/physics.md §7), the
+// thickness interpolated from the nodes' (each the mean over its elements),
+// so it is the body's own over the body and ramps across the strip instead
+// of stepping (a step of 3 mm here would meet a particle that slides over
+// it 3 mm deep at once). Checked: the body's offset over the body, the
+// strip's at the leading edge, the bilinear value inside the strip
+// element, and no jump across the strip's inner edge.
 TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
   shells::ShellPartSpec s;
   s.name = "blade";  // untwisted: the blade is the x-z plane (radial x, chord z), normal y
@@ -225,23 +229,28 @@ TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
   shells::ShellModel m = shells::build_shell_model(s, shells::builtin_materials());
   m.compute_forces(0.0);
   const double dt = 1e-6, mass = 1e-3, y = 0.5 * t_strip + kGap - 2e-4;
-  const Vec3 over_strip(0.5, y, -0.1 + 0.008), over_body(0.5, y, 0.0);
-  ParticleShellContact c(params());
-  for (const Vec3& x : {over_strip, over_body}) {
+  // Nodes at the leading edge (z = -0.1) belong to strip elements only; the
+  // strip's inner nodes (z = -0.075, r between root and tip) to two strip
+  // and two body elements: mean (t_strip + t_body) / 2.
+  const double t_inner = 0.5 * (t_strip + t_body);
+  auto penetration_at = [&](const Vec3& x) {
+    ParticleShellContact c(params());
     sph::ParticleSet P = particles({x}, Vec3::Zero(), mass);
     zero_forces(m);
     const ShellLoad load = c.apply(P, m, dt);
-    ASSERT_EQ(load.n_contacts, 1u);
-    const double t = x.z() < -0.09 ? t_strip : t_body;
-    EXPECT_NEAR(load.max_penetration, 0.5 * t + kGap - y, 1e-12) << "z = " << x.z();
-  }
-  const double between = 0.5 * t_strip + kGap + 1e-4;  // outside the strip's surface, inside the body's
-  sph::ParticleSet P = particles({Vec3(0.5, between, -0.1 + 0.008), Vec3(0.5, between, 0.0)}, Vec3::Zero(), mass);
-  zero_forces(m);
-  const ShellLoad load = c.apply(P, m, dt);
-  EXPECT_EQ(load.n_contacts, 1u);
-  EXPECT_EQ(P.f_ext[0].norm(), 0.0);
-  EXPECT_GT(P.f_ext[1].y(), 0.0);
+    EXPECT_EQ(load.n_contacts, 1u) << "at z = " << x.z();
+    return load.max_penetration;
+  };
+  const double r = 0.5125;  // mid-element radially
+  EXPECT_NEAR(penetration_at({r, y, 0.0}), 0.5 * t_body + kGap - y, 1e-12) << "over the body";
+  EXPECT_NEAR(penetration_at({r, y, -0.1}), 0.5 * t_strip + kGap - y, 1e-12) << "at the leading edge";
+  const double u = 0.008 / 0.025;  // 8 mm into the 25 mm strip element
+  EXPECT_NEAR(penetration_at({r, y, -0.1 + 0.008}), 0.5 * ((1 - u) * t_strip + u * t_inner) + kGap - y, 1e-12)
+      << "inside the strip element";
+  // The surface's slope is 0.06 on either side: over 2 eps it moves 1.2e-10 m.
+  const double inner_edge = -0.075, eps = 1e-9;
+  EXPECT_NEAR(penetration_at({r, y, inner_edge - eps}), penetration_at({r, y, inner_edge + eps}), 1e-9)
+      << "no step at the strip's inner edge (a step would be " << 0.5 * (t_body - t_strip) << " m)";
 }
 
 // Momentum: a 5 x 5 cluster of free particles (no SPH forces) strikes a free
