@@ -201,7 +201,6 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       const auto& q = conn[segment_element_[k]];
       const QuadProjection pr = project_on_quad(p, xs[q[0]], xs[q[1]], xs[q[2]], xs[q[3]]);
       if (std::abs(pr.s) > 1.0 + kEdgeTolerance || std::abs(pr.t) > 1.0 + kEdgeTolerance) {
-        if (best_seg >= 0) return;
         QuadProjection on_edge = pr;
         on_edge.s = std::clamp(pr.s, -1.0, 1.0);
         on_edge.t = std::clamp(pr.t, -1.0, 1.0);
@@ -229,19 +228,33 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
     double penetration;
     int seg;
     QuadProjection at;
+    const bool edge_within_offset = edge_seg >= 0 && best_edge > 0.0;
+    bool on_face = false;
     if (best_seg >= 0) {
       const double d = (p - best_q.point).dot(best_q.normal);  // signed distance from the mid-surface
       if (side == 0) side = d >= 0.0 ? 1 : -1;
       n_out = static_cast<double>(side) * best_q.normal;  // towards the particle's side
       penetration = offset(shell, segment_element_[best_seg], best_q.s, best_q.t) - static_cast<double>(side) * d;
       hit.far_side = static_cast<double>(side) * d < 0.0;
-      if (penetration <= 0.0) {
+      // A face the particle does not touch gives way to a free edge that it
+      // is inside (an element left alone by erosion beside a face farther
+      // off): ignoring that edge until the face's projection leaves would
+      // meet the particle deep inside it at once.
+      if (penetration <= 0.0 && (hit.far_side || !edge_within_offset)) {
         if (hit.far_side) hit.element = -2;  // counted, no force
         continue;
       }
-      seg = best_seg;
-      at = best_q;
-    } else if (edge_seg >= 0 && best_edge > 0.0) {
+      on_face = penetration > 0.0;
+      if (on_face) {
+        seg = best_seg;
+        at = best_q;
+      }
+    }
+    if (!on_face) {
+      if (!edge_within_offset) {
+        side = 0;  // out of reach: the side is free again
+        continue;
+      }
       // Round edge of radius `off` (the offset surface closes around a free
       // edge): the push is along the line from the edge point, so a
       // particle met by a leading edge or an eroded rim is loaded from the
@@ -254,9 +267,6 @@ ShellLoad ParticleShellContact::apply(sph::ParticleSet& P, shells::ShellModel& s
       side = (p - edge_q.point).dot(edge_q.normal) >= 0.0 ? 1 : -1;
       seg = edge_seg;
       at = edge_q;
-    } else {
-      side = 0;  // out of reach: the side is free again
-      continue;
     }
     const int e = segment_element_[seg];
     const auto& q = conn[e];

@@ -253,6 +253,49 @@ TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
       << "no step at the strip's inner edge (a step would be " << 0.5 * (t_body - t_strip) << " m)";
 }
 
+// A face the particle does not touch does not hide a free edge that it is
+// inside (an element left standing alone by erosion, beside a face farther
+// off). Two loose quads: B flat at z = 0, A upright in the plane y = 11 mm
+// with its lower edge at z = 5.5 mm. The particle at 4 mm over B is within
+// the reach of B's face (held side) but outside its contact surface (offset
+// t/2 + gap = 2 mm), and 1.8 mm from A's lower edge: it is pushed away from
+// that edge, 0.2 mm deep. (When the face won every time, the particle met
+// the edge only once its projection left B, then 0.2 mm or far deeper at once.)
+TEST(ParticleShellContact, PenetratedEdgeWinsOverAFaceOutOfContact) {
+  shells::MeshedSurface mesh;
+  mesh.file = "two_quads";
+  mesh.x = {{0, 0, 0},          {0.02, 0, 0},          {0.02, 0.02, 0},       {0, 0.02, 0},
+            {0, 0.011, 0.0055}, {0.02, 0.011, 0.0055}, {0.02, 0.011, 0.0255}, {0, 0.011, 0.0255}};
+  mesh.conn = {{0, 1, 2, 3}, {4, 5, 6, 7}};
+  shells::ShellPartSpec s;
+  s.name = "loose";
+  s.geometry = mesh;
+  s.section = shells::IsotropicSection{.thickness_m = kThickness, .material = "Al-6061-T6", .n_points = 3};
+  shells::ShellModel m = shells::build_shell_model(s, shells::builtin_materials());
+  m.compute_forces(0.0);
+  const double dt = 1e-6, mass = 1e-3, offset = 0.5 * kThickness + kGap;
+  const Vec3 p(0.01, 0.01, 0.004), edge_point(0.01, 0.011, 0.0055);
+  sph::ParticleSet P = particles({p}, Vec3::Zero(), mass);
+  ParticleShellContact c(params());
+  zero_forces(m);
+  const ShellLoad load = c.apply(P, m, dt);
+  ASSERT_EQ(load.n_contacts, 1u);
+  const double dist = (p - edge_point).norm();
+  EXPECT_NEAR(load.max_penetration, offset - dist, 1e-12);
+  const Vec3 away = (p - edge_point) / dist;
+  EXPECT_NEAR(P.f_ext[0].normalized().dot(away), 1.0, 1e-12) << "pushed along the line from the edge point";
+  // The same particle with A removed: B's face alone, out of contact.
+  shells::MeshedSurface only_b = mesh;
+  only_b.x.resize(4);
+  only_b.conn.resize(1);
+  s.geometry = only_b;
+  shells::ShellModel b = shells::build_shell_model(s, shells::builtin_materials());
+  b.compute_forces(0.0);
+  sph::ParticleSet Q = particles({p}, Vec3::Zero(), mass);
+  ParticleShellContact c_b(params());
+  EXPECT_EQ(c_b.apply(Q, b, dt).n_contacts, 0u);
+}
+
 // Momentum: a 5 x 5 cluster of free particles (no SPH forces) strikes a free
 // (unsupported) plate at 40 m/s and bounces. Over the whole contact the
 // particles' momentum change is minus the recorded impulse on the plate and
