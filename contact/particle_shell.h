@@ -50,9 +50,12 @@ struct ShellLoad {
 /// the nodes' thickness (the mean over the elements at a node): the surface
 /// ramps over one element instead of stepping, so a particle sliding across
 /// the change is not found suddenly deep inside a thicker element (a step of
-/// 5 mm at SF 0.25 gave a particle ~700 m/s in one step). Over a uniform
-/// section it is the element's offset exactly. The spring k = SF m / dt^2 (docs/physics.md
-/// §7; dt_ref for a fixed stiffness, PenaltyParams) acts only in compression along the segment normal. m is the reduced
+/// 5 mm at SF 0.25 gives a particle SF d / dt = 860 m/s in one fan step of
+/// 1.46 us). Over a uniform section it is the element's offset exactly.
+///
+/// The spring k = SF m / dt^2 (docs/physics.md §7; dt_ref for a fixed
+/// stiffness, PenaltyParams) acts only in compression along the segment
+/// normal. m is the reduced
 /// mass of the particle and the segment point, m = m_i m_s / (m_i + m_s),
 /// with m_s = 1 / sum_a N_a^2 / m_a the mass a point force at the projection
 /// moves (fixed nodes count as infinitely heavy): m = m_i for a soft

@@ -6,7 +6,7 @@
 # blade force and the eroded mass, each with its GCI (foisph gci).
 # Run from the repository root after ./scripts/build.sh; RUNS (default
 # runs/fan) receives the run folders; HEIGHTS (default "030 050 075")
-# picks heights.
+# picks heights, SWEEP (default 0.014,0.01,0.007) the bird pitches in m.
 set -e
 RUNS=${RUNS:-runs/fan}
 FOISPH=${FOISPH:-build/tools/foisph}
@@ -17,7 +17,7 @@ PRE="shell.fan.preload_file=\"$(cd "$RUNS" && pwd)/preload.h5\""
 args=""
 for h in ${HEIGHTS:-030 050 075}; do
   eval pos=\$POS_$h
-  nice "$FOISPH" converge "$SCENE" --set-sweep body.bird.pitch=0.014,0.01,0.007 --set "$pos" --set "$PRE" \
+  nice "$FOISPH" converge "$SCENE" --set-sweep "body.bird.pitch=${SWEEP:-0.014,0.01,0.007}" --set "$pos" --set "$PRE" \
     --set output.plots=false --out "$RUNS/converge_h$h" --threads 2 >/dev/null
   args="$args 0.${h#0}=$RUNS/converge_h$h"
 done

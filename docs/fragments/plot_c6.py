@@ -59,20 +59,32 @@ def main(argv):
     runs = [load(float(a.split("=", 1)[0]), Path(a.split("=", 1)[1])) for a in argv[2:]]
     z_probe, r_split = splitter_and_plane(runs[0]["summary"]["scene"])
 
-    rows = ["| impact height (m) | r (m) | core kg | bypass kg | core % of hail | source core % | fragments, spray kg "
+    # The rule's probe is the scene's first; each other probe's core share
+    # of what crossed it is listed beside it (the sensitivity to the
+    # splitter radius and the plane's distance).
+    others = [name for name in runs[0]["summary"]["ingestion_probes"] if name != runs[0]["probe"]]
+    rows = [f"| impact height (m) | r (m) | core kg | bypass kg | core % of hail | core % of what crossed | "
+            f"source core % | core % of what crossed at {', '.join(others)} | fragments, spray kg "
             "at the end | removed kg | energy error | particles left, steps | wall s (threads) |",
-            "|---|---|---|---|---|---|---|---|---|---|---|"]
+            "|---|---|---|---|---|---|---|---|---|---|---|---|---|"]
     heights, core_pct = [], []
+
+    def crossed_share(p):
+        crossed = p["core_kg"] + p["bypass_kg"]
+        return f"{100 * p['core_kg'] / crossed:.1f}" if crossed > 0 else "—"
+
     for r in runs:
         s = r["summary"]
         mass = s["mass_kg"]
-        core, bypass = s["ingested_core_kg"], s["ingested_bypass_kg"]
+        probes = s["ingestion_probes"]
+        core, bypass = probes[r["probe"]]["core_kg"], probes[r["probe"]]["bypass_kg"]
         heights.append(r["height"])
         core_pct.append(100.0 * core / mass)
         src = SOURCE_CORE.get(r["height"])
         rows.append(
             f"| {r['height']:.1f} | {R_ROOT + r['height']:.2f} | {core:.4f} | {bypass:.4f} | {100 * core / mass:.1f} | "
-            f"{'%.1f' % src if src is not None else 'negligible'} | {r['last']['n_fragments']}, "
+            f"{crossed_share(probes[r['probe']])} | {'%.1f' % src if src is not None else 'negligible'} | "
+            f"{' / '.join(crossed_share(probes[o]) for o in others)} | {r['last']['n_fragments']}, "
             f"{float(r['last']['spray_mass_kg']):.4f} | {s['removed_mass_kg']:.4f} | "
             f"{100 * s['energy_error_max']:.2f}% | {s['particles']}, {s['steps']} | {s['wall_s']:.0f} ({s['threads']}) |")
     (out / "c6_results.md").write_text("\n".join(rows) + "\n")

@@ -104,8 +104,9 @@ void expect_sound_run(const json& s) {
 // a factor 2 either way: well clear of a blade that stops the bird (1, the
 // analytic m v_r of Eq. 63) or one that misses it (0).
 // Found (docs/fan/README.md): at the scene's 10 mm the sum is 0.89, 0.42 of
-// it on the leading edges, which the contact layer (half a pitch each side
-// of the mid-surface) makes a blunt edge one pitch thick; at 7 mm 0.73,
+// it on the leading edges, which the contact surface (half the 18 mm
+// thickness plus half a pitch each side of the mid-surface) makes a blunt
+// edge t + pitch thick; at 7 mm 0.73,
 // 0.31 on the edges. The test keeps the band stated before the run.
 TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
   const fs::path out = kRuns / "c5_h030";
@@ -174,9 +175,8 @@ TEST(FanLong, C6CoreFractionInsideTheSplitterAt02m) {
 }
 
 TEST(FanLong, C6CoreFractionOutsideTheSplitterAt06m) {
-  const double fraction = c6_core_fraction(
-      kRuns / "c6_h060",
-      {"body.hail_a.position=[1.0045, 0.17712, -0.09738]", "body.hail_b.position=[-0.98524, -0.264, -0.09738]"});
+  const double fraction = c6_core_fraction(kRuns / "c6_h060", {"body.hail_a.position=[1.0045, 0.17712, -0.09738]",
+                                                               "body.hail_b.position=[-0.98524, -0.264, -0.09738]"});
   std::cout << "C6 core fraction at 0.6 m: " << fraction << "\n";
   EXPECT_LT(fraction, 0.05);
 }
