@@ -37,9 +37,9 @@ struct H5Type<sph::Vec3> {
   static constexpr int cols = 3;
 };
 template <>
-struct H5Type<sph::Mat3> {
+struct H5Type<sph::SymMat3> {
   static hid_t id() { return H5T_NATIVE_DOUBLE; }
-  static constexpr int cols = 9;
+  static constexpr int cols = 6;
 };
 
 using h5::Handle;
@@ -113,7 +113,8 @@ hid_t open_restart(const std::filesystem::path& path) {
 }
 
 // 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise
-// checksum; 6: the stages' state (shells and ingestion probes) in group "stages"
+// checksum; 6: the stages' state (shells and ingestion probes) in group
+// "stages", the viscous stress as six components
 constexpr const char* kFormat = "foisph restart 6";
 
 /// The run scalars, by name, in one place for writing and reading.

@@ -22,11 +22,30 @@ void ParticleSet::resize(std::size_t n, bool with_stress, bool with_eos_history)
 }
 
 void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
-  for_each_array([&order](auto& array) {
+  // In place, cycle by cycle (new slot k takes old order[k]): a sorted copy
+  // of each array allocated and freed at every neighbour build left the
+  // heap fragmented, about 0.2 KB per particle of resident memory by the end
+  // of a bird impact (glibc's mmap threshold rises after the first free, so
+  // later copies came from the heap).
+  std::vector<bool> done(order.size());
+  for_each_array([&](auto& array) {
     if (array.empty()) return;
-    std::remove_reference_t<decltype(array)> sorted(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) sorted[k] = array[order[k]];
-    array.swap(sorted);
+    done.assign(order.size(), false);
+    for (std::size_t start = 0; start < order.size(); ++start) {
+      if (done[start]) continue;
+      auto first = array[start];
+      std::size_t k = start;
+      for (;;) {
+        done[k] = true;
+        const std::size_t from = order[k];
+        if (from == start) {
+          array[k] = first;
+          break;
+        }
+        array[k] = array[from];
+        k = from;
+      }
+    }
   });
 }
 

@@ -1,4 +1,5 @@
 #pragma once
+#include <array>
 #include <cstdint>
 #include <vector>
 
@@ -8,6 +9,36 @@ namespace foisph::sph {
 
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
+
+/// A symmetric 3x3 matrix by its six distinct components (xx, yy, zz, xy,
+/// xz, yz): 48 bytes per particle where a Matrix3d takes 72. It converts to
+/// and from a Matrix3d exactly for a symmetric matrix (the lower triangle
+/// mirrors the upper; a non-symmetric matrix keeps its upper triangle).
+struct SymMat3 {
+  std::array<double, 6> c{};
+
+  SymMat3() = default;
+  template <class Derived>
+  explicit SymMat3(const Eigen::MatrixBase<Derived>& m) {
+    *this = m;
+  }
+  static SymMat3 Zero() { return {}; }
+  template <class Derived>
+  SymMat3& operator=(const Eigen::MatrixBase<Derived>& m) {
+    const Mat3 a = m;
+    c = {a(0, 0), a(1, 1), a(2, 2), a(0, 1), a(0, 2), a(1, 2)};
+    return *this;
+  }
+  Mat3 matrix() const {
+    Mat3 a;
+    a << c[0], c[3], c[4], c[3], c[1], c[5], c[4], c[5], c[2];
+    return a;
+  }
+  operator Mat3() const { return matrix(); }       // NOLINT: reads like the Mat3 it replaces
+  double norm() const { return matrix().norm(); }  ///< Frobenius, as Mat3::norm
+};
+inline Mat3 operator-(const SymMat3& a, const SymMat3& b) { return a.matrix() - b.matrix(); }
+inline bool operator==(const SymMat3& a, const Mat3& b) { return a.matrix() == b; }
 
 /// Structure-of-arrays particle set (architecture.md "Data"). The first
 /// block is what pair loops read, the second what they write, the third
@@ -19,7 +50,7 @@ struct ParticleSet {
   std::vector<Vec3> x, v;
   std::vector<double> m, rho, h, p, c;
   std::vector<std::uint16_t> material;
-  std::vector<Mat3> S;  ///< deviatoric (viscous) stress, Pa, symmetric; only with a viscous material
+  std::vector<SymMat3> S;  ///< deviatoric (viscous) stress, Pa; only with a viscous material
 
   // written by pair loops
   std::vector<Vec3> a;           ///< acceleration from SPH forces, m/s^2

@@ -117,7 +117,7 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
   const double pressure = std::max(W.p_over_rho2[i] + W.wall_p_over_rho2[w], 0.0);
   out.Tg = -(pressure + Pi) * out.grad;
   if constexpr (Viscous) {
-    if (B.no_slip[w]) out.Tg.noalias() += (stress_over_rho2(W, i) + P.S[i] / (B.rho[w] * B.rho[w])) * out.grad;
+    if (B.no_slip[w]) out.Tg.noalias() += (stress_over_rho2(W, i) + P.S[i].matrix() / (B.rho[w] * B.rho[w])) * out.grad;
   }
   return true;
 }
@@ -292,8 +292,8 @@ inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, co
       Vec3 Tg = -(2.0 * p_star * rr + Pi) * grad;
       Vec3 Sg_i = Vec3::Zero();  // S_i/(rho_i rho_j) g
       if constexpr (Viscous) {
-        Sg_i.noalias() = rr * (P.S[i] * grad);
-        Tg.noalias() += Sg_i + rr * (P.S[j] * grad);
+        Sg_i.noalias() = rr * (P.S[i].matrix() * grad);
+        Tg.noalias() += Sg_i + rr * (P.S[j].matrix() * grad);
       }
       const double vg = dv.dot(grad);
       acc += P.m[j] * Tg;
@@ -490,7 +490,7 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
     W.S_over_rho2.resize(6 * n);
     W.S_next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
-      const Mat3 S = P.S[i] / (P.rho[i] * P.rho[i]);
+      const Mat3 S = P.S[i].matrix() / (P.rho[i] * P.rho[i]);
       const double packed[6] = {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
       std::copy(packed, packed + 6, W.S_over_rho2.begin() + 6 * i);
     }
