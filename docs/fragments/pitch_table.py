@@ -38,18 +38,20 @@ def row(pitch, run):
 
 def main():
     out = Path(sys.argv[1])
-    rows = []
+    rows, others = [], []
     for arg in sys.argv[2:]:
         pitch, run = arg.split("=", 1)
         rows.append((Path(run).name, float(pitch), row(pitch, Path(run))))
+        summary = json.loads((Path(run) / "summary.json").read_text())
+        others = [name for name in summary["ingestion_probes"] if name != "inlet"]
     rows.sort(key=lambda r: (r[0], -r[1]))
     lines = [
         "# C6 at two hail pitches",
         "",
         "Written by `docs/fragments/pitch_table.py` from the runs of `run_c6_pitch.sh` "
         "(`fan_hail.toml`, 4 ms, 2 threads). Probe `inlet` is the rule's (splitter 0.663 m, "
-        "plane 0.25 m behind the hub centre); the other probes' core fractions in the order "
-        "splitter -10% / +10% / plane 0.15 m / 0.35 m. Blade impulses: the normal impulse of each "
+        f"plane 0.25 m behind the hub centre); the other probes' core fractions in the order "
+        f"{' / '.join(others)}. Blade impulses: the normal impulse of each "
         "blade's contact over the run.",
         "",
         "| height | pitch | particles | core kg | bypass kg | crossed / hail mass | core fraction | "
