@@ -17,11 +17,6 @@ using Mat3 = Eigen::Matrix3d;
 struct SymMat3 {
   std::array<double, 6> c{};
 
-  SymMat3() = default;
-  template <class Derived>
-  explicit SymMat3(const Eigen::MatrixBase<Derived>& m) {
-    *this = m;
-  }
   static SymMat3 Zero() { return {}; }
   template <class Derived>
   SymMat3& operator=(const Eigen::MatrixBase<Derived>& m) {

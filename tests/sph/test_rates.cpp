@@ -160,7 +160,7 @@ RateCounters compare_with_brute_force(const std::vector<Material>& materials, st
   const double tol_S = reference.has_stress() ? 1e-12 *
                                                     [&] {
                                                       double m = 0.0;
-                                                      for (const Mat3& s : reference.S) m = std::max(m, s.norm());
+                                                      for (const auto& s : reference.S) m = std::max(m, s.norm());
                                                       return m;
                                                     }()
                                               : 0.0;
