@@ -66,9 +66,10 @@ struct ShellLoad {
 /// pulls), optional Coulomb friction on the tangential relative velocity,
 /// limited to what stops it in one step. Each particle meets at most one
 /// segment, the nearest one whose bilinear projection lies inside it; where
-/// no projection does, the nearest boundary point of a segment within the
-/// offset: free edges (the outline, an eroded hole's rim) are rounded with
-/// radius `offset`, pushing along the line from the edge point.
+/// no projection does, or that face is out of contact, the nearest boundary
+/// point of a segment within the offset: free edges (the outline, an eroded
+/// hole's rim) are rounded with radius `offset`, pushing along the line
+/// from the edge point.
 ///
 /// Side: the face a particle is pushed towards is the side it stood on when
 /// it came within reach of the part (offset + reach margin), kept while it
