@@ -24,27 +24,34 @@ void ParticleSet::resize(std::size_t n, bool with_stress, bool with_eos_history)
 void ParticleSet::permute(const std::vector<std::uint32_t>& order) {
   // In place, cycle by cycle (new slot k takes old order[k]): a sorted copy
   // of each array allocated and freed at every neighbour build left the
-  // heap fragmented, about 0.2 KB per particle of resident memory by the end
-  // of a bird impact (glibc's mmap threshold rises after the first free, so
-  // later copies came from the heap).
-  std::vector<bool> done(order.size());
+  // heap fragmented, about 0.1-0.2 KB per particle of resident memory by the
+  // end of a bird impact (glibc's mmap threshold rises after the first free,
+  // so later copies came from the heap). The cycles are listed once, slot
+  // after slot, so that moving each array along them reads addresses known
+  // in advance rather than chasing order[] one load at a time per array.
+  const std::size_t n = order.size();
+  std::vector<std::uint32_t> chain;  // every cycle's slots in order
+  std::vector<std::size_t> ends;     // where each cycle ends in chain
+  chain.reserve(n);
+  std::vector<std::uint8_t> listed(n, 0);
+  for (std::size_t start = 0; start < n; ++start) {
+    if (listed[start]) continue;
+    std::size_t k = start;
+    do {
+      listed[k] = 1;
+      chain.push_back(static_cast<std::uint32_t>(k));
+      k = order[k];
+    } while (k != start);
+    ends.push_back(chain.size());
+  }
   for_each_array([&](auto& array) {
     if (array.empty()) return;
-    done.assign(order.size(), false);
-    for (std::size_t start = 0; start < order.size(); ++start) {
-      if (done[start]) continue;
-      auto first = array[start];
-      std::size_t k = start;
-      for (;;) {
-        done[k] = true;
-        const std::size_t from = order[k];
-        if (from == start) {
-          array[k] = first;
-          break;
-        }
-        array[k] = array[from];
-        k = from;
-      }
+    std::size_t begin = 0;
+    for (const std::size_t end : ends) {
+      const auto first = array[chain[begin]];
+      for (std::size_t t = begin; t + 1 < end; ++t) array[chain[t]] = array[chain[t + 1]];
+      array[chain[end - 1]] = first;
+      begin = end;
     }
   });
 }
