@@ -63,29 +63,26 @@ QuadProjection project_on_quad(const Vec3& p, const Vec3& x0, const Vec3& x1, co
 
 void ParticleShellContact::set_node_thickness(const shells::ShellModel& shell) {
   const auto conn = shell.connectivity();
-  std::vector<double> sum(static_cast<std::size_t>(shell.n_nodes()), 0.0);
-  std::vector<int> count(sum.size(), 0);
+  const std::size_t n_nodes = static_cast<std::size_t>(shell.n_nodes());
+  std::vector<double> sum(n_nodes, 0.0), lo(n_nodes, std::numeric_limits<double>::infinity()), hi(n_nodes, 0.0);
+  std::vector<int> count(n_nodes, 0);
   for (int e = 0; e < shell.n_elements(); ++e)
-    for (int a = 0; a < 4; ++a) {
-      sum[conn[e][a]] += shell.element_thickness(e);
-      ++count[conn[e][a]];
+    for (const int a : conn[e]) {
+      const double t = shell.element_thickness(e);
+      sum[a] += t;
+      ++count[a];
+      lo[a] = std::min(lo[a], t);
+      hi[a] = std::max(hi[a], t);
     }
-  node_thickness_.assign(sum.size(), 0.0);
-  for (std::size_t a = 0; a < sum.size(); ++a)
+  node_thickness_.assign(n_nodes, 0.0);
+  for (std::size_t a = 0; a < n_nodes; ++a)
     if (count[a] > 0) node_thickness_[a] = sum[a] / count[a];
+  // Graded: a node of the element also belongs to an element of another
+  // thickness (compared exactly; elsewhere the element's own offset is used,
+  // since the mean of equal values may round).
   graded_.assign(static_cast<std::size_t>(shell.n_elements()), 0);
-  // An element is graded when one of its nodes also belongs to an element of
-  // another thickness (compared exactly: the mean of equal values may round).
-  std::vector<double> first(sum.size(), -1.0);
-  std::vector<std::uint8_t> mixed(sum.size(), 0);
   for (int e = 0; e < shell.n_elements(); ++e)
-    for (int a = 0; a < 4; ++a) {
-      double& f = first[conn[e][a]];
-      if (f < 0.0) f = shell.element_thickness(e);
-      if (f != shell.element_thickness(e)) mixed[conn[e][a]] = 1;
-    }
-  for (int e = 0; e < shell.n_elements(); ++e)
-    for (int a = 0; a < 4; ++a) graded_[e] |= mixed[conn[e][a]];
+    for (const int a : conn[e]) graded_[e] |= lo[a] != hi[a];
 }
 
 double ParticleShellContact::offset(const shells::ShellModel& shell, int e, double s, double t) const {

@@ -255,8 +255,10 @@ TEST(ParticleShellContact, OffsetFollowsEachElementsSection) {
 
 // A face the particle does not touch does not hide a free edge that it is
 // inside (an element left standing alone by erosion, beside a face farther
-// off). Two loose quads: B flat at z = 0, A upright in the plane y = 11 mm
-// with its lower edge at z = 5.5 mm. The particle at 4 mm over B is within
+// off; docs/physics.md §7: penetration = offset - distance to the edge, to
+// 1e-12 m, force along the line from the edge point). Two loose quads: B
+// flat at z = 0, A upright in the plane y = 11 mm with its lower edge at
+// z = 5.5 mm. The particle at 4 mm over B is within
 // the reach of B's face (held side) but outside its contact surface (offset
 // t/2 + gap = 2 mm), and 1.8 mm from A's lower edge: it is pushed away from
 // that edge, 0.2 mm deep. (When the face won every time, the particle met
