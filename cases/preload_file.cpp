@@ -1,6 +1,7 @@
 #include "cases/preload_file.h"
 
 #include <hdf5.h>
+#include <unistd.h>
 
 #include <stdexcept>
 #include <vector>
@@ -90,7 +91,9 @@ std::optional<shells::PreloadState> read_preload(const std::filesystem::path& pa
 }
 
 void write_preload(const std::filesystem::path& path, const std::string& fingerprint, const shells::PreloadState& s) {
-  const std::filesystem::path tmp = path.string() + ".tmp";
+  // A name of its own per process: runs that share a preload file (started
+  // together, each finding it missing) each write whole and rename.
+  const std::filesystem::path tmp = path.string() + ".tmp" + std::to_string(getpid());
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
   h5::silence_errors();
   h5::Handle file(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);

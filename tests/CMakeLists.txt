@@ -1,7 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# foisph_test(NAME LABEL <label> SOURCES <files> LIBS <targets> [TIMEOUT s] [THREADS n])
+# foisph_test(NAME LABEL <label> SOURCES <files> LIBS <targets> [TIMEOUT s] [THREADS n]
+#             [TESTS <Suite.Name>...])
 # One executable per test file group; every test carries a ctest label
 # (unit, verification, stability). The default suite (.ci/run) runs unit
 # and verification tests without the "long" label.
@@ -12,11 +13,14 @@ include(GoogleTest)
 # PROCESSORS property, so `ctest -jN` never starts more threads than N
 # cores, and OMP_NUM_THREADS gives a test that takes OpenMP's default the
 # count it declared. A test that sets its own count keeps it.
+# TESTS lists the executable's tests by name instead of discovering them at
+# build time, so that the caller can give single tests ctest properties
+# (fixtures: a test that needs the runs of others).
 # OMP_WAIT_POLICY=PASSIVE: a thread that waits at a barrier sleeps instead
 # of spinning, so tests that share the cores under `ctest -j` (or beside
 # another job) do not take each other's time slices.
 function(foisph_test name)
-  cmake_parse_arguments(T "" "LABEL;TIMEOUT;THREADS" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(T "" "LABEL;TIMEOUT;THREADS" "SOURCES;LIBS;TESTS" ${ARGN})
   if(NOT T_LABEL)
     set(T_LABEL unit)
   endif()
@@ -35,10 +39,18 @@ function(foisph_test name)
   target_compile_definitions(${name} PRIVATE
     FOISPH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     FOISPH_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  gtest_discover_tests(${name}
-    PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT}
-               PROCESSORS ${T_THREADS} ENVIRONMENT "OMP_NUM_THREADS=${T_THREADS};OMP_WAIT_POLICY=PASSIVE"
-    DISCOVERY_TIMEOUT 60)
+  set(environment "OMP_NUM_THREADS=${T_THREADS};OMP_WAIT_POLICY=PASSIVE")
+  if(T_TESTS)
+    foreach(test ${T_TESTS})
+      add_test(NAME ${test} COMMAND ${name} --gtest_filter=${test})
+      set_tests_properties(${test} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${T_THREADS})
+      set_property(TEST ${test} PROPERTY ENVIRONMENT "${environment}")
+    endforeach()
+  else()
+    gtest_discover_tests(${name}
+      PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${T_THREADS} ENVIRONMENT "${environment}"
+      DISCOVERY_TIMEOUT 60)
+  endif()
 endfunction()
 
 # Each module owns the folder of its tests.

@@ -12,10 +12,17 @@ foisph_test(test_shock_suite LABEL verification SOURCES test_shock_suite.cpp sho
 foisph_test(test_shock_long LABEL long SOURCES test_shock_long.cpp shock_figures.cpp
   LIBS foisph_cases foisph_verify TIMEOUT 900)
 # The fan cases C5 and C6 end to end through `foisph run` (label long, on
-# demand: ctest -L long; each under 10 minutes on 2 cores).
+# demand: ctest -L long; each under 10 minutes on 2 cores, the timeout).
+# C5's band check needs its three pitch runs (fixture c5_sweep).
 if(TARGET foisph)
   find_package(nlohmann_json REQUIRED)
-  foisph_test(test_fan_long LABEL long SOURCES test_fan_long.cpp LIBS nlohmann_json::nlohmann_json TIMEOUT 900)
+  set(c5_runs FanLong.C5At10mmPitch FanLong.C5At7mmPitch FanLong.C5At5mmPitch)
+  set(c5_check FanLong.C5BirdImpulseSumFollowsTheDeflectingBladeEstimate)
+  foisph_test(test_fan_long LABEL long SOURCES test_fan_long.cpp LIBS foisph_verify nlohmann_json::nlohmann_json
+    TIMEOUT 600 TESTS ${c5_runs} ${c5_check}
+    FanLong.C6CoreFractionInsideTheSplitterAt02m FanLong.C6CoreFractionOutsideTheSplitterAt06m)
+  set_tests_properties(${c5_runs} PROPERTIES FIXTURES_SETUP c5_sweep)
+  set_tests_properties(${c5_check} PROPERTIES FIXTURES_REQUIRED c5_sweep PROCESSORS 1)
   target_compile_definitions(test_fan_long PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
   add_dependencies(test_fan_long foisph)
 endif()

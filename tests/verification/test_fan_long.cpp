@@ -1,8 +1,9 @@
 // The fan cases end to end through `foisph run` (ctest label long, on
 // demand: `ctest -L long`, each test under 10 minutes on 2 cores): C5
 // (cases/scenes/fan_bird.toml, docs/cases.md C5) and C6
-// (cases/scenes/fan_hail.toml, docs/cases.md C6) on their one fan, at the
-// scenes' own coarse pitches. Both scenes carry the same [[shell]] table, so
+// (cases/scenes/fan_hail.toml, docs/cases.md C6) on their one fan: C6 at
+// the scene's coarse pitch, C5 at its 10 mm and at 7 and 5 mm for the
+// zero-pitch limit its band is about. Both scenes carry the same [[shell]] table, so
 // they share one relaxed preload, kept in the build folder.
 //
 // Checked on every run: no particle behind an intact blade
@@ -23,10 +24,13 @@
 
 #include <nlohmann/json.hpp>
 
+#include "tools/verify/gci.h"
+
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
+namespace verify = foisph::verify;
 
 const std::string kSource = FOISPH_SOURCE_DIR;
 const fs::path kRuns = fs::path(FOISPH_BINARY_DIR) / "fan_long";
@@ -86,7 +90,11 @@ void expect_sound_run(const json& s) {
   EXPECT_LT(std::abs(hourglass), 0.1 * internal) << "hourglass " << hourglass << " J, internal " << internal << " J";
 }
 
-// C5 at 0.3 m above the root (r = 0.72 m), the bird at 92 m/s.
+// C5 at 0.3 m above the root (r = 0.72 m), the bird at 92 m/s, at the
+// scene's 10 mm and at 7 and 5 mm: one run per test (FanLong.C5At*), each
+// checked for a sound run; FanLong.C5BirdImpulseSum... needs all three
+// (ctest fixture c5_sweep) and compares their zero-pitch limit with the
+// estimate below.
 //
 // Estimate of the blades' normal impulse, in the blade frame: the bird's
 // relative velocity v_r (Eq. 9) makes beta_b = atan(Omega r / V_p) = 60.6 deg
@@ -103,17 +111,28 @@ void expect_sound_run(const json& s) {
 // slice along the face and the blades' centrifugal carrying, so the band is
 // a factor 2 either way: well clear of a blade that stops the bird (1, the
 // analytic m v_r of Eq. 63) or one that misses it (0).
-// Found (docs/fan/README.md): at the scene's 10 mm the sum is 0.89, 0.42 of
-// it on the leading edges, which the contact surface (half the 18 mm
-// thickness plus half a pitch each side of the mid-surface) makes a blunt
-// edge t + pitch thick; at 7 mm 0.73,
-// 0.31 on the edges. The test keeps the band stated before the run.
-TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
-  const fs::path out = kRuns / "c5_h030";
-  ASSERT_EQ(foisph_run("fan_bird.toml", out, {}), 0);
-  const json s = summary_of(out);
-  expect_sound_run(s);
+//
+// The estimate is of the continuum problem, so the band applies to the sum
+// at zero pitch: the Richardson extrapolation of the three runs (Eq. 59-61,
+// the fine-grid phi_ext21), which must converge monotonically for it to
+// mean anything. A single run carries a discretisation error that is not
+// small at these pitches: the contact surface (half the 18 mm thickness
+// plus half a pitch each side of the mid-surface) makes the leading edge a
+// blunt edge t + pitch thick, and its load falls with the pitch (docs/fan:
+// 0.89 of m v_r at 10 mm, 0.42 of it on the edges; 0.73 at 7 mm, 0.64 at
+// 5 mm). The band was stated before the runs and is not widened.
+const std::vector<double> kC5Pitches{0.010, 0.007, 0.005};  // coarse to fine [m]
 
+fs::path c5_run_dir(double pitch) {
+  return kRuns / ("c5_h030_p" + std::to_string(static_cast<int>(std::lround(pitch * 1000.0))) + "mm");
+}
+
+struct BladeImpulses {
+  double sum = 0.0, face = 0.0, edge = 0.0;  ///< over m v_r
+  double estimate = 0.0;                     ///< f sin(i_b), see above
+};
+
+BladeImpulses c5_impulses(const json& s) {
   const double r = kRoot + 0.3, v_p = 92.0, mass = 2.5;
   const double v_r = std::hypot(v_p, kOmega * r);
   const double phi = rad(deg(std::atan(kOmega * r / kAxial)) - kIncidenceDeg);
@@ -121,23 +140,54 @@ TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
   const double chord = 0.2 + 0.1 * (r - kRoot) / (kTip - kRoot);
   const double pitch = 2.0 * std::numbers::pi * r / kBlades;
   const double crossing = pitch * std::cos(phi) * std::cos(beta_b) / std::sin(incidence);
-  const double estimate = std::min(1.0, chord * std::cos(phi) / crossing) * std::sin(incidence);
-
-  double sum = 0.0, face = 0.0, edge = 0.0;
+  BladeImpulses out;
+  out.estimate = std::min(1.0, chord * std::cos(phi) / crossing) * std::sin(incidence);
   for (const auto& part : s["shells"]) {
-    sum += part["impulse_Ns"].get<double>();
+    out.sum += part["impulse_Ns"].get<double>();
     // The split of docs/fan/face_and_edge.py: pressure face (normal
     // (cos phi, sin phi)) and leading edge met edge-on (along the chord).
     const double i_t = part["spinning_frame_impulse_Ns"]["tangential"].get<double>();
     const double i_a = part["spinning_frame_impulse_Ns"]["axial"].get<double>();
-    face -= i_t * std::cos(phi) + i_a * std::sin(phi);
-    edge += -i_t * std::sin(phi) + i_a * std::cos(phi);
+    out.face -= i_t * std::cos(phi) + i_a * std::sin(phi);
+    out.edge += -i_t * std::sin(phi) + i_a * std::cos(phi);
   }
-  const double normalised = sum / (mass * v_r);
-  std::cout << "C5 0.3 m: sum of blade impulses / m v_r = " << normalised << " (estimate " << estimate
-            << "); pressure faces " << face / (mass * v_r) << ", leading edges " << edge / (mass * v_r) << "\n";
-  EXPECT_GT(normalised, 0.5 * estimate);
-  EXPECT_LT(normalised, 2.0 * estimate);
+  for (double* x : {&out.sum, &out.face, &out.edge}) *x /= mass * v_r;
+  return out;
+}
+
+void run_c5(double pitch) {
+  const fs::path out = c5_run_dir(pitch);
+  std::vector<std::string> sets;
+  if (pitch != kC5Pitches.front()) sets.push_back("body.bird.pitch=" + std::to_string(pitch));
+  ASSERT_EQ(foisph_run("fan_bird.toml", out, sets), 0);
+  const json s = summary_of(out);
+  expect_sound_run(s);
+  const BladeImpulses b = c5_impulses(s);
+  std::cout << "C5 0.3 m, " << pitch * 1000.0 << " mm: sum of blade impulses / m v_r = " << b.sum << "; pressure faces "
+            << b.face << ", leading edges " << b.edge << "\n";
+}
+
+TEST(FanLong, C5At10mmPitch) { run_c5(0.010); }
+TEST(FanLong, C5At7mmPitch) { run_c5(0.007); }
+TEST(FanLong, C5At5mmPitch) { run_c5(0.005); }
+
+TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
+  std::vector<BladeImpulses> runs;  // coarse to fine
+  for (double pitch : kC5Pitches) {
+    const fs::path dir = c5_run_dir(pitch);
+    ASSERT_TRUE(fs::exists(dir / "summary.json")) << dir << ": run FanLong.C5At* first (ctest fixture c5_sweep)";
+    runs.push_back(c5_impulses(summary_of(dir)));
+  }
+  verify::GciInput in;
+  in.phi3 = runs[0].sum, in.phi2 = runs[1].sum, in.phi1 = runs[2].sum;
+  in.r32 = kC5Pitches[0] / kC5Pitches[1], in.r21 = kC5Pitches[1] / kC5Pitches[2];
+  const verify::GciResult g = verify::grid_convergence_index(in);
+  std::cout << "C5 0.3 m: sums " << in.phi3 << " / " << in.phi2 << " / " << in.phi1 << " at 10 / 7 / 5 mm; p " << g.p
+            << ", GCI21 " << g.gci21 << ", zero-pitch sum " << g.phi_ext21 << " (estimate " << runs[0].estimate
+            << ")\n";
+  EXPECT_EQ(g.s, 1) << "oscillatory in the pitch: no zero-pitch limit to compare";
+  EXPECT_GT(g.phi_ext21, 0.5 * runs[0].estimate);
+  EXPECT_LT(g.phi_ext21, 2.0 * runs[0].estimate);
 }
 
 // C6 at 0.2 and 0.6 m above the root, the probe "inlet" (the rule
