@@ -15,7 +15,8 @@ include(GoogleTest)
 # count it declared. A test that sets its own count keeps it.
 # TESTS lists the executable's tests by name instead of discovering them at
 # build time, so that the caller can give single tests ctest properties
-# (fixtures: a test that needs the runs of others).
+# (fixtures: a test that needs the runs of others); each must run exactly
+# one test and pass it, so a name that matches no test fails.
 # OMP_WAIT_POLICY=PASSIVE: a thread that waits at a barrier sleeps instead
 # of spinning, so tests that share the cores under `ctest -j` (or beside
 # another job) do not take each other's time slices.
@@ -43,7 +44,8 @@ function(foisph_test name)
   if(T_TESTS)
     foreach(test ${T_TESTS})
       add_test(NAME ${test} COMMAND ${name} --gtest_filter=${test})
-      set_tests_properties(${test} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${T_THREADS})
+      set_tests_properties(${test} PROPERTIES LABELS "${T_LABEL}" TIMEOUT ${T_TIMEOUT} PROCESSORS ${T_THREADS}
+                                              PASS_REGULAR_EXPRESSION "\\[  PASSED  \\] 1 test\\.")
       set_property(TEST ${test} PROPERTY ENVIRONMENT "${environment}")
     endforeach()
   else()
