@@ -1,5 +1,6 @@
 add_library(foisph_sph
   cell_list.cpp
+  entry_arena.cpp
   eos_update.cpp
   generators.cpp
   neighbour_list.cpp

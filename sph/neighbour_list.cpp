@@ -1,6 +1,7 @@
 #include "sph/neighbour_list.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 
 #include "sph/kernel.h"
@@ -59,9 +60,10 @@ namespace {
 /// radius (cells: a cell list binned over `from` for that radius);
 /// exclude_self drops j == i when queries and from are one set.
 /// One pass over fixed blocks of query points, each filled in a thread's
-/// scratch buffer and copied into its own block of `rows` (sized exactly;
-/// a block keeps its capacity for the next build), so the list does not
-/// depend on the thread count and is never held twice. The cells are
+/// scratch buffer and copied to the arena's next free entries, so the rows
+/// do not depend on the thread count (only where a block lies in the arena
+/// does) and the list is never held twice. An arena too small for the list
+/// is replaced by one twice the size the list needed, and the pass redone. The cells are
 /// visited in increasing cell index and sorted points are sorted by cell,
 /// so each point's neighbours come out in increasing index (memory order)
 /// without a sort.
@@ -71,9 +73,13 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
   const double radius2 = radius * radius;
   constexpr std::size_t kBlock = BlockedRows::kRowsPerBlock;
   const std::size_t n_blocks = (n + kBlock - 1) / kBlock;
-  rows.blocks.resize(n_blocks);
+  rows.block_begin.resize(n_blocks);
   rows.begin.resize(n);
   rows.count.resize(n);
+  // First reservation: address space for 256 neighbours per point (pages
+  // take memory only when written); the pass redoes itself if that is short.
+  rows.arena.reserve(std::max<std::size_t>(256 * n, 1 << 16));
+  std::atomic<std::size_t> next_free{0};
   const bool periodic = box.any();
   const std::vector<std::uint32_t>& sorted = cells.order();
 #pragma omp parallel
@@ -104,8 +110,15 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
         rows.count[i] = static_cast<std::uint32_t>(n_found);
         block.insert(block.end(), dst, dst + n_found);
       }
-      rows.blocks[b].assign(block.begin(), block.end());
+      const std::size_t at = next_free.fetch_add(block.size());
+      rows.block_begin[b] = at;
+      if (at + block.size() <= rows.arena.capacity()) std::copy(block.begin(), block.end(), rows.arena.data() + at);
     }
+  }
+  rows.n_entries = next_free;
+  if (rows.n_entries > rows.arena.capacity()) {
+    rows.arena.reserve(2 * rows.n_entries);
+    list_within(queries, from, cells, box, radius, exclude_self, rows);
   }
 }
 }  // namespace

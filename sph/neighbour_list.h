@@ -4,35 +4,36 @@
 #include <vector>
 
 #include "sph/cell_list.h"
+#include "sph/entry_arena.h"
 #include "sph/particles.h"
 #include "sph/periodic_box.h"
 
 namespace foisph::sph {
 
-/// Compressed rows of neighbour indices, stored in the blocks of rows that
-/// filled them (one block per thread's share of the search): a build
-/// writes each block in place, so the list is never held twice (a joined
-/// copy doubled the list's memory at every build). Row i is the span
-/// blocks[i / kRowsPerBlock][begin[i] .. begin[i] + count[i]).
+/// Compressed rows of neighbour indices in blocks of rows (one per share of
+/// the search a thread takes), all in one arena: a build writes each block
+/// once, where the arena's next free entry is when the block is done, so
+/// the list is never held twice (a joined copy doubled the list's memory at
+/// every build). Row i is the span
+/// arena[block_begin[i / kRowsPerBlock] + begin[i] .. + count[i]).
 struct BlockedRows {
   static constexpr std::size_t kRowsPerBlock = 512;
-  std::vector<std::vector<std::uint32_t>> blocks;
+  EntryArena arena;
+  std::vector<std::size_t> block_begin;
   std::vector<std::uint32_t> begin, count;
+  std::size_t n_entries = 0;
 
   std::span<const std::uint32_t> row(std::size_t i) const {
-    return {blocks[i / kRowsPerBlock].data() + begin[i], count[i]};
+    return {arena.data() + block_begin[i / kRowsPerBlock] + begin[i], count[i]};
   }
   std::size_t rows() const { return count.size(); }
   bool empty() const { return count.empty(); }
-  std::size_t entries() const {
-    std::size_t n = 0;
-    for (const auto& b : blocks) n += b.size();
-    return n;
-  }
-  void clear() {
-    blocks.clear();
+  std::size_t entries() const { return n_entries; }
+  void clear() {  // keeps the arena's reservation for the next build
+    block_begin.clear();
     begin.clear();
     count.clear();
+    n_entries = 0;
   }
 };
 

@@ -84,8 +84,12 @@ void expect_fields_follow_id(const ParticleSet& P) {
     ASSERT_EQ(P.e_old[k], 12.0 * f);
     ASSERT_EQ(P.material[k], id % 3);
     ASSERT_EQ(P.body[k], id % 5);
-    if (P.has_stress()) ASSERT_EQ(P.S[k], Mat3(f * Mat3::Identity()));
-    if (P.has_eos_history()) ASSERT_EQ(P.eps_min[k], -0.05 * f / n);
+    if (P.has_stress()) {
+      ASSERT_EQ(P.S[k], Mat3(f * Mat3::Identity()));
+    }
+    if (P.has_eos_history()) {
+      ASSERT_EQ(P.eps_min[k], -0.05 * f / n);
+    }
   }
 }
 
