@@ -13,10 +13,10 @@
 #include <vector>
 
 #include "sph/cell_list.h"
-#include "tests/sph/cell_candidates.h"
 #include "sph/kernel.h"
 #include "sph/neighbour_list.h"
 #include "sph/particles.h"
+#include "tests/sph/cell_candidates.h"
 
 namespace foisph::sph {
 namespace {
@@ -156,6 +156,49 @@ TEST(NeighbourList, ListsEveryPairInTheSupportFromBothSides) {
   EXPECT_FALSE(list.needs_rebuild(P));
   P.x[0] += Vec3(0.0, 0.0, 0.6 * skin);
   EXPECT_TRUE(list.needs_rebuild(P));
+}
+
+/// Every row of `list` against a brute-force search over P's current
+/// positions (the order build left them in), exact.
+void expect_rows_match_brute_force(const ParticleSet& P, const NeighbourList& list, double radius) {
+  std::size_t n_brute = 0;
+  for (std::size_t i = 0; i < P.size(); ++i) {
+    std::vector<std::uint32_t> brute;
+    for (std::size_t j = 0; j < P.size(); ++j)
+      if (j != i && (P.x[j] - P.x[i]).norm() < radius) brute.push_back(static_cast<std::uint32_t>(j));
+    const auto nb = list.neighbours(i);
+    ASSERT_EQ(std::vector<std::uint32_t>(nb.begin(), nb.end()), brute) << "particle " << i;
+    n_brute += brute.size();
+  }
+  EXPECT_EQ(list.n_pairs(), n_brute);
+}
+
+TEST(NeighbourList, ListLongerThanItsFirstReservationAndShorterAfterIt) {
+  // The entries live in one arena reserved for 256 neighbours per particle
+  // (sph/entry_arena.h); a denser list must take a larger arena and redo
+  // the pass, and a later, shorter list must reuse it from its start.
+  // 1,200 particles in a cube of 4 mm with 2 h + skin = 8 mm: each is
+  // every other's neighbour (1,199 per row, over four times the first
+  // reservation); then spread over 0.1 m (a few per row).
+  const std::size_t n = 1200;
+  auto x = random_points(n, 0.004, 8);
+  ParticleSet P;
+  P.resize(n, false, false);
+  for (std::size_t i = 0; i < n; ++i) {
+    P.x[i] = x[i];
+    P.h[i] = 3.8e-3;
+    P.id[i] = static_cast<std::uint32_t>(i);
+  }
+  const double skin = 0.4e-3, radius = Kernel3D::kSupport * 3.8e-3 + skin;
+  NeighbourList list;
+  list.build(P, skin);
+  ASSERT_EQ(list.n_pairs(), n * (n - 1));
+  expect_rows_match_brute_force(P, list, radius);
+  for (auto& xi : P.x) xi *= 25.0;
+  list.build(P, skin);
+  EXPECT_LT(list.n_pairs(), n * 20);
+  EXPECT_GT(list.n_pairs(), n);  // the test is not vacuous
+  expect_rows_match_brute_force(P, list, radius);
 }
 
 TEST(NeighbourList, RestoreRepeatsTheListOfTheLastBuild) {
