@@ -7,7 +7,7 @@
 # the end, wall s, ns/particle-step, the search and rate stages' seconds,
 # peak RSS per particle.
 #   usage: bench/skin_sweep.sh [PITCH_M=4e-3] [THREADS=2] [END_TIME_S=1.5e-3] [SKIN ...]
-#   default skins: 0.1 0.15 0.2 0.3 0.4
+#   default skins: 0.1 0.15 0.2 0.3 0.4 0.6
 # Runs go to runs/skin/; a finished run is read, not rerun (delete it to rerun).
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,7 +16,7 @@ threads=${2:-2}
 end=${3:-1.5e-3}
 shift $(($# < 3 ? $# : 3))
 skins=("$@")
-[ ${#skins[@]} -eq 0 ] && skins=(0.1 0.15 0.2 0.3 0.4)
+[ ${#skins[@]} -eq 0 ] && skins=(0.1 0.15 0.2 0.3 0.4 0.6)
 exe=build/tools/foisph
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')
 echo "C1 ${pitch} m to ${end} s, ${threads} threads, $cpu, $(nproc) cores"

@@ -63,10 +63,10 @@ namespace {
 /// scratch buffer and copied to the arena's next free entries, so the rows
 /// do not depend on the thread count (only where a block lies in the arena
 /// does) and the list is never held twice. An arena too small for the list
-/// is replaced by one twice the size the list needed, and the pass redone. The cells are
-/// visited in increasing cell index and sorted points are sorted by cell,
-/// so each point's neighbours come out in increasing index (memory order)
-/// without a sort.
+/// is replaced by one twice the size the list needed, and the pass redone.
+/// The cells are visited in increasing cell index and sorted points are
+/// sorted by cell, so each point's neighbours come out in increasing index
+/// (memory order) without a sort.
 void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, const CellList& cells,
                  const PeriodicBox& box, double radius, bool exclude_self, BlockedRows& rows) {
   const std::size_t n = queries.size();

@@ -117,7 +117,11 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
   const double pressure = std::max(W.p_over_rho2[i] + W.wall_p_over_rho2[w], 0.0);
   out.Tg = -(pressure + Pi) * out.grad;
   if constexpr (Viscous) {
-    if (B.no_slip[w]) out.Tg.noalias() += (stress_over_rho2(W, i) + P.S[i].matrix() / (B.rho[w] * B.rho[w])) * out.grad;
+    if (B.no_slip[w]) {
+      // S_i / rho_w^2 from S_i / rho_i^2: P.S is being replaced in this pass.
+      const double ratio = P.rho[i] / B.rho[w];
+      out.Tg.noalias() += ((1.0 + ratio * ratio) * stress_over_rho2(W, i)) * out.grad;
+    }
   }
   return true;
 }
@@ -292,8 +296,9 @@ inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, co
       Vec3 Tg = -(2.0 * p_star * rr + Pi) * grad;
       Vec3 Sg_i = Vec3::Zero();  // S_i/(rho_i rho_j) g
       if constexpr (Viscous) {
-        Sg_i.noalias() = rr * (P.S[i].matrix() * grad);
-        Tg.noalias() += Sg_i + rr * (P.S[j].matrix() * grad);
+        // S/(rho_i rho_j) from the S/rho^2 of each side (P.S is being replaced in this pass).
+        Sg_i.noalias() = (rho_i / rho_j) * (stress_over_rho2(W, i) * grad);
+        Tg.noalias() += Sg_i + (rho_j / rho_i) * (stress_over_rho2(W, j) * grad);
       }
       const double vg = dv.dot(grad);
       acc += P.m[j] * Tg;
@@ -422,7 +427,7 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
         }
         const double mu = K.viscosity[P.material[i]];
         const Mat3 D = 0.5 * (L + L.transpose());
-        W.S_next[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
+        P.S[i] = mu > 0.0 ? Mat3(2.0 * mu * (D - (D.trace() / 3.0) * Mat3::Identity())) : Mat3::Zero();
       } else {
         P.drho[i] = P.rho[i] * (div + div_interface);
         if (walls) P.drho[i] += P.rho[i] * div_wall;
@@ -488,7 +493,6 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
   const bool periodic = neighbours.box().any();
   if (viscous) {
     W.S_over_rho2.resize(6 * n);
-    W.S_next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const Mat3 S = P.S[i].matrix() / (P.rho[i] * P.rho[i]);
       const double packed[6] = {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
@@ -498,7 +502,6 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
       pair_passes<true, true>(P, K, W, neighbours, walls);
     else
       pair_passes<true, false>(P, K, W, neighbours, walls);
-    P.S.swap(W.S_next);
     ++counters.viscous_passes;
   } else {
     if (periodic)

@@ -23,7 +23,6 @@ struct RateWorkspace {
   std::vector<double> p_over_rho2, volume;
   /// S/rho^2, symmetric, six numbers per particle (xx, yy, zz, xy, xz, yz).
   std::vector<double> S_over_rho2;
-  std::vector<SymMat3> S_next;
   std::vector<double> wall_p_over_rho2, wall_volume;  ///< p_w/rho_w^2, m_w/rho_w
   /// Per particle, the artificial viscosity's part of de (W/kg, >= 0):
   /// sum_j m_j Pi_ij v_ij . grad_i W_ij / 2 (and m_w Pi_iw v_iw . g for
