@@ -158,6 +158,18 @@ TEST(NeighbourList, ListsEveryPairInTheSupportFromBothSides) {
   EXPECT_TRUE(list.needs_rebuild(P));
 }
 
+/// Particles at points x (ids in order), all with smoothing length h.
+ParticleSet particles_at(const std::vector<Vec3>& x, double h) {
+  ParticleSet P;
+  P.resize(x.size(), false, false);
+  for (std::size_t i = 0; i < x.size(); ++i) {
+    P.x[i] = x[i];
+    P.h[i] = h;
+    P.id[i] = static_cast<std::uint32_t>(i);
+  }
+  return P;
+}
+
 /// Every row of `list` against a brute-force search over P's current
 /// positions (the order build left them in), exact.
 void expect_rows_match_brute_force(const ParticleSet& P, const NeighbourList& list, double radius) {
@@ -181,14 +193,8 @@ TEST(NeighbourList, ListLongerThanItsFirstReservationAndShorterAfterIt) {
   // every other's neighbour (1,199 per row, over four times the first
   // reservation); then spread over 0.1 m (a few per row).
   const std::size_t n = 1200;
-  auto x = random_points(n, 0.004, 8);
-  ParticleSet P;
-  P.resize(n, false, false);
-  for (std::size_t i = 0; i < n; ++i) {
-    P.x[i] = x[i];
-    P.h[i] = 3.8e-3;
-    P.id[i] = static_cast<std::uint32_t>(i);
-  }
+  const auto x = random_points(n, 0.004, 8);
+  ParticleSet P = particles_at(x, 3.8e-3);
   const double skin = 0.4e-3, radius = Kernel3D::kSupport * 3.8e-3 + skin;
   NeighbourList list;
   list.build(P, skin);
@@ -208,13 +214,7 @@ TEST(NeighbourList, RestoreRepeatsTheListOfTheLastBuild) {
   // same order; the moved positions would give another list.
   const std::size_t n = 1500;
   const auto x = random_points(n, 0.05, 6);
-  ParticleSet P;
-  P.resize(n, false, false);
-  for (std::size_t i = 0; i < n; ++i) {
-    P.x[i] = x[i];
-    P.h[i] = 1.2e-3;
-    P.id[i] = static_cast<std::uint32_t>(i);
-  }
+  ParticleSet P = particles_at(x, 1.2e-3);
   const double skin = 0.4e-3;
   NeighbourList built;
   built.build(P, skin);
