@@ -3,8 +3,14 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <limits>
 
 #include "sph/kernel.h"
+
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define FOISPH_LIST_AVX512 1
+#endif
 
 namespace foisph::sph {
 
@@ -56,6 +62,56 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
 }
 
 namespace {
+#if FOISPH_LIST_AVX512
+/// The points from[begin..end) within sqrt(radius2) of xi (j != skip),
+/// appended in increasing index to dst, eight candidates per pass: the
+/// range's positions are consecutive in memory (x, y, z interleaved), so
+/// three loads and two permutes per axis give eight distances with no
+/// gather, and the indices within the radius are compressed into one store.
+/// dst needs room for 8 entries past the last one written. Returns the
+/// number appended. The same test as the scalar loop (|from[j] - xi|^2 <
+/// radius2); only how its sum of squares rounds may differ, which moves
+/// nothing: a pair at the list radius lies outside every kernel support.
+std::size_t within_range_avx512(const double* from, std::uint32_t begin, std::uint32_t end, const Vec3& xi,
+                                double radius2, std::uint32_t skip, std::uint32_t* dst) {
+  static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are read as packed x, y, z");
+  const __m512d px = _mm512_set1_pd(xi.x()), py = _mm512_set1_pd(xi.y()), pz = _mm512_set1_pd(xi.z());
+  const __m512d r2max = _mm512_set1_pd(radius2);
+  // Lanes of x, y, z in the first two loads (a, b: doubles 0..15), then in
+  // the third (c: doubles 16..23, selected as 8..15 of the second permute).
+  const __m512i ab_x = _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), c_x = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13);
+  const __m512i ab_y = _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), c_y = _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14);
+  const __m512i ab_z = _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), c_z = _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15);
+  const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
+  const __m256i skip8 = _mm256_set1_epi32(static_cast<int>(skip));
+  std::size_t n = 0;
+  for (std::uint32_t k = begin; k < end; k += 8) {
+    const std::uint32_t left = std::min<std::uint32_t>(8, end - k);
+    const double* p = from + 3 * static_cast<std::size_t>(k);
+    // Masked loads: no read past the range's last point (3 left doubles).
+    const int n_doubles = 3 * static_cast<int>(left);
+    const auto lanes = [](int n) { return static_cast<__mmask8>(n >= 8 ? 0xFF : n > 0 ? (1u << n) - 1 : 0); };
+    const __mmask8 ma = lanes(n_doubles), mb = lanes(n_doubles - 8), mc = lanes(n_doubles - 16);
+    const __m512d a = _mm512_maskz_loadu_pd(ma, p), b = _mm512_maskz_loadu_pd(mb, p + 8),
+                  c = _mm512_maskz_loadu_pd(mc, p + 16);
+    const __m512d x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_x, b), c_x, c);
+    const __m512d y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_y, b), c_y, c);
+    const __m512d z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_z, b), c_z, c);
+    const __m512d dx = _mm512_sub_pd(x, px), dy = _mm512_sub_pd(y, py), dz = _mm512_sub_pd(z, pz);
+    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+    const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
+    const __mmask8 valid = static_cast<__mmask8>((1u << left) - 1);
+    const __mmask8 keep = _mm512_mask_cmp_pd_mask(valid, r2, r2max, _CMP_LT_OQ) &
+                          static_cast<__mmask8>(~_mm256_cmpeq_epi32_mask(idx, skip8));
+    // Compress in a register and store whole: a compressing store to
+    // memory is microcoded and slow on Zen 4.
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + n), _mm256_maskz_compress_epi32(keep, idx));
+    n += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  return n;
+}
+#endif
+
 /// Compressed-row lists, for each query point, of the points `from` within
 /// radius (cells: a cell list binned over `from` for that radius);
 /// exclude_self drops j == i when queries and from are one set.
@@ -82,6 +138,13 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
   std::atomic<std::size_t> next_free{0};
   const bool periodic = box.any();
   const std::vector<std::uint32_t>& sorted = cells.order();
+#if FOISPH_LIST_AVX512
+  // The vector filter reads a range's points in memory order: it needs
+  // `from` sorted by cell already (the fluid list after the build's
+  // reordering) and no minimum image.
+  bool in_memory_order = !periodic;
+  for (std::size_t k = 0; in_memory_order && k < sorted.size(); ++k) in_memory_order = sorted[k] == k;
+#endif
 #pragma omp parallel
   {
     std::vector<std::uint32_t> block;  // the block being filled
@@ -94,10 +157,17 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
         std::size_t n_candidates = 0;
         cells.for_each_candidate_range(xi,
                                        [&](std::uint32_t begin, std::uint32_t end) { n_candidates += end - begin; });
-        if (found.size() < n_candidates) found.resize(n_candidates);
+        if (found.size() < n_candidates + 8) found.resize(n_candidates + 8);
         std::uint32_t* dst = found.data();
         std::size_t n_found = 0;
         cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
+#if FOISPH_LIST_AVX512
+          if (in_memory_order) {
+            const auto skip = exclude_self ? static_cast<std::uint32_t>(i) : std::numeric_limits<std::uint32_t>::max();
+            n_found += within_range_avx512(from.data()->data(), begin, end, xi, radius2, skip, dst + n_found);
+            return;
+          }
+#endif
           for (std::uint32_t k = begin; k < end; ++k) {
             const std::uint32_t j = sorted[k];
             Vec3 d = from[j] - xi;
