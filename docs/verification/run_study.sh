@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Three-resolution study of the shock verification cases (Sod, Noh, Sedov)
-# of cases/scenes/verification/: each scene at three pitches through
+# Resolution study of the shock verification cases (Sod, Noh, Sedov)
+# of cases/scenes/verification/: each scene at three or more pitches through
 # `foisph run`, binned against its exact solution by `foisph compare`, then
 # study.py draws the profiles (PNG) and writes the L1 errors against h with
 # the observed order, the case figures and the cost to study.md.
@@ -29,7 +29,7 @@ study() {
 # tube [0, 1] m with its two end walls, both states and h = 2 pitch as in
 # sod.toml.
 cases=${CASES:-sod noh sedov}
-for pitch in ${SOD_PITCHES:-0.02 0.014 0.01 0.007 0.005}; do
+for pitch in ${SOD_PITCHES:-0.02 0.014 0.01 0.007 0.005 0.0035 0.0025}; do
   [[ " $cases " == *" sod "* ]] || break
   w=$("$python" -c "print(15 * $pitch)")
   half=$("$python" -c "print(7.5 * $pitch)")

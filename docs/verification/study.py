@@ -156,7 +156,7 @@ def fmt(value, exact):
 
 def main(runs_dir, out):
     old_sections, old_cost = kept_sections(os.path.join(out, "study.md"))
-    cases = {"sod": ("x", ["0.02", "0.014", "0.01", "0.007", "0.005"]), "noh": ("r", ["0.05", "0.04", "0.03"]),
+    cases = {"sod": ("x", ["0.02", "0.014", "0.01", "0.007", "0.005", "0.0035", "0.0025"]), "noh": ("r", ["0.05", "0.04", "0.03"]),
              "sedov": ("r", ["0.06", "0.04", "0.03"])}
     md = ["# Shock study: tables", "",
           "Written by `docs/verification/study.py` from the runs of `run_study.sh` "

@@ -1,11 +1,14 @@
 #include "shock_figures.h"
 
+#include <gtest/gtest.h>
 #include <omp.h>
 
 #include <cmath>
+#include <sstream>
 
 #include "cases/scene_loader.h"
 #include "tools/verify/exact_noh.h"
+#include "tools/verify/exact_riemann.h"
 
 namespace foisph::shock_tests {
 
@@ -70,6 +73,84 @@ bool all_finite(const sph::ParticleSet& P) {
         !P.x[i].allFinite())
       return false;
   return true;
+}
+
+std::vector<std::string> sod_overrides(double pitch) {
+  const auto num = [](double v) {
+    std::ostringstream s;
+    s.precision(17);
+    s << v;
+    return s.str();
+  };
+  const auto vec = [](double a, double b, double c) {
+    std::ostringstream s;
+    s.precision(17);
+    s << "[" << a << ", " << b << ", " << c << "]";
+    return s.str();
+  };
+  const double w = 15.0 * pitch, half = 0.5 * w;
+  std::vector<std::string> o = {"run.domain_max=" + vec(2.0, w, w)};
+  for (const char* body : {"left", "right"}) {
+    const std::string b = std::string("body.") + body;
+    o.push_back(b + ".pitch=" + num(pitch));
+    o.push_back(b + ".position=" + vec(0.5, half, half));
+    o.push_back(b + ".box_size=" + vec(0.5, w, w));
+  }
+  o.push_back("body.left.mass=" + num(0.5 * w * w));
+  o.push_back("body.right.mass=" + num(0.125 * 0.5 * w * w));
+  o.push_back("wall.left_end.point=" + vec(0.0, half, half));
+  o.push_back("wall.left_end.extent=" + vec(w, w, 0.0));
+  o.push_back("wall.right_end.point=" + vec(1.0, half, half));
+  o.push_back("wall.right_end.extent=" + vec(w, w, 0.0));
+  return o;
+}
+
+SodFigures sod_figures(const cases::Simulation& sim, double pitch) {
+  const auto& P = sim.particles();
+  const double t = sim.time();
+  const verify::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
+  SodFigures f;
+  f.h = 2.0 * pitch, f.p_star = exact.p_star(), f.u_star = exact.u_star();
+  const double h = f.h;
+  f.left = means(P, 0.06, 0.20), f.right = means(P, 0.91, 0.94);
+  f.contact = 0.5 + f.u_star * t, f.shock = 0.5 + 1.752156 * t;
+  const double tail = 0.5 - 0.0703 * t;
+  f.star_left = means(P, tail + 2 * h, f.contact - 3 * h);
+  f.star_right = means(P, f.contact + 3 * h, f.shock - 3 * h);
+  const double A_R = 2.0 / (2.4 * 0.125), B_R = 0.4 / 2.4 * 0.1;
+  f.u_hugoniot = (f.star_right.p - 0.1) * std::sqrt(A_R / (f.star_right.p + B_R));
+  std::vector<verify::ProfileSample> samples;
+  for (std::size_t i = 0; i < P.size(); ++i) samples.push_back({P.x[i].x(), P.m[i], P.rho[i], P.v[i].x(), P.p[i]});
+  std::vector<ProfileBin> bins;
+  for (const ProfileBin& b : verify::bin_profile(samples, 0.0, 1.0, 100))
+    if (b.count > 0) bins.push_back(b);
+  f.shock_sph = outermost_crossing(bins, &ProfileBin::p, 0.5 * (f.p_star + 0.1));
+  std::vector<ProfileBin> star;
+  for (const ProfileBin& b : bins)
+    if (b.centre > tail && b.centre < f.shock_sph - 2 * h) star.push_back(b);
+  f.contact_sph = outermost_crossing(star, &ProfileBin::rho, 0.5 * (0.426319 + 0.265574));
+  return f;
+}
+
+void expect_sod_figures(const SodFigures& f) {
+  EXPECT_NEAR(f.left.rho, 1.0, 0.01);
+  EXPECT_NEAR(f.left.p, 1.0, 0.01);
+  EXPECT_NEAR(f.right.rho, 0.125, 0.00125);
+  EXPECT_NEAR(f.right.p, 0.1, 0.001);
+  const std::size_t plane = 15 * 15;  // particles per lattice plane of the 15-pitch cross-section
+  ASSERT_GE(f.star_left.n, 2 * plane);
+  ASSERT_GE(f.star_right.n, 2 * plane);
+  EXPECT_NEAR(f.star_left.u, f.u_star, 0.03 * f.u_star);
+  EXPECT_NEAR(f.star_right.u, f.u_star, 0.03 * f.u_star);
+  EXPECT_NEAR(f.star_right.u, f.u_hugoniot, 0.03 * f.u_hugoniot) << "p behind the shock " << f.star_right.p;
+  EXPECT_LT(std::abs(f.shock - f.shock_sph), 2 * f.h) << "shock at " << f.shock_sph << " m";
+  EXPECT_LT(std::abs(f.contact - f.contact_sph), 2 * f.h) << "contact at " << f.contact_sph << " m";
+  testing::Test::RecordProperty("p_star_left_error", std::to_string(f.star_left.p / f.p_star - 1.0));
+  testing::Test::RecordProperty("p_star_right_error", std::to_string(f.star_right.p / f.p_star - 1.0));
+  testing::Test::RecordProperty("u_star_left_error", std::to_string(f.star_left.u / f.u_star - 1.0));
+  testing::Test::RecordProperty("u_star_right_error", std::to_string(f.star_right.u / f.u_star - 1.0));
+  testing::Test::RecordProperty("shock_lag_h", std::to_string((f.shock - f.shock_sph) / f.h));
+  testing::Test::RecordProperty("contact_lag_h", std::to_string((f.contact - f.contact_sph) / f.h));
 }
 
 NohFigures noh_figures(const cases::Simulation& sim) {

@@ -11,10 +11,8 @@
 
 #include "cases/scene_loader.h"
 #include "cases/simulation.h"
-#include "tools/verify/exact_riemann.h"
 #include "tools/verify/exact_sedov.h"
 #include "tools/verify/exact_slab.h"
-#include "tools/verify/profile_bins.h"
 
 #include "shock_figures.h"
 
@@ -27,65 +25,20 @@ using foisph::cases::Simulation;
 // exact: Toro ch. 4 (p* = 0.30313, u* = 0.92745, rho*L = 0.42632,
 // rho*R = 0.26557, shock speed 1.75216). The scene's pitch 0.01 m with its
 // rule h = 2 pitch (sod.toml: the gas expanded along the tube keeps two
-// neighbour planes per side), read by the rules of docs/verification/study.py:
-// star states as mass-weighted means between the fan's tail + 2 h and the
-// contact - 3 h (left) and between the contact + 3 h and the shock - 3 h
-// (right); the shock where the binned p passes (p* + p_R)/2, the contact
-// where rho passes (rho*L + rho*R)/2. Asserted, the criteria that
-// hold: u* on both sides of the contact within 3%, shock and contact
-// within 2 h; the undisturbed states within 1%; the right star state on
-// the shock's Rankine-Hugoniot curve (Toro Eq. 4.21, 3%). Measured here
-// (particles in the windows): u* +2.1% / +0.9%; p* +2.9% right of the
-// contact and -5.0% left of it (-2.7% from the study's 0.01 m bins: the
-// left star pressure is not flat, 0.276 at 0.535 m rising to 0.32 at
-// 0.625 m, so its mean depends on where the window's first plane falls):
-// p* within 3% is not met at this pitch and is reported, not asserted.
+// neighbour planes per side), read by the rules of docs/verification/study.py
+// (sod_figures). Asserted, the criteria that hold at this pitch: u*
+// on both sides of the contact within 3%, shock and contact within 2 h;
+// the undisturbed states within 1%; the right star state on the shock's
+// Rankine-Hugoniot curve (Toro Eq. 4.21, 3%). Measured here (particles in
+// the windows): u* +2.1% / +0.9%; p* +2.9% right of the contact and -5.0%
+// left of it (-2.7% from the study's 0.01 m bins: the left star pressure
+// is not flat, 0.276 at 0.535 m rising to 0.32 at 0.625 m, so its mean
+// depends on where the window's first plane falls): p* within 3% is met
+// from 0.0035 m on (ShockSuiteLong.SodAtTheStudysFinestPitch) and is
+// reported, not asserted, here.
 TEST(ShockSuite, SodAtTheSceneResolution) {
   const auto sim = run_scene("sod.toml");
-  const auto& P = sim->particles();
-  const double t = sim->time();
-  const foisph::verify::ExactRiemann exact({1.0, 0.0, 1.0}, {0.125, 0.0, 0.1}, 1.4);
-  const double h = 2.0 * 0.01, p_star = exact.p_star(), u_star = exact.u_star();
-  // Undisturbed states within 1%, at rest against the end walls: left up
-  // to the Sod fan's head (0.5 - 1.18 t = 0.26), right beyond the shock
-  // (0.85), each 3 h clear of them and of the walls' kernel support.
-  const Means left = means(P, 0.06, 0.20), right = means(P, 0.91, 0.94);
-  EXPECT_NEAR(left.rho, 1.0, 0.01);
-  EXPECT_NEAR(left.p, 1.0, 0.01);
-  EXPECT_NEAR(right.rho, 0.125, 0.00125);
-  EXPECT_NEAR(right.p, 0.1, 0.001);
-  const double contact = 0.5 + u_star * t, shock = 0.5 + 1.752156 * t, tail = 0.5 - 0.0703 * t;
-  const Means star_left = means(P, tail + 2 * h, contact - 3 * h);
-  const Means star_right = means(P, contact + 3 * h, shock - 3 * h);
-  ASSERT_GE(star_left.n, 2 * 225u);  // at least two planes of the lattice
-  ASSERT_GE(star_right.n, 2 * 225u);
-  EXPECT_NEAR(star_left.u, u_star, 0.03 * u_star);
-  EXPECT_NEAR(star_right.u, u_star, 0.03 * u_star);
-  // The right state and the shock's jump conditions into the undisturbed
-  // gas: u = u_R + (p - p_R) sqrt(A_R / (p + B_R)), A_R = 2 / ((g+1) rho_R),
-  // B_R = (g-1)/(g+1) p_R (Toro Eq. 4.21).
-  const double A_R = 2.0 / (2.4 * 0.125), B_R = 0.4 / 2.4 * 0.1;
-  const double u_hugoniot = (star_right.p - 0.1) * std::sqrt(A_R / (star_right.p + B_R));
-  EXPECT_NEAR(star_right.u, u_hugoniot, 0.03 * u_hugoniot) << "p behind the shock " << star_right.p;
-  // Fronts from 0.01 m bins of x over [0, 1] (foisph compare's binning).
-  std::vector<foisph::verify::ProfileSample> samples;
-  for (std::size_t i = 0; i < P.size(); ++i) samples.push_back({P.x[i].x(), P.m[i], P.rho[i], P.v[i].x(), P.p[i]});
-  std::vector<ProfileBin> bins;
-  for (const ProfileBin& b : foisph::verify::bin_profile(samples, 0.0, 1.0, 100))
-    if (b.count > 0) bins.push_back(b);
-  const double shock_sph = outermost_crossing(bins, &ProfileBin::p, 0.5 * (p_star + 0.1));
-  std::vector<ProfileBin> star;
-  for (const ProfileBin& b : bins)
-    if (b.centre > tail && b.centre < shock_sph - 2 * h) star.push_back(b);
-  const double contact_sph = outermost_crossing(star, &ProfileBin::rho, 0.5 * (0.426319 + 0.265574));
-  EXPECT_LT(std::abs(shock - shock_sph), 2 * h) << "shock at " << shock_sph << " m";
-  EXPECT_LT(std::abs(contact - contact_sph), 2 * h) << "contact at " << contact_sph << " m";
-  RecordProperty("p_star_left_error", std::to_string(star_left.p / p_star - 1.0));
-  RecordProperty("p_star_right_error", std::to_string(star_right.p / p_star - 1.0));
-  RecordProperty("u_star_left_error", std::to_string(star_left.u / u_star - 1.0));
-  RecordProperty("u_star_right_error", std::to_string(star_right.u / u_star - 1.0));
-  RecordProperty("shock_lag_h", std::to_string((shock - shock_sph) / h));
-  RecordProperty("contact_lag_h", std::to_string((contact - contact_sph) / h));
+  expect_sod_figures(sod_figures(*sim, 0.01));
 }
 
 // Symmetric slab impact of the bird's water (inviscid): behind the shocks
