@@ -37,7 +37,8 @@ void BM_C1Step(benchmark::State& state) {
 
 /// Steps `sim` for the benchmark and records the shells stage's cost:
 /// element-ply-points (elements x plies x in-plane points) per second of
-/// that stage's wall time, its time per step and its share of the step.
+/// that stage's wall time, its time per step, its share of the step and
+/// the share of in-plane points on the elastic fast path after the last step.
 void time_shell_stage(benchmark::State& state, foisph::cases::Simulation& sim) {
   double points = 0.0;
   for (const auto& part : sim.shells()->parts())
@@ -54,6 +55,18 @@ void time_shell_stage(benchmark::State& state, foisph::cases::Simulation& sim) {
   state.counters["ns_per_element_ply_point"] = 1e9 * shell_seconds / point_steps;
   state.counters["shell_ms_per_step"] = 1e3 * shell_seconds / static_cast<double>(state.iterations());
   state.counters["shell_share_of_step"] = shell_seconds / step_seconds;
+  double fast = 0.0, all = 0.0;
+  for (const auto& part : sim.shells()->parts()) {
+    fast += part.n_elastic_points();
+    all += static_cast<double>(part.n_elements()) * part.n_inplane_points();
+  }
+  state.counters["elastic_point_share"] = fast / all;
+}
+
+/// The scene override that sets part `name`'s elastic fast path (second
+/// benchmark argument: 1 on, as shipped; 0 every ply updated at every step).
+std::string fast_path_key(const std::string& name, std::int64_t on) {
+  return "shell." + name + ".elastic_fast_path=" + (on ? "true" : "false");
 }
 
 /// The shell element loop of the bird on the composite plate
@@ -61,7 +74,8 @@ void time_shell_stage(benchmark::State& state, foisph::cases::Simulation& sim) {
 /// plies) in the impact phase.
 void BM_ShellStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate_composite.toml");
+  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/bird_plate_composite.toml",
+                                         {fast_path_key("plate", state.range(1))});
   foisph::cases::Simulation sim(scene);
   while (sim.time() < 0.1e-3) sim.step();
   time_shell_stage(state, sim);
@@ -74,8 +88,9 @@ void BM_ShellStep(benchmark::State& state) {
 /// on its way).
 void BM_FanShellStep(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
-  auto scene = foisph::cases::load_scene(FOISPH_SOURCE_DIR "/cases/scenes/fan_bird.toml",
-                                         {"shell.fan.preload=false", "shell.fan.twist_shape=\"manufactured\""});
+  auto scene = foisph::cases::load_scene(
+      FOISPH_SOURCE_DIR "/cases/scenes/fan_bird.toml",
+      {"shell.fan.preload=false", "shell.fan.twist_shape=\"manufactured\"", fast_path_key("fan", state.range(1))});
   foisph::cases::Simulation sim(scene);
   for (int i = 0; i < 20; ++i) sim.step();
   time_shell_stage(state, sim);
@@ -86,6 +101,7 @@ void BM_FanShellStep(benchmark::State& state) {
 BENCHMARK(BM_C1Step)->Args({80, 1})->Args({80, 2})->Args({40, 1})->Args({40, 2})->Unit(benchmark::kMillisecond);
 // The cost of a step against the particle count (5.4k to 820k), one thread.
 BENCHMARK(BM_C1Step)->Args({20, 1})->Args({15, 1})->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FanShellStep)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+// Shell benchmarks: (threads, elastic fast path).
+BENCHMARK(BM_ShellStep)->Args({1, 1})->Args({2, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FanShellStep)->Args({1, 1})->Args({2, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK_MAIN();

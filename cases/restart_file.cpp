@@ -115,7 +115,7 @@ hid_t open_restart(const std::filesystem::path& path) {
 // 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise
 // checksum; 6: the stages' state (shells and ingestion probes) in group
 // "stages", the viscous stress as six components
-constexpr const char* kFormat = "foisph restart 6";
+constexpr const char* kFormat = "foisph restart 7";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>

@@ -56,6 +56,23 @@ struct Codec<PointState> {
   }
 };
 
+template <>
+struct Codec<ElasticPoint> {
+  static constexpr std::size_t width = 23;
+  static void put(const ElasticPoint& p, double* d) {
+    std::copy(p.R, p.R + 8, d);
+    std::copy(p.P, p.P + 8, d + 8);
+    std::copy(p.lambda, p.lambda + 6, d + 16);
+    d[22] = p.live ? 1.0 : 0.0;
+  }
+  static void get(ElasticPoint& p, const double* d) {
+    std::copy(d, d + 8, p.R);
+    std::copy(d + 8, d + 16, p.P);
+    std::copy(d + 16, d + 22, p.lambda);
+    p.live = d[22] != 0.0;
+  }
+};
+
 template <class T>
 std::vector<double> pack(const std::vector<T>& items) {
   std::vector<double> d(items.size() * Codec<T>::width);
@@ -89,6 +106,7 @@ struct PartStateAccess {
     f("element_active", m.elem_active_);
     f("erode_flag", m.erode_flag_);
     f("points", m.points_);
+    f("elastic_points", m.elastic_);  // the fast path's accumulated strain (points holds the plies' stored stress)
     f("hourglass", m.hg_);
     f("strain", m.strain_);
     f("e_int", m.e_int_);

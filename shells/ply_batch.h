@@ -30,7 +30,7 @@ struct PlyBatch {
   double cc[N], ss[N], cs[N];
   double Q11[2][N], Q12[2][N], Q22[2][N], Q66[2][N];  ///< [0] intact, [1] matrix failed
   double kG23[N], kG13[N];                            ///< transverse shear stiffness times the correction factor
-  double beta[N], inv_Xt[N], inv_Xc[N], inv_Yt[N], inv_Sc[N], mc_linear[N];
+  double beta[N], inv_Xt[N], inv_Xc[N], inv_Yt[N], inv_Yc[N], inv_Sc[N], mc_linear[N];
 
   /// Appends a layer at z_k of weight w_k, angle (c_k, s_k), of ply law `law`.
   void add(double z_k, double w_k, double c_k, double s_k, const PlyLaw& law) {
@@ -56,10 +56,27 @@ struct PlyBatch {
     inv_Xt[k] = law.inv_Xt;
     inv_Xc[k] = law.inv_Xc;
     inv_Yt[k] = law.inv_Yt;
+    inv_Yc[k] = law.inv_Yc;
     inv_Sc[k] = law.inv_Sc;
     mc_linear[k] = law.mc_linear;
   }
   int size() const { return n; }
+
+  /// Engineering strain increment of ply k in its frame (1 along the
+  /// fibre; ShellModel::update_layer) from the mid-surface membrane strain
+  /// em, curvature kc and transverse shear gs (gamma_xz, gamma_yz).
+  /// (Five outputs, not an array: the vector pass keeps them in registers.)
+  void ply_strain(int k, const double em[3], const double kc[3], const double gs[2], double& d0, double& d1, double& d2,
+                  double& d3, double& d4) const {
+    const double zk = z[k], ck = c[k], sk = s[k], cck = cc[k], ssk = ss[k], csk = cs[k];
+    const double de0 = em[0] + zk * kc[0], de1 = em[1] + zk * kc[1], de2 = em[2] + zk * kc[2];
+    const double de3 = gs[1], de4 = gs[0];
+    d0 = cck * de0 + ssk * de1 + csk * de2;
+    d1 = ssk * de0 + cck * de1 - csk * de2;
+    d2 = -2 * csk * de0 + 2 * csk * de1 + (cck - ssk) * de2;
+    d3 = -sk * de4 + ck * de3;
+    d4 = ck * de4 + sk * de3;
+  }
 };
 
 /// The vector pass's work space and results per ply: the state before
@@ -93,14 +110,9 @@ inline void update_ply_batch(const PlyBatch& B, const PointState* pts, const dou
   }
 #pragma omp simd
   for (int k = 0; k < n; ++k) {
-    const double z = B.z[k];
-    const double de0 = em[0] + z * kc[0], de1 = em[1] + z * kc[1], de2 = em[2] + z * kc[2];
-    const double de3 = gs[1], de4 = gs[0];
     const double c = B.c[k], s = B.s[k], cc = B.cc[k], ss = B.ss[k], cs = B.cs[k];
-    // engineering strain to the ply frame (update_layer)
-    const double d0 = cc * de0 + ss * de1 + cs * de2, d1 = ss * de0 + cc * de1 - cs * de2;
-    const double d2 = -2 * cs * de0 + 2 * cs * de1 + (cc - ss) * de2;
-    const double d3 = -s * de4 + c * de3, d4 = c * de4 + s * de3;
+    double d0, d1, d2, d3, d4;
+    B.ply_strain(k, em, kc, gs, d0, d1, d2, d3, d4);
     const int flags = r.flags[k];
     const bool mf = (flags & int{matrix_failed_bits}) != 0;
     const double Q11 = mf ? B.Q11[1][k] : B.Q11[0][k], Q12 = mf ? B.Q12[1][k] : B.Q12[0][k];

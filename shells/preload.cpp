@@ -6,7 +6,8 @@
 namespace foisph::shells {
 
 struct PreloadAccess {
-  static void save(const ShellModel& m, PreloadState& s) {
+  static void save(ShellModel& m, PreloadState& s) {
+    m.store_elastic_points();  // the file holds the plies' stresses themselves
     s.x = m.x_;
     s.points = m.points_;
     s.hourglass = m.hg_;
@@ -22,6 +23,7 @@ struct PreloadAccess {
     m.hg_ = s.hourglass;
     m.strain_ = s.strain;
     m.e_int_ = s.element_internal_energy;
+    std::fill(m.elastic_.begin(), m.elastic_.end(), ElasticPoint{});  // the next step starts them again
     m.refresh_element_flags();
   }
 };

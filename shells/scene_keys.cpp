@@ -163,7 +163,11 @@ const ParameterSchema& shell_schema() {
         .real("erosion_time_step_ratio", D::dimensionless, erosion.time_step_ratio, Range::closed_open(0, 1),
               "erode an element whose stable step (Eq. 55) falls below this fraction of its initial one (0 = off)")
         .real("mass_damping", D::dimensionless, ShellPartSpec{}.mass_damping, Range::non_negative(),
-              "mass damping alpha, 1/s");
+              "mass damping alpha, 1/s")
+        .boolean("elastic_fast_path", ShellPartSpec{}.elastic_fast_path,
+                 "laminate points whose plies are intact and provably cannot fail in a step take their "
+                 "resultants from the section stiffness instead of updating every ply (shells/elastic_point.h); "
+                 "the results are those of the ply update up to rounding");
     return p;
   }();
   return s;
@@ -556,6 +560,7 @@ std::vector<ScenePart> read_shell(const toml::table& t, const schema::SceneSourc
                           .strain_limit = r.real("erosion_strain_limit"),
                           .time_step_ratio = r.real("erosion_time_step_ratio")};
   p.mass_damping = r.real("mass_damping");
+  p.elastic_fast_path = r.boolean("elastic_fast_path");
   return blade_row(s, count);
 }
 

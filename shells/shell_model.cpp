@@ -218,6 +218,19 @@ void element_ops(const Vector3d X[4], ElementOps& op) {
     }
   }
 }
+
+/// Nodal forces and moments (local frame) of one in-plane point's resultants.
+void add_point_forces(const PointOps& P, const double Nr[3], const double Mr[3], const double Q[2], double fl[4][3],
+                      double ml[4][2]) {
+  const double W = P.W;
+  for (int I = 0; I < 4; ++I) {
+    fl[I][0] += W * (Nr[0] * P.Bx[I] + Nr[2] * P.By[I]);
+    fl[I][1] += W * (Nr[1] * P.By[I] + Nr[2] * P.Bx[I]);
+    fl[I][2] += W * (Q[0] * P.Bs[0][I][0] + Q[1] * P.Bs[1][I][0]);
+    ml[I][0] += W * (-Mr[1] * P.By[I] - Mr[2] * P.Bx[I] + Q[0] * P.Bs[0][I][1] + Q[1] * P.Bs[1][I][1]);
+    ml[I][1] += W * (Mr[0] * P.Bx[I] + Mr[2] * P.By[I] + Q[0] * P.Bs[0][I][2] + Q[1] * P.Bs[1][I][2]);
+  }
+}
 }  // namespace
 
 // ---------------------------------------------------------------------------
@@ -305,13 +318,30 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     // through-thickness integration -> resultants
     double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
     PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
+    constexpr bool kPlies = std::is_same_v<Law, LaminateLaw>;
+    double wz_energy = 0.0;
+    // An intact laminate point that cannot fail this step: resultants from
+    // the section stiffness (shells/elastic_point.h). One that leaves the
+    // bound first stores its plies' stresses, then takes the ply update.
+    ElasticPoint* fast = nullptr;
+    if constexpr (kPlies) {
+      if (!elastic_.empty()) {
+        fast = &elastic_[static_cast<std::size_t>(e) * n_gp_ + q];
+        if (fast->live) {
+          if (elastic_step(S.elastic, *fast, em, kc, gs, Nr, Mr, Q, wz_energy)) {
+            dW_int += M.W * wz_energy;
+            add_point_forces(end.gp[q], Nr, Mr, Q, fl, ml);
+            continue;
+          }
+          elastic_store(S.batch, *fast, pts);
+        }
+      }
+    }
     // Plies in one vector pass where the section allows (shells/ply_batch.h);
     // a ply it flags, and every layer otherwise, by the one-layer update.
-    constexpr bool kPlies = std::is_same_v<Law, LaminateLaw>;
     const bool batched = kPlies && S.batch.usable;
     PlyBatchResult batch;
     if (batched) update_ply_batch(S.batch, pts, em, kc, gs, batch);
-    double wz_energy = 0.0;
     for (std::size_t k = 0; k < S.layers.size(); ++k) {
       const Layer& L = S.layers[k];
       double so[5], w;
@@ -332,16 +362,9 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
       Q[1] += L.w * so[3];
       Q[0] += L.w * so[4];
     }
+    if (fast) elastic_restart(S.elastic, pts, static_cast<int>(S.layers.size()), Nr, Mr, Q, *fast);
     dW_int += M.W * wz_energy;
-    const PointOps& P = end.gp[q];
-    const double W = P.W;
-    for (int I = 0; I < 4; ++I) {
-      fl[I][0] += W * (Nr[0] * P.Bx[I] + Nr[2] * P.By[I]);
-      fl[I][1] += W * (Nr[1] * P.By[I] + Nr[2] * P.Bx[I]);
-      fl[I][2] += W * (Q[0] * P.Bs[0][I][0] + Q[1] * P.Bs[1][I][0]);
-      ml[I][0] += W * (-Mr[1] * P.By[I] - Mr[2] * P.Bx[I] + Q[0] * P.Bs[0][I][1] + Q[1] * P.Bs[1][I][1]);
-      ml[I][1] += W * (Mr[0] * P.Bx[I] + Mr[2] * P.By[I] + Q[0] * P.Bs[0][I][2] + Q[1] * P.Bs[1][I][2]);
-    }
+    add_point_forces(end.gp[q], Nr, Mr, Q, fl, ml);
   }
 
   if constexpr (!kFull) {
@@ -717,11 +740,40 @@ double ShellModel::element_area(int e) const {
   return 0.5 * (x_[c[2]] - x_[c[0]]).cross(x_[c[3]] - x_[c[1]]).norm();
 }
 
+void ShellModel::layer_stress_now(int e, int q, int k, double s[5]) const {
+  const std::size_t point = static_cast<std::size_t>(e) * n_gp_ + q;
+  const PointState& p = points_[point * n_z_ + k];
+  std::copy(p.s, p.s + 5, s);
+  if (elastic_.empty() || !elastic_[point].live) return;
+  double ds[5];
+  intact_ply_increment(sections_[elem_section_[e]].batch, k, elastic_[point].P, ds);
+  for (int c = 0; c < 5; ++c) s[c] += ds[c];
+}
+
+void ShellModel::store_elastic_points() {
+  for (std::size_t point = 0; point < elastic_.size(); ++point) {
+    const int e = static_cast<int>(point / n_gp_);
+    elastic_store(sections_[elem_section_[e]].batch, elastic_[point], &points_[point * n_z_]);
+  }
+}
+
+void ShellModel::set_elastic_fast_path(bool on) {
+  store_elastic_points();
+  const bool any = std::any_of(sections_.begin(), sections_.end(), [](const Section& S) { return S.elastic.usable; });
+  elastic_.assign(on && any ? conn_.size() * n_gp_ : 0, ElasticPoint{});
+}
+
+int ShellModel::n_elastic_points() const {
+  return static_cast<int>(
+      std::count_if(elastic_.begin(), elastic_.end(), [](const ElasticPoint& p) { return p.live; }));
+}
+
 std::array<double, 5> ShellModel::layer_stress(int e, int k) const {
   std::array<double, 5> s{};
   for (int q = 0; q < n_gp_; ++q) {
-    const PointState& p = points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k];
-    for (int c = 0; c < 5; ++c) s[c] += p.s[c] / n_gp_;
+    double p[5];
+    layer_stress_now(e, q, k, p);
+    for (int c = 0; c < 5; ++c) s[c] += p[c] / n_gp_;
   }
   return s;
 }
@@ -760,9 +812,10 @@ Eigen::Matrix3d ShellModel::element_stress_global(int e) const {
 double ShellModel::element_von_mises(int e) const {
   double vm = 0.0;
   for (int q = 0; q < n_gp_; ++q)
-    for (int k = 0; k < n_z_; ++k) {
-      const PointState& p = points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_ + k];
-      vm = std::max(vm, von_mises_plane(p.s[0], p.s[1], p.s[2]));
+    for (int k = 0; k < n_layers(elem_section_[e]); ++k) {
+      double s[5];
+      layer_stress_now(e, q, k, s);
+      vm = std::max(vm, von_mises_plane(s[0], s[1], s[2]));
     }
   return vm;
 }
@@ -956,6 +1009,7 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
       S.batch.usable = S.batch.usable && law.ply.criterion == PlyCriterion::chang_chang;
       S.batch.add(L.z, L.w, L.c, L.s, law);
     }
+    S.elastic = make_elastic_section(S.batch);
   }
 
   // nodes and elements
@@ -977,6 +1031,7 @@ ShellModel build_shell_model(const ShellPartSpec& spec, const MaterialLibrary& l
   m.elem_active_.assign(ne, 1);
   m.erode_flag_.assign(ne, 0);
   m.points_.assign(static_cast<std::size_t>(ne) * m.n_gp_ * m.n_z_, PointState{});
+  m.set_elastic_fast_path(spec.elastic_fast_path);
   m.elem_flags_.assign(ne, 0);
   m.hg_.assign(ne, {});
   m.strain_.assign(ne, {});

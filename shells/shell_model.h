@@ -19,6 +19,7 @@
 #include <variant>
 #include <vector>
 
+#include "shells/elastic_point.h"
 #include "shells/materials.h"
 #include "shells/ply_batch.h"
 #include "shells/point_laws.h"
@@ -151,6 +152,13 @@ class ShellModel {
   /// small parts the OpenMP fork costs more than the work. Results do not
   /// depend on it (per-element forces, gathered per node in a fixed order).
   void set_parallel_min_items(int n) { parallel_min_ = n; }
+  /// Laminate points whose plies are intact and cannot fail in a step take
+  /// the elastic fast path (shells/elastic_point.h; on by default). Off, or
+  /// on, the results are the same up to rounding; the switch is for checking
+  /// that and for timing it.
+  void set_elastic_fast_path(bool on);
+  /// In-plane points on the fast path for the next step.
+  int n_elastic_points() const;
   double mass_damping() const { return alpha_; }
 
  private:
@@ -176,6 +184,7 @@ class ShellModel {
     double strain_limit = 0.0;            ///< erosion at this surface strain (0: off)
     std::vector<int> elements;            ///< elements of this section, ascending
     PlyBatch batch;                       ///< the plies as arrays, for the vector pass (laminates)
+    ElasticSection elastic;               ///< the intact section's stiffness, for the elastic fast path
   };
 
   static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<PlyLaw>& plies);
@@ -187,6 +196,11 @@ class ShellModel {
   void gather_forces();
   /// elem_flags_ from the point states (after they were set from outside the element loop).
   void refresh_element_flags();
+  /// Stores every fast-path point's accumulated strain into its plies.
+  void store_elastic_points();
+  /// Current stress of ply or layer k at in-plane point q of element e
+  /// (the stored stress plus a fast-path point's accumulated strain).
+  void layer_stress_now(int e, int q, int k, double s[5]) const;
   void erode_flagged();
   void apply_boundary_conditions(double dt_half);
   bool should_erode(int e, std::string* reason, std::vector<LayerFailure>* layers) const;
@@ -211,6 +225,9 @@ class ShellModel {
   /// loop: the erosion check and the first-failure record read one byte per
   /// element instead of every point.
   std::vector<std::uint8_t> elem_flags_;
+  /// Fast-path state per in-plane point, index e * n_gp_ + q; empty when
+  /// no section can use it or the fast path is off.
+  std::vector<ElasticPoint> elastic_;
   std::vector<std::array<double, 5>> hg_;      ///< stiffness hourglass resultants (local)
   std::vector<std::array<double, 6>> strain_;  ///< membrane strain, curvature (local)
   std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;

@@ -177,7 +177,8 @@ struct ShellPartSpec {
   std::vector<PrescribedVelocityBoundary> prescribed;
   std::optional<RigidRotationBoundary> rotation;
   ErosionSpec erosion;
-  double mass_damping = 0.0;  ///< alpha of a -alpha m v damping force, 1/s (>= 0)
+  double mass_damping = 0.0;      ///< alpha of a -alpha m v damping force, 1/s (>= 0)
+  bool elastic_fast_path = true;  ///< laminates: the elastic fast path (shells/elastic_point.h)
 };
 
 /// The frame of a part turning on a hub: its centre and axis, the part's
