@@ -173,7 +173,7 @@ std::size_t ShellStage::bytes() const {
     b += nodes * (6 * sizeof(Eigen::Vector3d) + 2 * sizeof(double) + 3 + sizeof(int));
     b += elems * (sizeof(std::array<int, 4>) + 2 + 8 * sizeof(Eigen::Vector3d) + 11 * sizeof(double) +
                   sizeof(std::array<double, 5>) + sizeof(std::array<double, 6>));
-    b += p.point_states().size() * sizeof(shells::PointState);
+    b += p.point_states().size() * sizeof(shells::PointState) + p.elastic_state_bytes();
   }
   for (const auto& f : fixed_) b += capacity_bytes(f);
   return b;

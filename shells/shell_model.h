@@ -159,6 +159,8 @@ class ShellModel {
   void set_elastic_fast_path(bool on);
   /// In-plane points on the fast path for the next step.
   int n_elastic_points() const;
+  /// Memory of the fast path's point state.
+  std::size_t elastic_state_bytes() const { return elastic_.size() * sizeof(ElasticPoint); }
   double mass_damping() const { return alpha_; }
 
  private:

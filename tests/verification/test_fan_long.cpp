@@ -192,7 +192,7 @@ TEST(FanLong, C5BirdImpulseSumFollowsTheDeflectingBladeEstimate) {
 
 // C6 at 0.2 and 0.6 m above the root, the probe "inlet" (the rule
 // splitter radius 0.663 m, plane 0.25 m behind the hub centre), one run per
-// test (each about 6 minutes on 2 cores).
+// test (each about a minute on 2 cores).
 //
 // Estimate: at 0.2 m (r = 0.62 m) the sphere (radius 34 mm) lies wholly
 // inside the splitter radius. A fragment the blades carry to their full
