@@ -115,7 +115,7 @@ hid_t open_restart(const std::filesystem::path& path) {
 // 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise
 // checksum; 6: the stages' state (shells and ingestion probes) in group
 // "stages", the viscous stress as six components
-constexpr const char* kFormat = "foisph restart 7";
+constexpr const char* kFormat = "foisph restart 8";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>
@@ -137,6 +137,8 @@ void for_each_scalar(State& s, F&& f) {
   f("contact_damper_energy", s.contact_damper_energy);
   f("contact_friction_energy", s.contact_friction_energy);
   f("viscous_heat", s.viscous_heat);
+  f("contact_stiffening_energy", s.contact_stiffening_energy);
+  f("time_step_spring_energy", s.time_step_spring_energy);
   f("wall_damper_power", s.wall_losses.damper);
   f("wall_friction_power", s.wall_losses.friction);
   f("shell_damper_power", s.shell_losses.damper);
@@ -195,6 +197,7 @@ void for_each_history_series(H& h, F&& f) {
   f("friction", h.friction);
   f("viscous_heat", h.viscous_heat);
   f("removed", h.removed);
+  f("stiffening", h.stiffening);
 }
 
 /// The history's lists of series (one series per wall, shell part or

@@ -77,10 +77,12 @@ void RunOutput::write_history_header(const Simulation& sim) {
   }
   // The energy budget (docs/contact/README.md "Energy budget"): total_J =
   // kinetic + internal + contact_spring + contact_damper + contact_friction
-  // + removed (+ the shells' energies); viscous_heat_J is a part of
-  // internal_J, contact_J minus the work of every contact force.
+  // + removed (+ the shells' energies) - contact_stiffening (what time-step
+  // springs gained from their k changing with dt); viscous_heat_J is a part
+  // of internal_J, contact_J minus the work of every contact force.
   std::fprintf(history_, ",kinetic_J,internal_J,contact_J,total_J");
-  std::fprintf(history_, ",contact_spring_J,contact_damper_J,contact_friction_J,viscous_heat_J,removed_J");
+  std::fprintf(history_,
+               ",contact_spring_J,contact_damper_J,contact_friction_J,viscous_heat_J,removed_J,contact_stiffening_J");
   // Shell energies after the particle columns (shell-less files are unchanged).
   if (sim.shells()) std::fprintf(history_, ",shell_kinetic_J,shell_internal_J,hourglass_J,eroded_J");
   if (const ShellStage* shells = sim.shells())
@@ -102,8 +104,8 @@ void RunOutput::write_history_rows(const Simulation& sim) {
     for (const auto& series : H.shell_torque)  // empty for parts that do not spin
       if (!series.empty()) std::fprintf(history_, ",%.17g", series[n]);
     std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.kinetic[n], H.internal[n], H.contact[n], H.total[n]);
-    std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g,%.17g", H.spring[n], H.damper[n], H.friction[n], H.viscous_heat[n],
-                 H.removed[n]);
+    std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", H.spring[n], H.damper[n], H.friction[n],
+                 H.viscous_heat[n], H.removed[n], H.stiffening[n]);
     if (sim.shells())
       std::fprintf(history_, ",%.17g,%.17g,%.17g,%.17g", H.shell_kinetic[n], H.shell_internal[n], H.hourglass[n],
                    H.eroded[n]);

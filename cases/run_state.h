@@ -25,6 +25,9 @@ struct History {
   /// viscosity's heat (accumulated; a part of internal), energy removed
   /// with particles.
   std::vector<double> spring, damper, friction, viscous_heat, removed;
+  /// J, accumulated: what time-step springs gained when their k = SF m /
+  /// dt^2 changed with dt while loaded (an input, subtracted in total).
+  std::vector<double> stiffening;
   // Scenes with [[shell]] parts only:
   std::vector<std::vector<double>> shell_force;   ///< N, per shell part (normal contact force)
   std::vector<std::vector<double>> shell_torque;  ///< N m, per spinning shell part (about its hub axis)
@@ -48,10 +51,12 @@ struct RunState {
   double first_contact_time = -1.0;
   double wall_seconds = 0.0;
   double removed_mass = 0.0;
-  double removed_energy = 0.0;           ///< J, kinetic + internal energy carried out with removed particles
-  double contact_damper_energy = 0.0;    ///< J, taken out by the contact dampers
-  double contact_friction_energy = 0.0;  ///< J, taken out by contact friction
-  double viscous_heat = 0.0;             ///< J, the artificial viscosity's work (heat, within internal)
+  double removed_energy = 0.0;             ///< J, kinetic + internal energy carried out with removed particles
+  double contact_damper_energy = 0.0;      ///< J, taken out by the contact dampers
+  double contact_friction_energy = 0.0;    ///< J, taken out by contact friction
+  double viscous_heat = 0.0;               ///< J, the artificial viscosity's work (heat, within internal)
+  double contact_stiffening_energy = 0.0;  ///< J, put into time-step springs by their k changing with dt
+  double time_step_spring_energy = 0.0;    ///< J, time-step springs' stored energy at the last step's end
   /// W, the loss powers of the last evaluation (cases/step_power.h), kept
   /// for a restart: walls' damper and friction, shells' damper and
   /// friction, artificial-viscosity heating.

@@ -126,7 +126,9 @@ class ShellContactStage : public Stage {
   void set_reference_dt(double dt_ref) override { coupling_.set_reference_dt(dt_ref); }
   /// The springs' energy at the last evaluation, the step's end (velocity Verlet).
   StageEnergy energy() const override {
-    return {.contact_work = coupling_.contact_work(), .spring = coupling_.total_load().spring_energy};
+    return {.contact_work = coupling_.contact_work(),
+            .spring = coupling_.total_load().spring_energy,
+            .time_step_spring = coupling_.time_step_spring_energy()};
   }
   void save_state(shells::NamedArrays& out) const { coupling_.save_state(out); }
   void restore_state(const shells::NamedArrays& saved) { coupling_.restore_state(saved); }

@@ -376,11 +376,12 @@ void Simulation::record_history() {
   state_.max_particle_pressure = p_max;
   // Minus the work of all contact forces: on particles (walls and shells)
   // and on shell nodes. It is not a line of the budget: the budget books
-  // what the springs hold and what the dampers and friction took, and the
-  // rest of the contact's work (a time-step spring whose k changed while
-  // it was loaded) shows in the energy error.
+  // what the springs hold, what the dampers and friction took and what the
+  // time-step springs gained from their k changing; the rest of the
+  // contact's work (the integration of a stiff spring) shows in the energy
+  // error.
   double contact_energy = -state_.external_work;
-  double spring = 0.0;
+  double spring = 0.0, time_step_spring = 0.0;
   const double damper = state_.contact_damper_energy, friction = state_.contact_friction_energy;
   double total = kinetic + internal + state_.removed_energy + damper + friction;
   double force = 0.0;  // normal force on every target part
@@ -389,10 +390,20 @@ void Simulation::record_history() {
     const StageEnergy e = s.energy();
     contact_energy -= e.contact_work;
     spring += e.spring;
+    time_step_spring += e.time_step_spring;
     total += e.kinetic + e.internal;
     s.record(H, state_, force);
   });
-  total += spring;
+  // A time-step spring's k = SF m / dt^2 follows each step's dt: held at
+  // its penetration d while dt changes from dt_old to dt, it gains
+  // (k - k_old) d^2 / 2, the energy it stored at the last step's end times
+  // (dt_old / dt)^2 - 1 (docs/contact/README.md "Energy budget").
+  if (!H.dt.empty()) {
+    const double ratio = H.dt.back() / state_.dt;
+    state_.contact_stiffening_energy += state_.time_step_spring_energy * (ratio * ratio - 1.0);
+  }
+  state_.time_step_spring_energy = time_step_spring;
+  total += spring - state_.contact_stiffening_energy;
   // Forces act at the step midpoint.
   H.time.push_back(state_.time - 0.5 * state_.dt);
   H.dt.push_back(state_.dt);
@@ -407,6 +418,7 @@ void Simulation::record_history() {
   H.friction.push_back(friction);
   H.viscous_heat.push_back(state_.viscous_heat);
   H.removed.push_back(state_.removed_energy);
+  H.stiffening.push_back(state_.contact_stiffening_energy);
   if (state_.initial_energy > 0.0)
     state_.max_energy_error =
         std::max(state_.max_energy_error, std::abs(total - state_.initial_energy) / state_.initial_energy);
@@ -547,20 +559,22 @@ RunSummary Simulation::run_summary() const {
   nlohmann::json& j = s.figures;
   if (!H.total.empty()) {
     // The budget (docs/contact/README.md "Energy budget"): total = kinetic +
-    // internal + spring + damper + friction + removed (+ shells); the
-    // contact's unbooked work is its work minus what spring, damper and
-    // friction account for (zero for a conservative spring).
-    j["energy_final_J"] = {
-        {"kinetic", H.kinetic.back()},
-        {"internal", H.internal.back()},
-        {"viscous_heat", H.viscous_heat.back()},
-        {"contact_spring", H.spring.back()},
-        {"contact_damper", H.damper.back()},
-        {"contact_friction", H.friction.back()},
-        {"removed", H.removed.back()},
-        {"contact", H.contact.back()},
-        {"contact_unbooked", H.contact.back() - H.spring.back() - H.damper.back() - H.friction.back()},
-        {"total", H.total.back()}};
+    // internal + spring + damper + friction + removed (+ shells) - what the
+    // time-step springs gained; the contact's unbooked work is its work
+    // minus what spring, damper and friction account for, plus that gain
+    // (zero up to the integration error).
+    j["energy_final_J"] = {{"kinetic", H.kinetic.back()},
+                           {"internal", H.internal.back()},
+                           {"viscous_heat", H.viscous_heat.back()},
+                           {"contact_spring", H.spring.back()},
+                           {"contact_damper", H.damper.back()},
+                           {"contact_friction", H.friction.back()},
+                           {"removed", H.removed.back()},
+                           {"contact_stiffening", H.stiffening.back()},
+                           {"contact", H.contact.back()},
+                           {"contact_unbooked", H.contact.back() - H.spring.back() - H.damper.back() -
+                                                    H.friction.back() + H.stiffening.back()},
+                           {"total", H.total.back()}};
     j["contact_spring_min_J"] = *std::min_element(H.spring.begin(), H.spring.end());
     j["contact_spring_max_J"] = *std::max_element(H.spring.begin(), H.spring.end());
   }

@@ -30,6 +30,9 @@ struct StageEnergy {
   /// Energy the stage's penalty springs hold at the current state (k d^2 / 2
   /// over the contacts), recoverable.
   double spring = 0.0;
+  /// The part of spring held by time-step springs (k = SF m / dt^2, which
+  /// change with every step's dt: the budget books what that change puts in).
+  double time_step_spring = 0.0;
 };
 
 class Stage {

@@ -18,8 +18,12 @@ void WallStage::set_reference_dt(double dt_ref) {
 }
 
 void WallStage::end_step(sph::ParticleSet& P, RunState& state) {
-  spring_energy_ = 0.0;
-  for (const Pair& c : contacts_) spring_energy_ += contact::wall_spring_energy(P, walls_[c.wall], c.params, state.dt);
+  spring_energy_ = time_step_spring_ = 0.0;
+  for (const Pair& c : contacts_) {
+    const double e = contact::wall_spring_energy(P, walls_[c.wall], c.params, state.dt);
+    spring_energy_ += e;
+    if (c.params.penalty.stiffness == contact::Stiffness::time_step) time_step_spring_ += e;
+  }
   losses_.book(state.dt, state.contact_damper_energy, state.contact_friction_energy, state.wall_losses);
 }
 

@@ -39,7 +39,7 @@ class WallStage : public Stage {
   /// damper and friction losses into state.
   void end_step(sph::ParticleSet& P, RunState& state) override;
   void restore(const RunState& state) override;
-  StageEnergy energy() const override { return {.spring = spring_energy_}; }
+  StageEnergy energy() const override { return {.spring = spring_energy_, .time_step_spring = time_step_spring_}; }
   /// Force per wall and disc pressure (history columns), deepest penetration.
   void record(History& H, RunState& state, double& total_force) const override;
 
@@ -50,7 +50,8 @@ class WallStage : public Stage {
   std::vector<Pair> contacts_;
   std::vector<contact::WallLoad> loads_;  ///< by wall, last evaluation
   ContactLosses losses_;
-  double spring_energy_ = 0.0;  ///< J, at the end of the last step
+  double spring_energy_ = 0.0;     ///< J, at the end of the last step
+  double time_step_spring_ = 0.0;  ///< J, the part of it in time-step springs
   sph::WallParticles particles_;
   std::vector<std::size_t> particle_wall_index_;
   const sph::NeighbourList* list_ = nullptr;

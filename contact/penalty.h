@@ -28,14 +28,15 @@ struct PenaltyParams {
   double friction = 0.0;       ///< Coulomb coefficient, >= 0
   /// Fraction of critical damping of the normal spring, [0, 1]. 0 by
   /// default: a damper lowers the peaks it is meant to measure (C1's 10 us
-  /// peak by 20% at 0.25, docs/contact/README.md), and with the fixed
-  /// spring the undamped budget closes; a scene that wants one writes it.
+  /// peak by 20% at 0.25, docs/contact/README.md), and the undamped budget
+  /// closes without it; a scene that wants one writes it.
   double damping = 0.0;
-  /// Time step by default. The fixed spring closes the energy budget (the
-  /// time-step spring puts 3% of the initial energy into undamped C1 when
-  /// dt falls while the first layer is loaded), but it is softer in the
-  /// shock and C1's first-layer pressure drops to 0.75 P_H
-  /// (docs/contact/README.md); a scene chooses it with stiffness = "fixed".
+  /// Time step by default: it stiffens with the shock, where the fixed
+  /// spring, softer there, lets C1's first-layer pressure drop to 0.75 P_H
+  /// (docs/contact/README.md). What it gains when dt falls while it is
+  /// loaded (2.7% of the initial kinetic energy in undamped C1 at 8 mm) is
+  /// booked as the budget's contact_stiffening line; a scene that wants a
+  /// conservative spring writes stiffness = "fixed".
   Stiffness stiffness = Stiffness::time_step;
   double reference_dt = 0.0;  ///< s, fixed stiffness: the dt_ref of k (0 until the run sets it)
 

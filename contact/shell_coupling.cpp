@@ -18,7 +18,12 @@ ShellCoupling::ShellCoupling(std::vector<Pair> contacts, std::vector<Hub> hubs)
 
 void ShellCoupling::apply(sph::ParticleSet& particles, std::vector<shells::ShellModel>& parts, double dt) {
   std::fill(loads_.begin(), loads_.end(), ShellLoad{});
-  for (Pair& c : contacts_) loads_[c.part] += c.contact.apply(particles, parts[c.part], dt);
+  time_step_spring_ = 0.0;
+  for (Pair& c : contacts_) {
+    const ShellLoad load = c.contact.apply(particles, parts[c.part], dt);
+    loads_[c.part] += load;
+    if (c.contact.params().penalty.stiffness == Stiffness::time_step) time_step_spring_ += load.spring_energy;
+  }
   std::fill(torques_.begin(), torques_.end(), 0.0);
   for (const Pair& c : contacts_) {
     const Hub& hub = hubs_[c.part];

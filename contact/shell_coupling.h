@@ -72,6 +72,8 @@ class ShellCoupling {
   /// Over the parts at the last evaluation: the springs' stored energy (J),
   /// the dampers' and friction's power (W).
   ShellLoad total_load() const;
+  /// The part of the stored energy in time-step springs (k = SF m / dt^2), J.
+  double time_step_spring_energy() const { return time_step_spring_; }
   std::size_t bytes() const;
 
   /// The records and each contact's state (a restart keeps them).
@@ -86,6 +88,7 @@ class ShellCoupling {
   std::vector<ShellPartRecord> records_;  ///< by part
   std::vector<double> torques_;           ///< N m, by part, last evaluation
   std::vector<double> power_first_half_;  ///< W, last contact forces . half-step node velocities
+  double time_step_spring_ = 0.0;         ///< J, time-step springs' stored energy at the last evaluation
 };
 
 }  // namespace foisph::contact

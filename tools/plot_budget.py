@@ -5,7 +5,10 @@ Stacks the budget's lines (docs/contact/README.md "Energy budget") over
 time: kinetic, internal less the artificial viscosity's heat, that heat,
 the contact springs' stored energy, what the contact dampers and friction
 took out, the energy removed with particles and, with shells, the shells'
-energies; the budget's total and the initial energy as lines over them.
+energies; the budget's total and the initial energy as lines over them,
+and, where a time-step spring gained energy from its k rising with a
+falling dt (contact_stiffening_J), the initial energy plus that gain, to
+which the stacked lines then add up.
 """
 import json
 import sys
@@ -44,6 +47,13 @@ def main(run_dir):
     e0 = summary.get("energy_initial_J")
     if e0:
         ax.axhline(e0 * scale, color="k", lw=0.8, ls="--", label="initial")
+        # A time-step spring gains energy when its k = SF m / dt^2 rises
+        # with a falling dt while loaded: the lines above then stack to the
+        # initial energy plus that gain (total_J subtracts it).
+        gain = h.get("contact_stiffening_J", zero)
+        if np.any(gain != 0.0):
+            ax.plot(t_ms, (e0 + gain) * scale, color="tab:red", lw=0.8, ls=":",
+                    label="initial + gained by time-step springs")
     ax.set_xlabel("time (ms)")
     ax.set_ylabel("energy (kJ)")
     title = summary.get("name", run.name)

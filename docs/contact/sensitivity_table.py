@@ -2,7 +2,9 @@
 """Markdown table of the contact sensitivity runs (run_sensitivity.sh):
 raw, 10 us and filtered peaks, wall-disc pressure, impulse at the end and
 its drift after the hit, the energy budget (docs/contact/README.md "Energy
-budget") and its error, from each run's summary.json and history.csv, then
+budget": the springs' largest stored energy, the damper's loss, the AV
+heat, what the time-step springs gained from their k changing, the
+contact's unbooked work) and its error, from each run's summary.json and history.csv, then
 how far each knob moves the figures from the shipped scene, as a table and
 as RUNS/../sensitivity.png."""
 import csv
@@ -43,8 +45,8 @@ def order(run):
 
 print("| run | raw peak kN | 10 us peak kN | filtered peak kN | disc pressure MPa | impulse / m v "
       "| impulse at 1.5 L/v / m v | drift 1.5 -> 3 L/v, % of m v | spring max, % of KE0 | damper, % of KE0 | AV heat, % of KE0 "
-      "| contact unbooked, % of KE0 | energy error % |")
-print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
+      "| time-step spring gain, % of KE0 | contact unbooked, % of KE0 | energy error % |")
+print("|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|")
 for run in sorted((p for p in runs.iterdir() if (p / "summary.json").exists()), key=order):
     s = json.load(open(run / "summary.json"))
     filtered = s.get("peak_force_filtered_N")
@@ -52,7 +54,7 @@ for run in sorted((p for p in runs.iterdir() if (p / "summary.json").exists()), 
     e = s["energy_final_J"]
     ke0 = 0.5 * s["momentum_Ns"] ** 2 / s["mass_kg"]  # the projectile's kinetic energy at t = 0
     budget = [100 * s["contact_spring_max_J"] / ke0, 100 * e["contact_damper"] / ke0, 100 * e["viscous_heat"] / ke0,
-              100 * e["contact_unbooked"] / ke0]
+              100 * e["contact_stiffening"] / ke0, 100 * e["contact_unbooked"] / ke0]
     print(f"| {run.name} | {s['peak_force_N'] / 1e3:.1f} | {s['peak_force_windowed_N'] / 1e3:.1f} | {filtered_text} | "
           f"{s['max_wall_pressure_Pa'] / 1e6:.1f} | {s['impulse_Ns'] / s['momentum_Ns']:.4f} | "
           "{:.4f} | {:.2f} | ".format(*(lambda a, d: (a, 100 * d))(*impulse_drift(run, s))) + " | ".join(f"{b:.2f}" for b in budget) +

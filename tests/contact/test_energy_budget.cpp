@@ -3,10 +3,11 @@
 //
 // Reference: conservation of energy. With the particles' kinetic and
 // internal energy, the springs' stored energy k d^2 / 2, what the dampers
-// took out and what left with removed particles, the budget's total equals
-// the initial energy; the tolerance for the impact cases is the issue's
-// 1% of the initial kinetic energy (SPH time integration, CFL 0.3, and the
-// time-step spring's non-conservative work are what it allows for).
+// took out, what left with removed particles and, for the time-step spring
+// (k = SF m / dt^2), less the energy its k's changes with dt put in, the
+// budget's total equals the initial energy; the tolerance for the impact
+// cases is the 1% of the initial kinetic energy (what the SPH time
+// integration, CFL 0.3, and the integration of a stiff spring allow for).
 #include <gtest/gtest.h>
 
 #include <omp.h>
@@ -31,7 +32,8 @@ struct BudgetRun {
   double damper = 0.0, viscous_heat = 0.0;
   double dt_ref = 0.0, dt_max = 0.0;
   double final_imbalance = 0.0;  ///< J, total - initial at the end
-  double unbooked = 0.0;         ///< J, the contact's work beyond spring, damper and friction
+  double unbooked = 0.0;         ///< J, the contact's work beyond spring, damper, friction and stiffening
+  double stiffening = 0.0;       ///< J, what the time-step springs gained from their k changing
   std::string status;
 };
 
@@ -55,6 +57,7 @@ BudgetRun run_budget(const std::string& scene_file, const std::vector<std::strin
   r.dt_ref = summary.value("contact_reference_dt_s", 0.0);
   r.final_imbalance = H.total.back() - r.initial_energy;
   r.unbooked = summary["energy_final_J"]["contact_unbooked"].get<double>();
+  r.stiffening = H.stiffening.back();
   return r;
 }
 
@@ -84,6 +87,7 @@ void expect_fixed_spring_stable_and_closes(const char* scene, const std::vector<
   const BudgetRun r = run_budget(scene, with(coarse, {contact + ".damping=0", contact + ".stiffness=\"fixed\""}));
   ASSERT_GT(r.dt_ref, 0.0);
   EXPECT_LE(r.dt_max, r.dt_ref / std::sqrt(0.1) * (1 + 1e-12));
+  EXPECT_EQ(r.stiffening, 0.0) << "a fixed k gains nothing";
   expect_undamped_budget_closes(r);
 }
 
@@ -155,15 +159,27 @@ TEST(ContactEnergyBudget, C1DampedBooksTheDamper) {
   EXPECT_LT(r.worst_imbalance, 0.01 * r.initial_kinetic);
 }
 
-// The time-step spring (k = SF m / dt^2 each step) is not conservative:
-// what its work adds beyond the stored energy is the contact's unbooked
-// work, and the budget's imbalance is that work and nothing else (to the
-// 1% of the SPH integration).
-TEST(ContactEnergyBudget, C1TimeStepSpringShowsItsWork) {
-  const BudgetRun r =
-      run_budget(kC1, with(kC1Coarse, {"contact.bird-plate.damping=0", "contact.bird-plate.stiffness=\"time_step\""}));
-  EXPECT_GE(r.spring_min, 0.0);
-  EXPECT_EQ(r.damper, 0.0);
-  EXPECT_LT(std::abs(r.final_imbalance + r.unbooked), 0.01 * r.initial_kinetic)
-      << "imbalance " << r.final_imbalance << " J, unbooked contact work " << r.unbooked << " J";
+// The time-step spring (k = SF m / dt^2 each step, the default) is not
+// conservative: loaded while the shock cuts dt, its k rises and it gains
+// energy. Booked as its own line, the gain is what the contact's work adds
+// beyond the stored energy: undamped, the budget closes to 1% of the
+// initial kinetic energy at every step, the spring's energy stays >= 0,
+// and the gain is more than the 1% the budget allows (without the line it
+// would not close: the code before it missed by 2.4-3.0% at 8 and 6 mm).
+void expect_time_step_spring_books_its_gain(const char* scene, const std::vector<std::string>& coarse,
+                                            const std::string& contact, double least_gain) {
+  const BudgetRun r = run_budget(scene, with(coarse, {contact + ".damping=0", contact + ".stiffness=\"time_step\""}));
+  expect_undamped_budget_closes(r);
+  EXPECT_GT(r.stiffening, least_gain * r.initial_kinetic) << "gain " << r.stiffening << " J";
+  EXPECT_LT(std::abs(r.unbooked), 0.01 * r.initial_kinetic) << "unbooked contact work " << r.unbooked << " J";
+}
+
+TEST(ContactEnergyBudget, C1TimeStepSpringBooksItsGain) {
+  expect_time_step_spring_books_its_gain(kC1, kC1Coarse, "contact.bird-plate", 0.01);
+}
+
+// C2: its dt changes little during the contact, so the gain is small (but
+// not zero).
+TEST(ContactEnergyBudget, C2TimeStepSpringBooksItsGain) {
+  expect_time_step_spring_books_its_gain(kC2, kC2Coarse, "contact.ice-plate", 1e-5);
 }
