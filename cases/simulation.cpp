@@ -398,7 +398,7 @@ void Simulation::record_history() {
   // its penetration d while dt changes from dt_old to dt, it gains
   // (k - k_old) d^2 / 2, the energy it stored at the last step's end times
   // (dt_old / dt)^2 - 1 (docs/contact/README.md "Energy budget").
-  if (!H.dt.empty()) {
+  if (!H.dt.empty() && H.dt.back() > 0.0 && state_.dt > 0.0) {
     const double ratio = H.dt.back() / state_.dt;
     state_.contact_stiffening_energy += state_.time_step_spring_energy * (ratio * ratio - 1.0);
   }
