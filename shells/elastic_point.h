@@ -31,7 +31,10 @@
 
 namespace foisph::shells {
 
-/// Fraction of each strength the bound lets a ply reach (see above).
+/// Fraction of each strength the bound lets a ply reach (see above). Any s
+/// with s + s^2 < 1 (s < 0.618) is a valid bound; 0.6 keeps the largest
+/// index 0.04 below failure. The fraction decides only how many points take
+/// the fast path (a smaller box sends more to the ply update), not results.
 inline constexpr double kElasticBoxFraction = 0.6;
 
 /// State of one in-plane point on the fast path.

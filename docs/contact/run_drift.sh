@@ -15,6 +15,7 @@ threads=${1:-2}
 foisph=${FOISPH:-build/tools/foisph}
 python=${PYTHON:-python3}
 out=docs/contact/runs_drift
+. docs/contact/run_impact.sh
 mkdir -p "$out"
 for set in c1_8mm c2_2mm; do
   case $set in
@@ -28,9 +29,7 @@ for set in c1_8mm c2_2mm; do
       no_tension) args=(--set "material.$mat.pressure_cutoff=\"0 MPa\"") ;;
       half_av) args=(--set material.$mat.artificial_viscosity.a=0.5 --set material.$mat.artificial_viscosity.b=1.0) ;;
     esac
-    nice "$foisph" run "$scene" --out "$out/${set}_$variant" --threads "$threads" --quiet --force-new \
-      --set body.$body.pitch=$pitch --set "body.$body.position=[0.0, 0.0, $pitch]" --set "run.end_time=\"$end\"" \
-      --set output.snapshot_interval=0 --set output.plots=false "${args[@]}" >/dev/null
+    run_impact "$scene" "$out/${set}_$variant" $body $pitch "$end" "${args[@]}"
   done
 done
 "$python" docs/contact/drift_table.py "$out" > docs/contact/drift.md

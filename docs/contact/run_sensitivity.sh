@@ -22,6 +22,7 @@ sets=("$@")
 foisph=${FOISPH:-build/tools/foisph}
 python=${PYTHON:-python3}
 out=docs/contact/runs
+. docs/contact/run_impact.sh
 mkdir -p "$out"
 for set in "${sets[@]}"; do
   case $set in
@@ -44,9 +45,7 @@ for set in "${sets[@]}"; do
     esac
     dir=$out/${set}_$variant
     [ -f "$dir/summary.json" ] && grep -q '"status": "ok"' "$dir/summary.json" && continue
-    nice "$foisph" run "$file" --out "$dir" --threads "$threads" --quiet --force-new \
-      --set body.$body.pitch=$pitch --set "body.$body.position=[0.0, 0.0, $pitch]" --set "run.end_time=\"$end\"" \
-      --set output.snapshot_interval=0 --set output.plots=false "${args[@]}" >/dev/null
+    run_impact "$file" "$dir" $body $pitch "$end" "${args[@]}"
   done
 done
 "$python" docs/contact/sensitivity_table.py "$out" > docs/contact/sensitivity.md
