@@ -8,6 +8,11 @@
 
 #include "sph/kernel.h"
 
+#if defined(__AVX512F__) && defined(__AVX512VL__)
+#include <immintrin.h>
+#define FOISPH_RATES_AVX512 1
+#endif
+
 namespace foisph::sph {
 
 namespace {
@@ -24,9 +29,15 @@ struct PairConstants {
   }
 };
 
-/// S_i/rho_i^2 as a matrix from the workspace's packed upper triangle.
+inline const double* record_of(const RateWorkspace& W, std::size_t i) { return W.record.data() + W.record_size * i; }
+inline double p_over_rho2(const RateWorkspace& W, std::size_t i) {
+  return record_of(W, i)[RateWorkspace::kRecordPOverRho2];
+}
+inline double volume_of(const RateWorkspace& W, std::size_t i) { return record_of(W, i)[RateWorkspace::kRecordVolume]; }
+
+/// S_i/rho_i^2 as a matrix from the record's packed upper triangle.
 inline Mat3 stress_over_rho2(const RateWorkspace& W, std::size_t i) {
-  const double* s = W.S_over_rho2.data() + 6 * i;
+  const double* s = record_of(W, i) + RateWorkspace::kRecordS;
   Mat3 S;
   S << s[0], s[3], s[4], s[3], s[1], s[5], s[4], s[5], s[2];
   return S;
@@ -114,7 +125,7 @@ inline bool wall_pair(const ParticleSet& P, const PairConstants& K, const RateWo
   // (the bird's p down to -cutoff after the hit) separates from the wall
   // instead of being drawn into its layers, as the penalty plane, which
   // only pushes. At p_i, p_w >= 0 the pair is the plain Adami form.
-  const double pressure = std::max(W.p_over_rho2[i] + W.wall_p_over_rho2[w], 0.0);
+  const double pressure = std::max(p_over_rho2(W, i) + W.wall_p_over_rho2[w], 0.0);
   out.Tg = -(pressure + Pi) * out.grad;
   if constexpr (Viscous) {
     if (B.no_slip[w]) {
@@ -133,40 +144,115 @@ struct FluidSums {
   double de = 0.0, div = 0.0, div_interface = 0.0, heating = 0.0;
 };
 
+/// A particle's neighbours inside the support and their separations x_i - x_j.
+struct SupportScratch {
+  std::vector<std::uint32_t> j;
+  std::vector<double> dx, dy, dz, r2;
+  void reserve(std::size_t n) {
+    if (j.size() >= n) return;
+    j.resize(n), dx.resize(n), dy.resize(n), dz.resize(n), r2.resize(n);
+  }
+};
+
+#if FOISPH_RATES_AVX512
+/// The support test of same_material_sums (below) eight candidates at a
+/// time: the candidates' positions and smoothing lengths loaded one by one
+/// into 512-bit vectors (hardware gathers are slower on Zen 4), the kept
+/// ones compressed in registers and stored whole (a compressing store to
+/// memory is microcoded and slow on Zen 4). The same arithmetic as the
+/// scalar test, so the same pairs and separations; the candidates past the
+/// last whole eight (their first index returned in `done`) are left to it.
+/// The scratch needs room for 8 entries past the last one kept.
+inline std::size_t within_support_avx512(const double* X, const double* H, std::span<const std::uint32_t> candidates,
+                                         double xi, double yi, double zi, double hi, SupportScratch& out,
+                                         std::size_t& done) {
+  const __m512d px = _mm512_set1_pd(xi), py = _mm512_set1_pd(yi), pz = _mm512_set1_pd(zi), ph = _mm512_set1_pd(hi);
+  const std::uint32_t* c = candidates.data();
+  std::size_t count = 0, k = 0;
+  for (; k + 8 <= candidates.size(); k += 8) {
+    const double *p0 = X + 3 * static_cast<std::size_t>(c[k]), *p1 = X + 3 * static_cast<std::size_t>(c[k + 1]),
+                 *p2 = X + 3 * static_cast<std::size_t>(c[k + 2]), *p3 = X + 3 * static_cast<std::size_t>(c[k + 3]),
+                 *p4 = X + 3 * static_cast<std::size_t>(c[k + 4]), *p5 = X + 3 * static_cast<std::size_t>(c[k + 5]),
+                 *p6 = X + 3 * static_cast<std::size_t>(c[k + 6]), *p7 = X + 3 * static_cast<std::size_t>(c[k + 7]);
+    const __m512d x = _mm512_setr_pd(p0[0], p1[0], p2[0], p3[0], p4[0], p5[0], p6[0], p7[0]);
+    const __m512d y = _mm512_setr_pd(p0[1], p1[1], p2[1], p3[1], p4[1], p5[1], p6[1], p7[1]);
+    const __m512d z = _mm512_setr_pd(p0[2], p1[2], p2[2], p3[2], p4[2], p5[2], p6[2], p7[2]);
+    const __m512d h = _mm512_setr_pd(H[c[k]], H[c[k + 1]], H[c[k + 2]], H[c[k + 3]], H[c[k + 4]], H[c[k + 5]],
+                                     H[c[k + 6]], H[c[k + 7]]);
+    const __m512d dx = _mm512_sub_pd(px, x), dy = _mm512_sub_pd(py, y), dz = _mm512_sub_pd(pz, z);
+    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
+    // support = kSupport * 0.5 * (h_i + h_j) = h_i + h_j exactly.
+    static_assert(Kernel3D::kSupport == 2.0);
+    const __m512d support = _mm512_add_pd(ph, h);
+    const __mmask8 keep = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(support, support), _CMP_LT_OQ) &
+                          _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + k));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.j.data() + count), _mm256_maskz_compress_epi32(keep, j));
+    _mm512_storeu_pd(out.dx.data() + count, _mm512_maskz_compress_pd(keep, dx));
+    _mm512_storeu_pd(out.dy.data() + count, _mm512_maskz_compress_pd(keep, dy));
+    _mm512_storeu_pd(out.dz.data() + count, _mm512_maskz_compress_pd(keep, dz));
+    _mm512_storeu_pd(out.r2.data() + count, _mm512_maskz_compress_pd(keep, r2));
+    count += static_cast<std::size_t>(__builtin_popcount(keep));
+  }
+  done = k;
+  return count;
+}
+#endif
+
+/// Four doubles as one value (GCC/Clang vector extension): arithmetic,
+/// comparisons and selects act lane by lane, so the pair arithmetic below
+/// reads as scalar code and compiles to 256-bit instructions (AVX2), or to
+/// pairs of 128-bit ones where there are none.
+using Lanes = double __attribute__((vector_size(4 * sizeof(double))));
+
+inline Lanes load_lanes(const double* p) {
+  Lanes v;
+  __builtin_memcpy(&v, p, sizeof v);
+  return v;
+}
+inline Lanes sqrt_lanes(Lanes x) {
+  for (int l = 0; l < 4; ++l) x[l] = std::sqrt(x[l]);
+  return x;
+}
+/// The lanes' sum in a fixed order.
+inline double sum_lanes(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
+
 /// The sums of force_pass (below) for a particle whose neighbours are all
 /// of its own material, written for SIMD. First the candidates inside the
-/// support are compacted into `within` (one scalar pass, no branch per
-/// candidate: a store and a conditional count); then one `omp simd` loop
-/// evaluates the pairs of that list in batches, in plain doubles, with the
-/// kernel's two pieces and the viscosity's approaching test as selects and
-/// the neighbour data gathered by index. Profile (C1 4 mm bird, impact
-/// phase, one core): the masked lanes of candidates outside the support
-/// cost as much as the pairs themselves, hence the compaction; 256-bit
-/// vectors beat 512-bit ones on the Zen 3/4 cores this was measured on
-/// (sph/CMakeLists.txt). The sums add in a fixed order for a given
-/// neighbour list (the SIMD lanes are fixed), so the result does not depend
-/// on the thread count; it differs from the one-pair-at-a-time order of
-/// mixed_material_sums by rounding only.
+/// support are compacted into `within` with their separations (eight at a
+/// time with AVX-512, else one scalar pass with no branch per candidate: a
+/// store and a conditional count), and padded to whole fours with copies
+/// of a kept pair; then the pairs are evaluated four at a time (Lanes), the
+/// padding's lanes with a zero kernel gradient, so they add zeros. A
+/// neighbour's values come from its record (RateWorkspace::record: one
+/// address per neighbour, not one per array; with an index per array the
+/// loop spent a third of its instructions on addresses and spills) and its
+/// velocity. Profile (C1 4 mm bird, impact phase, one core): the masked
+/// lanes of candidates outside the support cost as much as the pairs
+/// themselves, hence the compaction; 256-bit vectors beat 512-bit ones on
+/// the Zen 3/4 cores this was measured on. The sums add in a fixed order
+/// for a given neighbour list (lane k mod 4, then the lanes in a fixed
+/// order), so the result does not depend on the thread count; it differs
+/// from the one-pair-at-a-time order of mixed_material_sums by rounding
+/// only.
 template <bool Viscous, bool Periodic>
 inline void same_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
                                const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,
-                               std::vector<std::uint32_t>& within, FluidSums& out) {
+                               SupportScratch& within, FluidSums& out) {
+  using R = RateWorkspace;
   const double* X = P.x.front().data();
   const double* V = P.v.front().data();
   const double* H = P.h.data();
-  const double* C = P.c.data();
-  const double* R = P.rho.data();
-  const double* M = P.m.data();
-  const double* PR2 = W.p_over_rho2.data();
-  const double* VOL = W.volume.data();
-  const double* SR2 = Viscous ? W.S_over_rho2.data() : nullptr;
+  const double* rec = W.record.data();
+  const std::size_t stride = W.record_size;
   const double xi = X[3 * i], yi = X[3 * i + 1], zi = X[3 * i + 2];
   const double ui = V[3 * i], vi = V[3 * i + 1], wi = V[3 * i + 2];
-  const double hi = H[i], ci = C[i], rho_i = R[i], pr2_i = PR2[i];
+  const double* rec_i = rec + stride * i;
+  const double hi = H[i], ci = P.c[i], rho_i = P.rho[i], pr2_i = rec_i[R::kRecordPOverRho2];
   const std::uint16_t mat = P.material[i];
   const double av_a = K.av_a[mat], av_b = K.av_b[mat];
   // S_i/rho_i^2 (xx, yy, zz, xy, xz, yz).
-  const double* Si = Viscous ? SR2 + 6 * i : nullptr;
+  const double* Si = rec_i + R::kRecordS;
   const double sxx = Viscous ? Si[0] : 0, syy = Viscous ? Si[1] : 0, szz = Viscous ? Si[2] : 0;
   const double sxy = Viscous ? Si[3] : 0, sxz = Viscous ? Si[4] : 0, syz = Viscous ? Si[5] : 0;
   // Minimum image as d - L round(d / L), with 1/L = 0 on the axes that do
@@ -175,79 +261,96 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
   const double wx = box.periodic(0) ? 1.0 / lx : 0.0, wy = box.periodic(1) ? 1.0 / ly : 0.0,
                wz = box.periodic(2) ? 1.0 / lz : 0.0;
   constexpr double kNorm = Kernel3D::kNorm, kSupport = Kernel3D::kSupport;
-  // The candidates inside the support, compacted without a branch: the
-  // pair loop below then spends no lanes on pairs that add zeros.
-  if (within.size() < candidates.size()) within.resize(candidates.size());
-  std::uint32_t* nb = within.data();
-  std::size_t count = 0;
-  for (const std::uint32_t j : candidates) {
-    double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
+  // The candidates inside the support and their separations, compacted
+  // without a branch: the pair loop below then spends no lanes on pairs
+  // that add zeros, and reads the separations in order.
+  within.reserve(candidates.size() + 8);
+  std::uint32_t* nb = within.j.data();
+  double *DX = within.dx.data(), *DY = within.dy.data(), *DZ = within.dz.data(), *R2 = within.r2.data();
+  std::size_t count = 0, k0 = 0;
+#if FOISPH_RATES_AVX512
+  if constexpr (!Periodic) count = within_support_avx512(X, H, candidates, xi, yi, zi, hi, within, k0);
+#endif
+  for (std::size_t k = k0; k < candidates.size(); ++k) {
+    const std::uint32_t j = candidates[k];
+    const double* xj = X + 3 * static_cast<std::size_t>(j);
+    double dx = xi - xj[0], dy = yi - xj[1], dz = zi - xj[2];
     if constexpr (Periodic) {
       dx -= lx * std::nearbyint(dx * wx);
       dy -= ly * std::nearbyint(dy * wy);
       dz -= lz * std::nearbyint(dz * wz);
     }
     const double support = kSupport * 0.5 * (hi + H[j]);
-    const double r2 = dx * dx + dy * dy + dz * dz;
+    const double r2 = std::fma(dz, dz, std::fma(dx, dx, dy * dy));
     nb[count] = j;
+    DX[count] = dx, DY[count] = dy, DZ[count] = dz, R2[count] = r2;
     count += (r2 < support * support) & (r2 > 0.0);
   }
-  double ax = 0, ay = 0, az = 0, de = 0, div = 0, heating = 0;
+  const std::size_t padded = (count + 3) & ~std::size_t{3};
+  for (std::size_t k = count; k < padded; ++k)
+    nb[k] = nb[0], DX[k] = DX[0], DY[k] = DY[0], DZ[k] = DZ[0], R2[k] = R2[0];
+  Lanes ax{}, ay{}, az{}, de{}, div{}, heating{};
   // The symmetric part D of the velocity gradient: all the stress update uses.
-  double Dxx = 0, Dyy = 0, Dzz = 0, Dxy = 0, Dxz = 0, Dyz = 0;
-#pragma omp simd reduction(+ : ax, ay, az, de, div, heating, Dxx, Dyy, Dzz, Dxy, Dxz, Dyz)
-  for (std::size_t k = 0; k < count; ++k) {
-    const std::size_t j = nb[k];
-    double dx = xi - X[3 * j], dy = yi - X[3 * j + 1], dz = zi - X[3 * j + 2];
-    if constexpr (Periodic) {
-      dx -= lx * std::nearbyint(dx * wx);
-      dy -= ly * std::nearbyint(dy * wy);
-      dz -= lz * std::nearbyint(dz * wz);
-    }
-    const double h = 0.5 * (hi + H[j]);
-    const double r2 = dx * dx + dy * dy + dz * dz;
+  Lanes Dxx{}, Dyy{}, Dzz{}, Dxy{}, Dxz{}, Dyz{};
+  for (std::size_t k = 0; k < padded; k += 4) {
+    const double* r[4] = {rec + stride * nb[k], rec + stride * nb[k + 1], rec + stride * nb[k + 2],
+                          rec + stride * nb[k + 3]};
+    const double* v[4] = {V + 3 * nb[k], V + 3 * nb[k + 1], V + 3 * nb[k + 2], V + 3 * nb[k + 3]};
+    const auto field = [&r](std::size_t f) { return Lanes{r[0][f], r[1][f], r[2][f], r[3][f]}; };
+    const Lanes dx = load_lanes(DX + k), dy = load_lanes(DY + k), dz = load_lanes(DZ + k), r2 = load_lanes(R2 + k);
+    // The padding's lanes: weight 0 (a copy of a kept pair, so finite).
+    const Lanes lane{0.0, 1.0, 2.0, 3.0};
+    const Lanes weight = lane + static_cast<double>(k) < static_cast<double>(count) ? Lanes{} + 1.0 : Lanes{};
+    const Lanes h = 0.5 * (hi + field(R::kRecordH));
     // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
     // (Its four divisions taken from one reciprocal were slower: longer
     // dependency chains.)
-    const double r = std::sqrt(r2);
-    const double inv_h = 1.0 / h;
-    const double q = r * inv_h;
-    const double t = 2.0 - q;
-    const double s = kNorm * (inv_h * inv_h) * (inv_h * inv_h);
-    const double dwdr = q < 1.0 ? s * (-3.0 * q + 2.25 * q * q) : s * (-0.75 * t * t);
-    const double f = dwdr / r;
-    const double gx = f * dx, gy = f * dy, gz = f * dz;
-    const double du = ui - V[3 * j], dv = vi - V[3 * j + 1], dw = wi - V[3 * j + 2];
+    const Lanes rr = sqrt_lanes(r2);
+    const Lanes inv_h = 1.0 / h;
+    const Lanes q = rr * inv_h;
+    const Lanes t = 2.0 - q;
+    const Lanes s = kNorm * (inv_h * inv_h) * (inv_h * inv_h);
+    const Lanes dwdr = q < 1.0 ? s * (-3.0 * q + 2.25 * q * q) : s * (-0.75 * t * t);
+    const Lanes f = weight * (dwdr / rr);
+    const Lanes gx = f * dx, gy = f * dy, gz = f * dz;
+    const Lanes du = ui - Lanes{v[0][0], v[1][0], v[2][0], v[3][0]};
+    const Lanes dv = vi - Lanes{v[0][1], v[1][1], v[2][1], v[3][1]};
+    const Lanes dw = wi - Lanes{v[0][2], v[1][2], v[2][2], v[3][2]};
     // Monaghan (Eq. 54): mu = 0, so Pi = 0, for separating pairs.
-    const double vr = du * dx + dv * dy + dw * dz;
-    const double mu = h * (vr < 0.0 ? vr : 0.0) / (r2 + 0.01 * h * h);
-    const double Pi = (-av_a * (0.5 * (ci + C[j])) * mu + av_b * mu * mu) / (0.5 * (rho_i + R[j]));
-    const double vg = du * gx + dv * gy + dw * gz;
-    const double mj = M[j];
+    const Lanes vr = du * dx + dv * dy + dw * dz;
+    const Lanes mu = h * (vr < 0.0 ? vr : Lanes{}) / (r2 + 0.01 * h * h);
+    const Lanes Pi =
+        (-av_a * (0.5 * (ci + field(R::kRecordC))) * mu + av_b * mu * mu) / (0.5 * (rho_i + field(R::kRecordRho)));
+    const Lanes vg = du * gx + dv * gy + dw * gz;
+    const Lanes mj = field(R::kRecordM);
     heating += 0.5 * mj * Pi * vg;
-    const double T = -(pr2_i + PR2[j] + Pi);
-    double tx = T * gx, ty = T * gy, tz = T * gz;
+    const Lanes T = -(pr2_i + field(R::kRecordPOverRho2) + Pi);
+    Lanes tx = T * gx, ty = T * gy, tz = T * gz;
+    const Lanes vol = field(R::kRecordVolume);
     if constexpr (Viscous) {
-      const std::size_t sj = 6 * j;  // S_j/rho_j^2
-      const double Sxy = sxy + SR2[sj + 3], Sxz = sxz + SR2[sj + 4], Syz = syz + SR2[sj + 5];
-      tx += (sxx + SR2[sj]) * gx + Sxy * gy + Sxz * gz;
-      ty += Sxy * gx + (syy + SR2[sj + 1]) * gy + Syz * gz;
-      tz += Sxz * gx + Syz * gy + (szz + SR2[sj + 2]) * gz;
-      const double vol = VOL[j];
+      // S_j/rho_j^2
+      const Lanes Sxy = sxy + field(R::kRecordS + 3), Sxz = sxz + field(R::kRecordS + 4),
+                  Syz = syz + field(R::kRecordS + 5);
+      tx += (sxx + field(R::kRecordS)) * gx + Sxy * gy + Sxz * gz;
+      ty += Sxy * gx + (syy + field(R::kRecordS + 1)) * gy + Syz * gz;
+      tz += Sxz * gx + Syz * gy + (szz + field(R::kRecordS + 2)) * gz;
       // D -= vol sym(dv grad^T): only the symmetric part enters S and drho.
       Dxx -= vol * du * gx, Dyy -= vol * dv * gy, Dzz -= vol * dw * gz;
       Dxy -= 0.5 * vol * (du * gy + dv * gx);
       Dxz -= 0.5 * vol * (du * gz + dw * gx);
       Dyz -= 0.5 * vol * (dv * gz + dw * gy);
     } else {
-      div += VOL[j] * vg;
+      div += vol * vg;
     }
     ax += mj * tx, ay += mj * ty, az += mj * tz;
     de -= 0.5 * mj * (du * tx + dv * ty + dw * tz);
   }
-  out.acc = Vec3(ax, ay, az);
-  out.de = de, out.div = div, out.heating = heating;
-  if constexpr (Viscous) out.L << Dxx, Dxy, Dxz, Dxy, Dyy, Dyz, Dxz, Dyz, Dzz;
+  out.acc = Vec3(sum_lanes(ax), sum_lanes(ay), sum_lanes(az));
+  out.de = sum_lanes(de), out.div = sum_lanes(div), out.heating = sum_lanes(heating);
+  if constexpr (Viscous) {
+    const double xy = sum_lanes(Dxy), xz = sum_lanes(Dxz), yz = sum_lanes(Dyz);
+    out.L << sum_lanes(Dxx), xy, xz, xy, sum_lanes(Dyy), yz, xz, yz, sum_lanes(Dzz);
+  }
 }
 
 /// The same sums one pair at a time for a particle with neighbours of
@@ -257,8 +360,6 @@ template <bool Viscous, bool Periodic>
 inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
                                 const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,
                                 FluidSums& out) {
-  const double* pr2 = W.p_over_rho2.data();
-  const double* volume = W.volume.data();
   const double hi = P.h[i], rho_i = P.rho[i], z_i = rho_i * P.c[i];
   const std::uint16_t mat_i = P.material[i];
   const Vec3 xi = P.x[i], vi = P.v[i];
@@ -276,12 +377,12 @@ inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, co
     const double Pi = artificial_viscosity(P, K, i, j, dx, dv, h);
     if (Pi != 0.0) heating += 0.5 * P.m[j] * Pi * dv.dot(grad);
     if constexpr (Viscous) {
-      L.noalias() -= (volume[j] * dv) * grad.transpose();
+      L.noalias() -= (volume_of(W, j) * dv) * grad.transpose();
     } else {
-      div += volume[j] * dv.dot(grad);
+      div += volume_of(W, j) * dv.dot(grad);
     }
     if (P.material[j] == mat_i) [[likely]] {
-      Vec3 Tg = -(pr2[i] + pr2[j] + Pi) * grad;
+      Vec3 Tg = -(p_over_rho2(W, i) + p_over_rho2(W, j) + Pi) * grad;
       if constexpr (Viscous) Tg.noalias() += (stress_over_rho2(W, i) + stress_over_rho2(W, j)) * grad;
       acc += P.m[j] * Tg;
       de -= 0.5 * P.m[j] * dv.dot(Tg);
@@ -303,7 +404,7 @@ inline void mixed_material_sums(const ParticleSet& P, const PairConstants& K, co
       const double vg = dv.dot(grad);
       acc += P.m[j] * Tg;
       de += P.m[j] * ((2.0 * share * P.p[i] * rr + 0.5 * Pi) * vg - dv.dot(Sg_i));
-      div_interface += (2.0 * share - 1.0) * volume[j] * vg;
+      div_interface += (2.0 * share - 1.0) * volume_of(W, j) * vg;
     }
   }
   out.acc = acc;
@@ -379,7 +480,7 @@ void force_pass(ParticleSet& P, const PairConstants& K, RateWorkspace& W, const 
   const PeriodicBox& box = neighbours.box();
 #pragma omp parallel
   {
-    std::vector<std::uint32_t> within;  // per thread: a particle's neighbours inside the support
+    SupportScratch within;  // per thread: a particle's neighbours inside the support
 #pragma omp for schedule(static)
     for (std::size_t i = 0; i < n; ++i) {
       const Vec3 vi = P.v[i];
@@ -472,12 +573,22 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
                  const Neighbours& neighbours, WallParticles* walls) {
   const PairConstants K(materials);
   const std::size_t n = P.size();
-  W.p_over_rho2.resize(n);
-  W.volume.resize(n);
+  const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
+  W.record_size = viscous ? RateWorkspace::kRecordS + 6 : RateWorkspace::kRecordS;
+  W.record.resize(W.record_size * n);
   W.viscous_heating.resize(n);
+#pragma omp parallel for schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    W.p_over_rho2[i] = P.p[i] / (P.rho[i] * P.rho[i]);
-    W.volume[i] = P.m[i] / P.rho[i];
+    double* r = W.record.data() + W.record_size * i;
+    r[RateWorkspace::kRecordH] = P.h[i], r[RateWorkspace::kRecordC] = P.c[i], r[RateWorkspace::kRecordRho] = P.rho[i];
+    r[RateWorkspace::kRecordM] = P.m[i];
+    r[RateWorkspace::kRecordPOverRho2] = P.p[i] / (P.rho[i] * P.rho[i]);
+    r[RateWorkspace::kRecordVolume] = P.m[i] / P.rho[i];
+    if (viscous) {
+      const Mat3 S = P.S[i].matrix() / (P.rho[i] * P.rho[i]);
+      const double packed[6] = {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
+      std::copy(packed, packed + 6, r + RateWorkspace::kRecordS);
+    }
   }
   if (walls && walls->empty()) walls = nullptr;
   if (walls) {
@@ -489,15 +600,8 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
       W.wall_volume[w] = B.m[w] / B.rho[w];
     }
   }
-  const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
   const bool periodic = neighbours.box().any();
   if (viscous) {
-    W.S_over_rho2.resize(6 * n);
-    for (std::size_t i = 0; i < n; ++i) {
-      const Mat3 S = P.S[i].matrix() / (P.rho[i] * P.rho[i]);
-      const double packed[6] = {S(0, 0), S(1, 1), S(2, 2), S(0, 1), S(0, 2), S(1, 2)};
-      std::copy(packed, packed + 6, W.S_over_rho2.begin() + 6 * i);
-    }
     if (periodic)
       pair_passes<true, true>(P, K, W, neighbours, walls);
     else

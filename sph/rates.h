@@ -18,11 +18,15 @@ struct RateCounters {
 };
 
 /// Scratch space of the rate kernel, kept between steps so the pair loop
-/// never allocates: per-particle p/rho^2, m/rho, S/rho^2 and the next S.
+/// never allocates.
 struct RateWorkspace {
-  std::vector<double> p_over_rho2, volume;
-  /// S/rho^2, symmetric, six numbers per particle (xx, yy, zz, xy, xz, yz).
-  std::vector<double> S_over_rho2;
+  /// What a pair reads of its neighbour, one record of `record_size`
+  /// numbers per particle (kRecord* below), side by side so that a
+  /// neighbour's values are loaded from one address: h, c, rho, m, p/rho^2,
+  /// m/rho and, when a material is viscous, S/rho^2 (xx, yy, zz, xy, xz, yz).
+  std::vector<double> record;
+  std::size_t record_size = 0;
+  enum : std::size_t { kRecordH, kRecordC, kRecordRho, kRecordM, kRecordPOverRho2, kRecordVolume, kRecordS };
   std::vector<double> wall_p_over_rho2, wall_volume;  ///< p_w/rho_w^2, m_w/rho_w
   /// Per particle, the artificial viscosity's part of de (W/kg, >= 0):
   /// sum_j m_j Pi_ij v_ij . grad_i W_ij / 2 (and m_w Pi_iw v_iw . g for
