@@ -156,10 +156,14 @@ struct SupportScratch {
 
 #if FOISPH_RATES_AVX512
 /// The support test of same_material_sums (below) eight candidates at a
-/// time: the candidates' positions and smoothing lengths loaded one by one
-/// into 512-bit vectors (hardware gathers are slower on Zen 4), the kept
-/// ones compressed in registers and stored whole (a compressing store to
-/// memory is microcoded and slow on Zen 4). The same arithmetic as the
+/// time: each candidate's position in one load, the eight transposed by
+/// permutes into vectors of x, y and z (hardware gathers of the three are
+/// slower on Zen 4; element-by-element loads took 124 instructions per
+/// eight, most of them addresses and register spills, and the C1 4 mm
+/// bird's impact step 530-560 ns per particle-step against 500-525), the
+/// smoothing lengths gathered (as fast as element loads here), and the
+/// kept ones compressed in registers and stored whole (a compressing store
+/// to memory is microcoded and slow on Zen 4). The same arithmetic as the
 /// scalar test, so the same pairs and separations; the candidates past the
 /// last whole eight (their first index returned in `done`) are left to it.
 /// The scratch needs room for 8 entries past the last one kept.
@@ -170,15 +174,26 @@ inline std::size_t within_support_avx512(const double* X, const double* H, std::
   const std::uint32_t* c = candidates.data();
   std::size_t count = 0, k = 0;
   for (; k + 8 <= candidates.size(); k += 8) {
-    const double *p0 = X + 3 * static_cast<std::size_t>(c[k]), *p1 = X + 3 * static_cast<std::size_t>(c[k + 1]),
-                 *p2 = X + 3 * static_cast<std::size_t>(c[k + 2]), *p3 = X + 3 * static_cast<std::size_t>(c[k + 3]),
-                 *p4 = X + 3 * static_cast<std::size_t>(c[k + 4]), *p5 = X + 3 * static_cast<std::size_t>(c[k + 5]),
-                 *p6 = X + 3 * static_cast<std::size_t>(c[k + 6]), *p7 = X + 3 * static_cast<std::size_t>(c[k + 7]);
-    const __m512d x = _mm512_setr_pd(p0[0], p1[0], p2[0], p3[0], p4[0], p5[0], p6[0], p7[0]);
-    const __m512d y = _mm512_setr_pd(p0[1], p1[1], p2[1], p3[1], p4[1], p5[1], p6[1], p7[1]);
-    const __m512d z = _mm512_setr_pd(p0[2], p1[2], p2[2], p3[2], p4[2], p5[2], p6[2], p7[2]);
-    const __m512d h = _mm512_setr_pd(H[c[k]], H[c[k + 1]], H[c[k + 2]], H[c[k + 3]], H[c[k + 4]], H[c[k + 5]],
-                                     H[c[k + 6]], H[c[k + 7]]);
+    // Each candidate's x, y, z in one masked load (no read past the
+    // array), transposed by permutes into x, y, z of the eight.
+    const auto xyz = [&](std::size_t l) {
+      return _mm256_maskz_loadu_pd(0x7, X + 3 * static_cast<std::size_t>(c[k + l]));
+    };
+    const auto two = [&](std::size_t l) {
+      return _mm512_shuffle_f64x2(_mm512_zextpd256_pd512(xyz(l)), _mm512_zextpd256_pd512(xyz(l + 1)), 0x44);
+    };
+    const __m512d q01 = two(0), q23 = two(2), q45 = two(4), q67 = two(6);
+    const __m512i xy_of_four = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13),
+                  z_of_four = _mm512_setr_epi64(2, 6, 10, 14, 2, 6, 10, 14);
+    const __m512i low = _mm512_setr_epi64(0, 1, 2, 3, 8, 9, 10, 11),
+                  high = _mm512_setr_epi64(4, 5, 6, 7, 12, 13, 14, 15);
+    const __m512d xy03 = _mm512_permutex2var_pd(q01, xy_of_four, q23),
+                  xy47 = _mm512_permutex2var_pd(q45, xy_of_four, q67);
+    const __m512d z03 = _mm512_permutex2var_pd(q01, z_of_four, q23), z47 = _mm512_permutex2var_pd(q45, z_of_four, q67);
+    const __m512d x = _mm512_permutex2var_pd(xy03, low, xy47), y = _mm512_permutex2var_pd(xy03, high, xy47);
+    const __m512d z = _mm512_permutex2var_pd(z03, low, z47);
+    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + k));
+    const __m512d h = _mm512_mask_i32gather_pd(_mm512_setzero_pd(), 0xFF, j, H, 8);
     const __m512d dx = _mm512_sub_pd(px, x), dy = _mm512_sub_pd(py, y), dz = _mm512_sub_pd(pz, z);
     const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dx, dx, _mm512_mul_pd(dy, dy)));
     // support = kSupport * 0.5 * (h_i + h_j) = h_i + h_j exactly.
@@ -186,7 +201,6 @@ inline std::size_t within_support_avx512(const double* X, const double* H, std::
     const __m512d support = _mm512_add_pd(ph, h);
     const __mmask8 keep = _mm512_cmp_pd_mask(r2, _mm512_mul_pd(support, support), _CMP_LT_OQ) &
                           _mm512_cmp_pd_mask(r2, _mm512_setzero_pd(), _CMP_GT_OQ);
-    const __m256i j = _mm256_loadu_si256(reinterpret_cast<const __m256i*>(c + k));
     _mm256_storeu_si256(reinterpret_cast<__m256i*>(out.j.data() + count), _mm256_maskz_compress_epi32(keep, j));
     _mm512_storeu_pd(out.dx.data() + count, _mm512_maskz_compress_pd(keep, dx));
     _mm512_storeu_pd(out.dy.data() + count, _mm512_maskz_compress_pd(keep, dy));
