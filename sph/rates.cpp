@@ -156,8 +156,8 @@ struct SupportScratch {
 
 #if FOISPH_RATES_AVX512
 /// The support test of same_material_sums (below) eight candidates at a
-/// time: each candidate's position in one load, the eight transposed by
-/// permutes into vectors of x, y and z (hardware gathers of the three are
+/// time: each candidate's position in one masked load, the eight permuted
+/// into vectors of x, y and z (hardware gathers of the three are
 /// slower on Zen 4; element-by-element loads took 124 instructions per
 /// eight, most of them addresses and register spills, and the C1 4 mm
 /// bird's impact step 530-560 ns per particle-step against 500-525), the
@@ -174,13 +174,13 @@ inline std::size_t within_support_avx512(const double* X, const double* H, std::
   const std::uint32_t* c = candidates.data();
   std::size_t count = 0, k = 0;
   for (; k + 8 <= candidates.size(); k += 8) {
-    // Each candidate's x, y, z in one masked load (no read past the
-    // array), transposed by permutes into x, y, z of the eight.
-    const auto xyz = [&](std::size_t l) {
-      return _mm256_maskz_loadu_pd(0x7, X + 3 * static_cast<std::size_t>(c[k + l]));
-    };
+    // Two candidates per vector: x, y, z of the first in lanes 0-2, of the
+    // second in lanes 4-6 (masked loads: the lanes left out are not read,
+    // so nothing past the array is), then permuted into x, y, z of the eight.
     const auto two = [&](std::size_t l) {
-      return _mm512_shuffle_f64x2(_mm512_zextpd256_pd512(xyz(l)), _mm512_zextpd256_pd512(xyz(l + 1)), 0x44);
+      const double* first = X + 3 * static_cast<std::size_t>(c[k + l]);
+      const double* second = X + 3 * static_cast<std::size_t>(c[k + l + 1]);
+      return _mm512_mask_loadu_pd(_mm512_maskz_loadu_pd(0x07, first), 0x70, second - 4);
     };
     const __m512d q01 = two(0), q23 = two(2), q45 = two(4), q67 = two(6);
     const __m512i xy_of_four = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13),
@@ -228,6 +228,21 @@ inline Lanes sqrt_lanes(Lanes x) {
   for (int l = 0; l < 4; ++l) x[l] = std::sqrt(x[l]);
   return x;
 }
+/// Four numbers each from four addresses, as four Lanes: out[f][l] = p[l][f]
+/// (one load per address and eight shuffles, not sixteen element loads).
+inline void transpose_lanes(const double* const p[4], Lanes out[4]) {
+  using Index = long long __attribute__((vector_size(4 * sizeof(long long))));
+  const Lanes r0 = load_lanes(p[0]), r1 = load_lanes(p[1]), r2 = load_lanes(p[2]), r3 = load_lanes(p[3]);
+  const Lanes even01 = __builtin_shuffle(r0, r1, Index{0, 4, 2, 6}),
+              odd01 = __builtin_shuffle(r0, r1, Index{1, 5, 3, 7});
+  const Lanes even23 = __builtin_shuffle(r2, r3, Index{0, 4, 2, 6}),
+              odd23 = __builtin_shuffle(r2, r3, Index{1, 5, 3, 7});
+  out[0] = __builtin_shuffle(even01, even23, Index{0, 1, 4, 5});
+  out[1] = __builtin_shuffle(odd01, odd23, Index{0, 1, 4, 5});
+  out[2] = __builtin_shuffle(even01, even23, Index{2, 3, 6, 7});
+  out[3] = __builtin_shuffle(odd01, odd23, Index{2, 3, 6, 7});
+}
+
 /// The lanes' sum in a fixed order.
 inline double sum_lanes(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
 
@@ -240,15 +255,12 @@ inline double sum_lanes(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
 /// padding's lanes with a zero kernel gradient, so they add zeros. A
 /// neighbour's values come from its record (RateWorkspace::record: one
 /// address per neighbour, not one per array; with an index per array the
-/// loop spent a third of its instructions on addresses and spills) and its
-/// velocity. Profile (C1 4 mm bird, impact phase, one core): the masked
-/// lanes of candidates outside the support cost as much as the pairs
-/// themselves, hence the compaction; 256-bit vectors beat 512-bit ones on
-/// the Zen 3/4 cores this was measured on. The sums add in a fixed order
-/// for a given neighbour list (lane k mod 4, then the lanes in a fixed
-/// order), so the result does not depend on the thread count; it differs
-/// from the one-pair-at-a-time order of mixed_material_sums by rounding
-/// only.
+/// loop spent a third of its instructions on addresses and spills), read
+/// as groups of four numbers and transposed into lanes, and its velocity. Profile (C1 4 mm bird, impact phase, one
+/// core): the masked lanes of candidates outside the support cost as much as the pairs themselves, hence the
+/// compaction; 256-bit vectors beat 512-bit ones on the Zen 3/4 cores this was measured on. The sums add in a fixed
+/// order for a given neighbour list (lane k mod 4, then the lanes in a fixed order), so the result does not depend on
+/// the thread count; it differs from the one-pair-at-a-time order of mixed_material_sums by rounding only.
 template <bool Viscous, bool Periodic>
 inline void same_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
                                const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,
@@ -310,12 +322,21 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const double* r[4] = {rec + stride * nb[k], rec + stride * nb[k + 1], rec + stride * nb[k + 2],
                           rec + stride * nb[k + 3]};
     const double* v[4] = {V + 3 * nb[k], V + 3 * nb[k + 1], V + 3 * nb[k + 2], V + 3 * nb[k + 3]};
-    const auto field = [&r](std::size_t f) { return Lanes{r[0][f], r[1][f], r[2][f], r[3][f]}; };
+    // The record's numbers in groups of four: h, c, rho, m; p/rho^2, m/rho
+    // and (viscous) S/rho^2 xx, yy; S/rho^2 zz, xy, xz, yz.
+    Lanes field[12];
+    transpose_lanes(r, field);
+    const double* r1[4] = {r[0] + 4, r[1] + 4, r[2] + 4, r[3] + 4};
+    transpose_lanes(r1, field + 4);
+    if constexpr (Viscous) {
+      const double* r2[4] = {r[0] + 8, r[1] + 8, r[2] + 8, r[3] + 8};
+      transpose_lanes(r2, field + 8);
+    }
     const Lanes dx = load_lanes(DX + k), dy = load_lanes(DY + k), dz = load_lanes(DZ + k), r2 = load_lanes(R2 + k);
     // The padding's lanes: weight 0 (a copy of a kept pair, so finite).
     const Lanes lane{0.0, 1.0, 2.0, 3.0};
     const Lanes weight = lane + static_cast<double>(k) < static_cast<double>(count) ? Lanes{} + 1.0 : Lanes{};
-    const Lanes h = 0.5 * (hi + field(R::kRecordH));
+    const Lanes h = 0.5 * (hi + field[R::kRecordH]);
     // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
     // (Its four divisions taken from one reciprocal were slower: longer
     // dependency chains.)
@@ -334,20 +355,20 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const Lanes vr = du * dx + dv * dy + dw * dz;
     const Lanes mu = h * (vr < 0.0 ? vr : Lanes{}) / (r2 + 0.01 * h * h);
     const Lanes Pi =
-        (-av_a * (0.5 * (ci + field(R::kRecordC))) * mu + av_b * mu * mu) / (0.5 * (rho_i + field(R::kRecordRho)));
+        (-av_a * (0.5 * (ci + field[R::kRecordC])) * mu + av_b * mu * mu) / (0.5 * (rho_i + field[R::kRecordRho]));
     const Lanes vg = du * gx + dv * gy + dw * gz;
-    const Lanes mj = field(R::kRecordM);
+    const Lanes mj = field[R::kRecordM];
     heating += 0.5 * mj * Pi * vg;
-    const Lanes T = -(pr2_i + field(R::kRecordPOverRho2) + Pi);
+    const Lanes T = -(pr2_i + field[R::kRecordPOverRho2] + Pi);
     Lanes tx = T * gx, ty = T * gy, tz = T * gz;
-    const Lanes vol = field(R::kRecordVolume);
+    const Lanes vol = field[R::kRecordVolume];
     if constexpr (Viscous) {
       // S_j/rho_j^2
-      const Lanes Sxy = sxy + field(R::kRecordS + 3), Sxz = sxz + field(R::kRecordS + 4),
-                  Syz = syz + field(R::kRecordS + 5);
-      tx += (sxx + field(R::kRecordS)) * gx + Sxy * gy + Sxz * gz;
-      ty += Sxy * gx + (syy + field(R::kRecordS + 1)) * gy + Syz * gz;
-      tz += Sxz * gx + Syz * gy + (szz + field(R::kRecordS + 2)) * gz;
+      const Lanes Sxy = sxy + field[R::kRecordS + 3], Sxz = sxz + field[R::kRecordS + 4],
+                  Syz = syz + field[R::kRecordS + 5];
+      tx += (sxx + field[R::kRecordS]) * gx + Sxy * gy + Sxz * gz;
+      ty += Sxy * gx + (syy + field[R::kRecordS + 1]) * gy + Syz * gz;
+      tz += Sxz * gx + Syz * gy + (szz + field[R::kRecordS + 2]) * gz;
       // D -= vol sym(dv grad^T): only the symmetric part enters S and drho.
       Dxx -= vol * du * gx, Dyy -= vol * dv * gy, Dzz -= vol * dw * gz;
       Dxy -= 0.5 * vol * (du * gy + dv * gx);
@@ -588,7 +609,7 @@ void run_kernels(ParticleSet& P, const std::vector<Material>& materials, RateWor
   const PairConstants K(materials);
   const std::size_t n = P.size();
   const bool viscous = std::any_of(materials.begin(), materials.end(), [](const Material& m) { return m.viscous(); });
-  W.record_size = viscous ? RateWorkspace::kRecordS + 6 : RateWorkspace::kRecordS;
+  W.record_size = viscous ? RateWorkspace::kRecordS + 6 : RateWorkspace::kRecordS + 2;  // whole fours
   W.record.resize(W.record_size * n);
   W.viscous_heating.resize(n);
 #pragma omp parallel for schedule(static)

@@ -22,8 +22,10 @@ struct RateCounters {
 struct RateWorkspace {
   /// What a pair reads of its neighbour, one record of `record_size`
   /// numbers per particle (kRecord* below), side by side so that a
-  /// neighbour's values are loaded from one address: h, c, rho, m, p/rho^2,
-  /// m/rho and, when a material is viscous, S/rho^2 (xx, yy, zz, xy, xz, yz).
+  /// neighbour's values are loaded from one address, in groups of four: h,
+  /// c, rho, m; p/rho^2, m/rho and, when a material is viscous, S/rho^2 xx,
+  /// yy; S/rho^2 zz, xy, xz, yz (without viscosity the second group ends in
+  /// two unused numbers).
   std::vector<double> record;
   std::size_t record_size = 0;
   enum : std::size_t { kRecordH, kRecordC, kRecordRho, kRecordM, kRecordPOverRho2, kRecordVolume, kRecordS };
