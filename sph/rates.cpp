@@ -250,9 +250,11 @@ inline double sum_lanes(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
 /// of its own material, written for SIMD. First the candidates inside the
 /// support are compacted into `within` with their separations (eight at a
 /// time with AVX-512, else one scalar pass with no branch per candidate: a
-/// store and a conditional count), and padded to whole fours with copies
-/// of a kept pair; then the pairs are evaluated four at a time (Lanes), the
-/// padding's lanes with a zero kernel gradient, so they add zeros. A
+/// store and a conditional count), and padded to whole fours with a kept
+/// pair's neighbour and distance but a zero separation vector; then the
+/// pairs are evaluated four at a time (Lanes). The padding's lanes have a
+/// finite gradient factor and a zero separation, so a zero kernel gradient,
+/// and every term of the sums is a multiple of it: they add zeros. A
 /// neighbour's values come from its record (RateWorkspace::record: one
 /// address per neighbour, not one per array; with an index per array the
 /// loop spent a third of its instructions on addresses and spills), read
@@ -313,8 +315,7 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     count += (r2 < support * support) & (r2 > 0.0);
   }
   const std::size_t padded = (count + 3) & ~std::size_t{3};
-  for (std::size_t k = count; k < padded; ++k)
-    nb[k] = nb[0], DX[k] = DX[0], DY[k] = DY[0], DZ[k] = DZ[0], R2[k] = R2[0];
+  for (std::size_t k = count; k < padded; ++k) nb[k] = nb[0], DX[k] = DY[k] = DZ[k] = 0.0, R2[k] = R2[0];
   Lanes ax{}, ay{}, az{}, de{}, div{}, heating{};
   // The symmetric part D of the velocity gradient: all the stress update uses.
   Lanes Dxx{}, Dyy{}, Dzz{}, Dxy{}, Dxz{}, Dyz{};
@@ -333,9 +334,6 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
       transpose_lanes(r2, field + 8);
     }
     const Lanes dx = load_lanes(DX + k), dy = load_lanes(DY + k), dz = load_lanes(DZ + k), r2 = load_lanes(R2 + k);
-    // The padding's lanes: weight 0 (a copy of a kept pair, so finite).
-    const Lanes lane{0.0, 1.0, 2.0, 3.0};
-    const Lanes weight = lane + static_cast<double>(k) < static_cast<double>(count) ? Lanes{} + 1.0 : Lanes{};
     const Lanes h = 0.5 * (hi + field[R::kRecordH]);
     // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
     // (Its four divisions taken from one reciprocal were slower: longer
@@ -346,7 +344,7 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const Lanes t = 2.0 - q;
     const Lanes s = kNorm * (inv_h * inv_h) * (inv_h * inv_h);
     const Lanes dwdr = q < 1.0 ? s * (-3.0 * q + 2.25 * q * q) : s * (-0.75 * t * t);
-    const Lanes f = weight * (dwdr / rr);
+    const Lanes f = dwdr / rr;
     const Lanes gx = f * dx, gy = f * dy, gz = f * dz;
     const Lanes du = ui - Lanes{v[0][0], v[1][0], v[2][0], v[3][0]};
     const Lanes dv = vi - Lanes{v[0][1], v[1][1], v[2][1], v[3][1]};
@@ -358,7 +356,7 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
         (-av_a * (0.5 * (ci + field[R::kRecordC])) * mu + av_b * mu * mu) / (0.5 * (rho_i + field[R::kRecordRho]));
     const Lanes vg = du * gx + dv * gy + dw * gz;
     const Lanes mj = field[R::kRecordM];
-    heating += 0.5 * mj * Pi * vg;
+    heating += mj * Pi * vg;  // heating, de and the off-diagonal D are halved once, at the end
     const Lanes T = -(pr2_i + field[R::kRecordPOverRho2] + Pi);
     Lanes tx = T * gx, ty = T * gy, tz = T * gz;
     const Lanes vol = field[R::kRecordVolume];
@@ -369,21 +367,23 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
       tx += (sxx + field[R::kRecordS]) * gx + Sxy * gy + Sxz * gz;
       ty += Sxy * gx + (syy + field[R::kRecordS + 1]) * gy + Syz * gz;
       tz += Sxz * gx + Syz * gy + (szz + field[R::kRecordS + 2]) * gz;
-      // D -= vol sym(dv grad^T): only the symmetric part enters S and drho.
+      // D -= vol sym(dv grad^T) (off-diagonal: twice it until the end): only
+      // the symmetric part enters S and drho.
       Dxx -= vol * du * gx, Dyy -= vol * dv * gy, Dzz -= vol * dw * gz;
-      Dxy -= 0.5 * vol * (du * gy + dv * gx);
-      Dxz -= 0.5 * vol * (du * gz + dw * gx);
-      Dyz -= 0.5 * vol * (dv * gz + dw * gy);
+      Dxy -= vol * (du * gy + dv * gx);
+      Dxz -= vol * (du * gz + dw * gx);
+      Dyz -= vol * (dv * gz + dw * gy);
     } else {
       div += vol * vg;
     }
     ax += mj * tx, ay += mj * ty, az += mj * tz;
-    de -= 0.5 * mj * (du * tx + dv * ty + dw * tz);
+    de -= mj * (du * tx + dv * ty + dw * tz);
   }
+  // Halving is exact: these are the sums of the halved terms, bit for bit.
   out.acc = Vec3(sum_lanes(ax), sum_lanes(ay), sum_lanes(az));
-  out.de = sum_lanes(de), out.div = sum_lanes(div), out.heating = sum_lanes(heating);
+  out.de = 0.5 * sum_lanes(de), out.div = sum_lanes(div), out.heating = 0.5 * sum_lanes(heating);
   if constexpr (Viscous) {
-    const double xy = sum_lanes(Dxy), xz = sum_lanes(Dxz), yz = sum_lanes(Dyz);
+    const double xy = 0.5 * sum_lanes(Dxy), xz = 0.5 * sum_lanes(Dxz), yz = 0.5 * sum_lanes(Dyz);
     out.L << sum_lanes(Dxx), xy, xz, xy, sum_lanes(Dyy), yz, xz, yz, sum_lanes(Dzz);
   }
 }
