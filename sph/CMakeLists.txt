@@ -17,6 +17,6 @@ target_link_libraries(foisph_sph PUBLIC foisph_eos Eigen3::Eigen OpenMP::OpenMP_
 add_library(foisph_sph_keys scene_keys.cpp)
 target_link_libraries(foisph_sph_keys PUBLIC foisph_eos_keys foisph_schema)
 # The pair loop's sqrt must not set errno (nothing reads it): with errno a
-# square root is a library call behind a branch, and the loop does not
-# vectorise (sph/rates.cpp same_material_sums).
+# square root is a library call behind a branch, not one vector instruction
+# for the four lanes (sph/rates.cpp same_material_sums).
 set_source_files_properties(rates.cpp PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-mprefer-vector-width=256")

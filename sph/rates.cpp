@@ -258,11 +258,14 @@ inline double sum_lanes(Lanes x) { return (x[0] + x[1]) + (x[2] + x[3]); }
 /// neighbour's values come from its record (RateWorkspace::record: one
 /// address per neighbour, not one per array; with an index per array the
 /// loop spent a third of its instructions on addresses and spills), read
-/// as groups of four numbers and transposed into lanes, and its velocity. Profile (C1 4 mm bird, impact phase, one
-/// core): the masked lanes of candidates outside the support cost as much as the pairs themselves, hence the
-/// compaction; 256-bit vectors beat 512-bit ones on the Zen 3/4 cores this was measured on. The sums add in a fixed
-/// order for a given neighbour list (lane k mod 4, then the lanes in a fixed order), so the result does not depend on
-/// the thread count; it differs from the one-pair-at-a-time order of mixed_material_sums by rounding only.
+/// as groups of four numbers and transposed into lanes, and its velocity.
+/// Profile (C1 4 mm bird, impact phase, one core): the masked lanes of
+/// candidates outside the support cost as much as the pairs themselves,
+/// hence the compaction; 256-bit vectors beat 512-bit ones on the Zen 3/4
+/// cores this was measured on. The sums add in a fixed order for a given
+/// neighbour list (lane k mod 4, then the lanes in a fixed order), so the
+/// result does not depend on the thread count; it differs from the
+/// one-pair-at-a-time order of mixed_material_sums by rounding only.
 template <bool Viscous, bool Periodic>
 inline void same_material_sums(const ParticleSet& P, const PairConstants& K, const RateWorkspace& W,
                                const PeriodicBox& box, std::size_t i, std::span<const std::uint32_t> candidates,

@@ -13,7 +13,10 @@
 // order; the neighbour list reorders its particles, so fields are compared
 // by id. Tolerance per field: |neighbour - brute| <= 1e-12 x max |brute|
 // over the particles (the two loops add the same terms in a different
-// order: rounding only).
+// order: rounding only). The same comparison on a sparse random cloud
+// (about 2.9 neighbours in the support per particle, many with none to
+// seven) covers the pair loop's padding to whole fours and its support
+// test's tail.
 // Conservation (reference: exact pairwise antisymmetry of the SPH sums):
 // sum_i m_i a_i = 0 and sum_i m_i (v_i . a_i + de_i) = 0 to 1e-10 of
 // sum_i m_i |a_i| and sum_i m_i (|v_i . a_i| + |de_i|).
@@ -134,9 +137,8 @@ ConservationSums conservation_sums(const ParticleSet& P) {
 /// With periodic axes the converging flow is cut at the faces (particles
 /// there separate from their images), so the compression checks apply
 /// only without them.
-RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed,
-                                      const PeriodicBox& box = {}) {
-  ParticleSet reference = make_particles(materials, seed);
+RateCounters compare_with_brute_force(const std::vector<Material>& materials, ParticleSet reference,
+                                      const PeriodicBox& box = {}, bool converging = true) {
   ParticleSet P = reference;
   compute_rates_brute_force(reference, materials, box);
 
@@ -199,11 +201,16 @@ RateCounters compare_with_brute_force(const std::vector<Material>& materials, st
     compressing += P.drho[k] > 0.0;
     heating += P.m[k] * P.de[k];
   }
-  if (!box.any()) {
+  if (converging && !box.any()) {
     EXPECT_GT(compressing, 9 * n / 10);
     EXPECT_GT(heating, 0.0);
   }
   return counters;
+}
+
+RateCounters compare_with_brute_force(const std::vector<Material>& materials, std::uint64_t seed,
+                                      const PeriodicBox& box = {}) {
+  return compare_with_brute_force(materials, make_particles(materials, seed), box);
 }
 
 TEST(Rates, NeighbourListMatchesBruteForceViscous) {
@@ -237,6 +244,32 @@ TEST(Rates, NeighbourListMatchesBruteForceTwoMaterials) {
   EXPECT_EQ(compare_with_brute_force(viscous_pair, 13).viscous_passes, 1u);
   const std::vector<Material> inviscid_pair{water_like(0.0, 1.0, 2.0), water_like(0.0, 2.5, 0.5)};
   EXPECT_EQ(compare_with_brute_force(inviscid_pair, 14).inviscid_passes, 1u);
+}
+
+// A sparse cloud: 400 particles at random in a 20 mm cube, support radius
+// 2.4 mm, so about 2.9 neighbours in the support on average and many with
+// none to seven: the pair loop's padding to whole fours of pairs (and its
+// support test's tail past the last whole eight candidates) on every count.
+TEST(Rates, SparseCloudMatchesBruteForce) {
+  for (const double viscosity : {0.0, 4e-3}) {
+    const std::vector<Material> materials{water_like(viscosity)};
+    ParticleSet P;
+    P.resize(400, viscosity > 0.0, false);
+    std::mt19937_64 rng(21);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    for (std::size_t i = 0; i < P.size(); ++i) {
+      P.x[i] = 10e-3 * Vec3(u(rng), u(rng), u(rng));
+      P.v[i] = 20.0 * Vec3(u(rng), u(rng), u(rng));
+      P.m[i] = 7.2e-6 * (1.0 + 0.05 * u(rng));
+      P.rho[i] = 900.0 * (1.0 + 0.01 * u(rng));
+      P.h[i] = P.h0[i] = 1.2e-3;
+      P.e[i] = 50.0 * (1.0 + u(rng));
+      P.id[i] = static_cast<std::uint32_t>(i);
+    }
+    EosCounters eos_counters;
+    update_pressure(P, materials, eos_counters);
+    compare_with_brute_force(materials, P, {}, false);
+  }
 }
 
 TEST(Rates, ViscousStressIsTheNewtonianDeviator) {
