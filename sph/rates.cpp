@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <numeric>
 #include <stdexcept>
 #include <type_traits>
@@ -180,7 +181,11 @@ inline std::size_t within_support_avx512(const double* X, const double* H, std::
     const auto two = [&](std::size_t l) {
       const double* first = X + 3 * static_cast<std::size_t>(c[k + l]);
       const double* second = X + 3 * static_cast<std::size_t>(c[k + l + 1]);
-      return _mm512_mask_loadu_pd(_mm512_maskz_loadu_pd(0x07, first), 0x70, second - 4);
+      // A load four doubles before `second` puts second[0..2] in lanes
+      // 4-6; its lanes 0-3 are masked, not read (the address, taken as an
+      // integer, may lie before X).
+      const auto* base = reinterpret_cast<const double*>(reinterpret_cast<std::uintptr_t>(second) - 4 * sizeof(double));
+      return _mm512_mask_loadu_pd(_mm512_maskz_loadu_pd(0x07, first), 0x70, base);
     };
     const __m512d q01 = two(0), q23 = two(2), q45 = two(4), q67 = two(6);
     const __m512i xy_of_four = _mm512_setr_epi64(0, 4, 8, 12, 1, 5, 9, 13),
