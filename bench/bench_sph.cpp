@@ -98,9 +98,15 @@ void BM_FanShellStep(benchmark::State& state) {
 
 }  // namespace
 
-BENCHMARK(BM_C1Step)->Args({80, 1})->Args({80, 2})->Args({40, 1})->Args({40, 2})->Unit(benchmark::kMillisecond);
+// A fixed count of steps from 0.1 ms: every run, and every build compared,
+// times the same stretch of the impact (with a minimum time instead, a
+// faster build runs further into the impact, where a particle has more
+// neighbours, and each repetition a different stretch).
+constexpr benchmark::IterationCount kC1Steps = 100;
+BENCHMARK(BM_C1Step)->Args({80, 1})->Args({80, 2})->Args({40, 1})->Args({40, 2})->Iterations(kC1Steps)->Unit(
+    benchmark::kMillisecond);
 // The cost of a step against the particle count (5.4k to 820k), one thread.
-BENCHMARK(BM_C1Step)->Args({20, 1})->Args({15, 1})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_C1Step)->Args({20, 1})->Args({15, 1})->Iterations(kC1Steps)->Unit(benchmark::kMillisecond);
 // Shell benchmarks: (threads, elastic fast path).
 BENCHMARK(BM_ShellStep)->Args({1, 1})->Args({2, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FanShellStep)->Args({1, 1})->Args({2, 1})->Args({1, 0})->Args({2, 0})->Unit(benchmark::kMillisecond);

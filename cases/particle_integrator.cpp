@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sph/cube_root.h"
 #include "sph/kernel.h"
 
 namespace foisph::cases {
@@ -113,13 +114,22 @@ void ParticleIntegrator::update_smoothing_lengths(sph::ParticleSet& P,
   // m/rho overstate the divergence the next rates see by f, and the density
   // collapses (a 1 atm gas box in vacuum: 1e-20 kg/m^3 at its edges after
   // 44 us, then a guard trips). Liquids and solids never come near the floor.
+  // The cube root's argument bounded first to a range that holds
+  // [lo^3, hi^3] with room for rounding: a ratio outside is clamped to the
+  // same bound, and the root needs no branch for extreme arguments (NaN
+  // stays NaN).
   const double lo = h_min_ratio_, hi = h_max_ratio_;
+  const double x_min = std::max(0.5 * lo * lo * lo, 0x1p-600), x_max = 2.0 * hi * hi * hi;
   const std::size_t n = P.size();
-#pragma omp parallel for schedule(static)
+  const sph::Material* material = materials.data();
+  const std::uint16_t* material_of = P.material.data();
+  const double *m = P.m.data(), *h0 = P.h0.data();
+  double *rho = P.rho.data(), *h = P.h.data();
+#pragma omp parallel for simd schedule(static)
   for (std::size_t i = 0; i < n; ++i) {
-    P.rho[i] = std::max(P.rho[i], P.m[i] * sph::Kernel3D::value(0.0, hi * P.h0[i]));
-    const double ratio = std::cbrt(materials[P.material[i]].rho0 / P.rho[i]);
-    P.h[i] = P.h0[i] * std::clamp(ratio, lo, hi);
+    rho[i] = std::max(rho[i], m[i] * sph::Kernel3D::value(0.0, hi * h0[i]));
+    const double x = std::clamp(material[material_of[i]].rho0 / rho[i], x_min, x_max);
+    h[i] = h0[i] * std::clamp(sph::cube_root_in_range(x), lo, hi);
   }
 }
 

@@ -344,24 +344,29 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     const Lanes dx = load_lanes(DX + k), dy = load_lanes(DY + k), dz = load_lanes(DZ + k), r2 = load_lanes(R2 + k);
     const Lanes h = 0.5 * (hi + field[R::kRecordH]);
     // Kernel3D::derivative(r, h) / r, both pieces evaluated and one kept.
-    // (Its four divisions taken from one reciprocal were slower: longer
-    // dependency chains.)
+    // The four reciprocals are of numbers known at the top of the
+    // iteration, so the divisions run beside the square root and the loads
+    // instead of one after another on the path to the sums (dividing at the
+    // point of use: 3-6% slower on the C1 4 mm impact step; all four from
+    // one reciprocal: slower still, a longer chain).
     const Lanes rr = sqrt_lanes(r2);
     const Lanes inv_h = 1.0 / h;
+    const Lanes inv_rr = 1.0 / rr;
+    const Lanes inv_d = 1.0 / (r2 + 0.01 * h * h);
+    const Lanes inv_rho = 2.0 / (rho_i + field[R::kRecordRho]);
     const Lanes q = rr * inv_h;
     const Lanes t = 2.0 - q;
     const Lanes s = kNorm * (inv_h * inv_h) * (inv_h * inv_h);
     const Lanes dwdr = q < 1.0 ? s * (-3.0 * q + 2.25 * q * q) : s * (-0.75 * t * t);
-    const Lanes f = dwdr / rr;
+    const Lanes f = dwdr * inv_rr;
     const Lanes gx = f * dx, gy = f * dy, gz = f * dz;
     const Lanes du = ui - Lanes{v[0][0], v[1][0], v[2][0], v[3][0]};
     const Lanes dv = vi - Lanes{v[0][1], v[1][1], v[2][1], v[3][1]};
     const Lanes dw = wi - Lanes{v[0][2], v[1][2], v[2][2], v[3][2]};
     // Monaghan (Eq. 54): mu = 0, so Pi = 0, for separating pairs.
     const Lanes vr = du * dx + dv * dy + dw * dz;
-    const Lanes mu = h * (vr < 0.0 ? vr : Lanes{}) / (r2 + 0.01 * h * h);
-    const Lanes Pi =
-        (-av_a * (0.5 * (ci + field[R::kRecordC])) * mu + av_b * mu * mu) / (0.5 * (rho_i + field[R::kRecordRho]));
+    const Lanes mu = h * (vr < 0.0 ? vr : Lanes{}) * inv_d;
+    const Lanes Pi = (-av_a * (0.5 * (ci + field[R::kRecordC])) * mu + av_b * mu * mu) * inv_rho;
     const Lanes vg = du * gx + dv * gy + dw * gz;
     const Lanes mj = field[R::kRecordM];
     heating += mj * Pi * vg;  // heating, de and the off-diagonal D are halved once, at the end
