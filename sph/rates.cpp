@@ -334,12 +334,9 @@ inline void same_material_sums(const ParticleSet& P, const PairConstants& K, con
     // The record's numbers in groups of four: h, c, rho, m; p/rho^2, m/rho
     // and (viscous) S/rho^2 xx, yy; S/rho^2 zz, xy, xz, yz.
     Lanes field[12];
-    transpose_lanes(r, field);
-    const double* r1[4] = {r[0] + 4, r[1] + 4, r[2] + 4, r[3] + 4};
-    transpose_lanes(r1, field + 4);
-    if constexpr (Viscous) {
-      const double* r2[4] = {r[0] + 8, r[1] + 8, r[2] + 8, r[3] + 8};
-      transpose_lanes(r2, field + 8);
+    for (std::size_t g = 0; g < (Viscous ? 3 : 2); ++g) {
+      const double* group[4] = {r[0] + 4 * g, r[1] + 4 * g, r[2] + 4 * g, r[3] + 4 * g};
+      transpose_lanes(group, field + 4 * g);
     }
     const Lanes dx = load_lanes(DX + k), dy = load_lanes(DY + k), dz = load_lanes(DZ + k), r2 = load_lanes(R2 + k);
     const Lanes h = 0.5 * (hi + field[R::kRecordH]);
