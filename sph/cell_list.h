@@ -67,6 +67,13 @@ class CellList {
       }
   }
 
+  /// The cell whose neighbourhood for_each_candidate_range visits for xi:
+  /// positions with the same cell index have the same candidates.
+  std::size_t cell_index(const Eigen::Vector3d& xi) const {
+    const Eigen::Array3i c = cell_coords(xi);
+    return linear_index(c.x(), c.y(), c.z());
+  }
+
   double cell_size() const { return cell_size_; }
   std::size_t n_cells() const { return cell_start_.empty() ? 0 : cell_start_.size() - 1; }
 

@@ -62,20 +62,25 @@ void NeighbourList::restore(const ParticleSet& particles, double skin, const std
 }
 
 namespace {
+/// Queries that share their candidates, tested together (at most).
+constexpr std::size_t kMaxGroup = 8;
+
 #if FOISPH_LIST_AVX512
-/// The points from[begin..end) within sqrt(radius2) of xi (j != skip),
-/// appended in increasing index to dst, eight candidates per pass: the
+/// For each of the queries xq[0..nq) (nq <= kMaxGroup), the points
+/// from[begin..end) within sqrt(radius2) of it (j != skip[q]), appended in
+/// increasing index to dst[q] from n[q] on, eight candidates per pass: the
 /// range's positions are consecutive in memory (x, y, z interleaved), so
-/// three loads and two permutes per axis give eight distances with no
-/// gather, and the indices within the radius are compressed into one store.
-/// dst needs room for 8 entries past the last one written. Returns the
-/// number appended. The same test as the scalar loop (|from[j] - xi|^2 <
-/// radius2); only how its sum of squares rounds may differ, which moves
-/// nothing: a pair at the list radius lies outside every kernel support.
-std::size_t within_range_avx512(const double* from, std::uint32_t begin, std::uint32_t end, const Vec3& xi,
-                                double radius2, std::uint32_t skip, std::uint32_t* dst) {
+/// three loads and two permutes per axis give eight candidates' x, y and z
+/// with no gather, once for all the queries (the points of one cell, which
+/// share their candidates), and the indices within the radius are
+/// compressed into one store per query. Each dst[q] needs room for 8
+/// entries past the last one written. The same test as the scalar loop
+/// (|from[j] - xi|^2 < radius2); only how its sum of squares rounds may
+/// differ, which moves nothing: a pair at the list radius lies outside
+/// every kernel support.
+void within_range_avx512(const double* from, std::uint32_t begin, std::uint32_t end, const Vec3* xq, int nq,
+                         double radius2, const std::uint32_t* skip, std::uint32_t* const* dst, std::size_t* n) {
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are read as packed x, y, z");
-  const __m512d px = _mm512_set1_pd(xi.x()), py = _mm512_set1_pd(xi.y()), pz = _mm512_set1_pd(xi.z());
   const __m512d r2max = _mm512_set1_pd(radius2);
   // Lanes of x, y, z in the first two loads (a, b: doubles 0..15), then in
   // the third (c: doubles 16..23, selected as 8..15 of the second permute).
@@ -83,8 +88,6 @@ std::size_t within_range_avx512(const double* from, std::uint32_t begin, std::ui
   const __m512i ab_y = _mm512_setr_epi64(1, 4, 7, 10, 13, 0, 0, 0), c_y = _mm512_setr_epi64(0, 1, 2, 3, 4, 8, 11, 14);
   const __m512i ab_z = _mm512_setr_epi64(2, 5, 8, 11, 14, 0, 0, 0), c_z = _mm512_setr_epi64(0, 1, 2, 3, 4, 9, 12, 15);
   const __m256i lane = _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7);
-  const __m256i skip8 = _mm256_set1_epi32(static_cast<int>(skip));
-  std::size_t n = 0;
   for (std::uint32_t k = begin; k < end; k += 8) {
     const std::uint32_t left = std::min<std::uint32_t>(8, end - k);
     const double* p = from + 3 * static_cast<std::size_t>(k);
@@ -97,18 +100,21 @@ std::size_t within_range_avx512(const double* from, std::uint32_t begin, std::ui
     const __m512d x = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_x, b), c_x, c);
     const __m512d y = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_y, b), c_y, c);
     const __m512d z = _mm512_permutex2var_pd(_mm512_permutex2var_pd(a, ab_z, b), c_z, c);
-    const __m512d dx = _mm512_sub_pd(x, px), dy = _mm512_sub_pd(y, py), dz = _mm512_sub_pd(z, pz);
-    const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
     const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     const __mmask8 valid = static_cast<__mmask8>((1u << left) - 1);
-    const __mmask8 keep = _mm512_mask_cmp_pd_mask(valid, r2, r2max, _CMP_LT_OQ) &
-                          static_cast<__mmask8>(~_mm256_cmpeq_epi32_mask(idx, skip8));
-    // Compress in a register and store whole: a compressing store to
-    // memory is microcoded and slow on Zen 4.
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst + n), _mm256_maskz_compress_epi32(keep, idx));
-    n += static_cast<std::size_t>(__builtin_popcount(keep));
+    for (int q = 0; q < nq; ++q) {
+      const __m512d dx = _mm512_sub_pd(x, _mm512_set1_pd(xq[q].x())), dy = _mm512_sub_pd(y, _mm512_set1_pd(xq[q].y())),
+                    dz = _mm512_sub_pd(z, _mm512_set1_pd(xq[q].z()));
+      const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
+      const __mmask8 keep =
+          _mm512_mask_cmp_pd_mask(valid, r2, r2max, _CMP_LT_OQ) &
+          static_cast<__mmask8>(~_mm256_cmpeq_epi32_mask(idx, _mm256_set1_epi32(static_cast<int>(skip[q]))));
+      // Compress in a register and store whole: a compressing store to
+      // memory is microcoded and slow on Zen 4.
+      _mm256_storeu_si256(reinterpret_cast<__m256i*>(dst[q] + n[q]), _mm256_maskz_compress_epi32(keep, idx));
+      n[q] += static_cast<std::size_t>(__builtin_popcount(keep));
+    }
   }
-  return n;
 }
 #endif
 
@@ -152,19 +158,35 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
 #pragma omp for schedule(dynamic, 4)
     for (std::size_t b = 0; b < n_blocks; ++b) {
       block.clear();
-      for (std::size_t i = b * kBlock; i < std::min(n, (b + 1) * kBlock); ++i) {
+      const std::size_t last = std::min(n, (b + 1) * kBlock);
+      for (std::size_t i = b * kBlock; i < last;) {
+        // A group of consecutive queries in one cell (one query without
+        // the vector filter): they have the same candidates.
+        std::size_t group = 1;
+#if FOISPH_LIST_AVX512
+        if (in_memory_order) {
+          const std::size_t cell = cells.cell_index(queries[i]);
+          while (group < kMaxGroup && i + group < last && cells.cell_index(queries[i + group]) == cell) ++group;
+        }
+#endif
         const Vec3 xi = queries[i];
         std::size_t n_candidates = 0;
         cells.for_each_candidate_range(xi,
                                        [&](std::uint32_t begin, std::uint32_t end) { n_candidates += end - begin; });
-        if (found.size() < n_candidates + 8) found.resize(n_candidates + 8);
-        std::uint32_t* dst = found.data();
-        std::size_t n_found = 0;
+        const std::size_t room = n_candidates + 8;
+        if (found.size() < group * room) found.resize(group * room);
+        std::uint32_t* dst[kMaxGroup];
+        std::size_t n_found[kMaxGroup] = {};
+        std::uint32_t skip[kMaxGroup];
+        for (std::size_t q = 0; q < group; ++q) {
+          dst[q] = found.data() + q * room;
+          skip[q] = exclude_self ? static_cast<std::uint32_t>(i + q) : std::numeric_limits<std::uint32_t>::max();
+        }
         cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
 #if FOISPH_LIST_AVX512
           if (in_memory_order) {
-            const auto skip = exclude_self ? static_cast<std::uint32_t>(i) : std::numeric_limits<std::uint32_t>::max();
-            n_found += within_range_avx512(from.data()->data(), begin, end, xi, radius2, skip, dst + n_found);
+            within_range_avx512(from.data()->data(), begin, end, queries.data() + i, static_cast<int>(group), radius2,
+                                skip, dst, n_found);
             return;
           }
 #endif
@@ -172,13 +194,16 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
             const std::uint32_t j = sorted[k];
             Vec3 d = from[j] - xi;
             if (periodic) d = box.minimum_image(d);
-            dst[n_found] = j;
-            n_found += (d.squaredNorm() < radius2) & (!exclude_self || j != i);
+            dst[0][n_found[0]] = j;
+            n_found[0] += (d.squaredNorm() < radius2) & (!exclude_self || j != i);
           }
         });
-        rows.begin[i] = static_cast<std::uint32_t>(block.size());
-        rows.count[i] = static_cast<std::uint32_t>(n_found);
-        block.insert(block.end(), dst, dst + n_found);
+        for (std::size_t q = 0; q < group; ++q) {
+          rows.begin[i + q] = static_cast<std::uint32_t>(block.size());
+          rows.count[i + q] = static_cast<std::uint32_t>(n_found[q]);
+          block.insert(block.end(), dst[q], dst[q] + n_found[q]);
+        }
+        i += group;
       }
       const std::size_t at = next_free.fetch_add(block.size());
       rows.block_begin[b] = at;
