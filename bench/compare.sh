@@ -6,8 +6,10 @@
 #   usage: bench/compare.sh [THREADS=2] [END_TIME_S=1.5e-3] [PITCH_M ...]
 #   default pitches: 4e-3 3e-3 2e-3 (add 1.5e-3 for the source's largest bird,
 #   about 800k particles: hours on two cores)
-# Runs go to runs/compare/; a run whose summary.json already exists for the
-# same pitch, end time and threads is read, not rerun (delete it to rerun).
+# FOISPH=path runs another executable (so that build/ can be rebuilt while
+# the runs go on). Runs go to runs/compare/; a run whose summary.json
+# already exists for the same pitch, end time and threads is read, not
+# rerun (delete it to rerun).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 threads=${1:-2}
@@ -15,7 +17,7 @@ end=${2:-1.5e-3}
 shift $(($# < 2 ? $# : 2))
 pitches=("$@")
 [ ${#pitches[@]} -eq 0 ] && pitches=(4e-3 3e-3 2e-3)
-exe=build/tools/foisph
+exe=${FOISPH:-build/tools/foisph}
 cpu=$(grep -m1 'model name' /proc/cpuinfo | cut -d: -f2 | sed 's/^ //')
 machine="$cpu, $(nproc) cores"
 echo "| case | particles | steps | wall s | ns/particle-step | peak RSS / particle | threads | machine |"
