@@ -207,6 +207,34 @@ TEST(NeighbourList, ListLongerThanItsFirstReservationAndShorterAfterIt) {
   expect_rows_match_brute_force(P, list, radius);
 }
 
+TEST(NeighbourList, JitteredLatticeAtABirdsDensity) {
+  // The vector search tests the consecutive points of one cell together
+  // (groups of up to eight sharing their candidates). At a bird's density
+  // (pitch p, h = 1.3 p, skin 0.4 h: about four points per cell of half
+  // the list radius) most points lie in a group of several; every row must
+  // still be exactly the brute-force row, in memory order.
+  const double pitch = 1e-3, h = 1.3 * pitch, skin = 0.4 * h;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.1 * pitch, 0.1 * pitch);
+  std::vector<Vec3> x;
+  for (int i = 0; i < 14; ++i)
+    for (int j = 0; j < 12; ++j)
+      for (int k = 0; k < 10; ++k)
+        x.emplace_back(i * pitch + jitter(rng), j * pitch + jitter(rng), k * pitch + jitter(rng));
+  ParticleSet P = particles_at(x, h);
+  NeighbourList list;
+  list.build(P, skin);
+  const double radius = Kernel3D::kSupport * h + skin;
+  expect_rows_match_brute_force(P, list, radius);
+  // Not vacuous: in the order the build left, most points share their cell
+  // (the list's cells: half the list radius) with the point before them.
+  CellList cells;
+  cells.build(P.x, radius, {}, 2);
+  std::size_t grouped = 0;
+  for (std::size_t i = 1; i < P.size(); ++i) grouped += cells.cell_index(P.x[i]) == cells.cell_index(P.x[i - 1]);
+  EXPECT_GT(grouped, P.size() / 2);
+}
+
 TEST(NeighbourList, RestoreRepeatsTheListOfTheLastBuild) {
   // A restart restores the list from the build's reference positions after
   // the particles have moved and grown: it must be the built list itself,
