@@ -75,13 +75,28 @@ constexpr std::size_t kMaxGroup = 8;
 /// share their candidates), and the indices within the radius are
 /// compressed into one store per query. Each dst[q] needs room for 8
 /// entries past the last one written. The same test as the scalar loop
-/// (|from[j] - xi|^2 < radius2); only how its sum of squares rounds may
-/// differ, which moves nothing: a pair at the list radius lies outside
-/// every kernel support.
+/// (|from[j] - xi|^2 < radius2, the separation by minimum image when
+/// kPeriodic: length and inverse_length hold the box's per axis, 0 on an
+/// open axis, which leaves it unchanged); only how its sum of squares
+/// rounds may differ, which moves nothing: a pair at the list radius lies
+/// outside every kernel support.
+template <bool kPeriodic>
 void within_range_avx512(const double* from, std::uint32_t begin, std::uint32_t end, const Vec3* xq, int nq,
-                         double radius2, const std::uint32_t* skip, std::uint32_t* const* dst, std::size_t* n) {
+                         double radius2, const double* length, const double* inverse_length, const std::uint32_t* skip,
+                         std::uint32_t* const* dst, std::size_t* n) {
   static_assert(sizeof(Vec3) == 3 * sizeof(double), "positions are read as packed x, y, z");
   const __m512d r2max = _mm512_set1_pd(radius2);
+  // d - L round(d / L), as PeriodicBox::minimum_image (rounding to nearest
+  // even instead of away from zero differs only at |d| = L/2, which is
+  // beyond the list radius either way: the box is two radii wide).
+  const auto image = [&](__m512d d, int axis) {
+    if constexpr (!kPeriodic) return d;
+    // (The zero-masked form: the plain one reads an undefined register, which
+    // g++ 12 warns about.)
+    const __m512d shifts = _mm512_maskz_roundscale_pd(0xFF, _mm512_mul_pd(d, _mm512_set1_pd(inverse_length[axis])),
+                                                      _MM_FROUND_TO_NEAREST_INT | _MM_FROUND_NO_EXC);
+    return _mm512_sub_pd(d, _mm512_mul_pd(_mm512_set1_pd(length[axis]), shifts));
+  };
   // Lanes of x, y, z in the first two loads (a, b: doubles 0..15), then in
   // the third (c: doubles 16..23, selected as 8..15 of the second permute).
   const __m512i ab_x = _mm512_setr_epi64(0, 3, 6, 9, 12, 15, 0, 0), c_x = _mm512_setr_epi64(0, 1, 2, 3, 4, 5, 10, 13);
@@ -103,8 +118,9 @@ void within_range_avx512(const double* from, std::uint32_t begin, std::uint32_t 
     const __m256i idx = _mm256_add_epi32(_mm256_set1_epi32(static_cast<int>(k)), lane);
     const __mmask8 valid = static_cast<__mmask8>((1u << left) - 1);
     for (int q = 0; q < nq; ++q) {
-      const __m512d dx = _mm512_sub_pd(x, _mm512_set1_pd(xq[q].x())), dy = _mm512_sub_pd(y, _mm512_set1_pd(xq[q].y())),
-                    dz = _mm512_sub_pd(z, _mm512_set1_pd(xq[q].z()));
+      const __m512d dx = image(_mm512_sub_pd(x, _mm512_set1_pd(xq[q].x())), 0),
+                    dy = image(_mm512_sub_pd(y, _mm512_set1_pd(xq[q].y())), 1),
+                    dz = image(_mm512_sub_pd(z, _mm512_set1_pd(xq[q].z())), 2);
       const __m512d r2 = _mm512_fmadd_pd(dz, dz, _mm512_fmadd_pd(dy, dy, _mm512_mul_pd(dx, dx)));
       const __mmask8 keep =
           _mm512_mask_cmp_pd_mask(valid, r2, r2max, _CMP_LT_OQ) &
@@ -147,9 +163,14 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
 #if FOISPH_LIST_AVX512
   // The vector filter reads a range's points in memory order: it needs
   // `from` sorted by cell already (the fluid list after the build's
-  // reordering) and no minimum image.
-  bool in_memory_order = !periodic;
+  // reordering).
+  bool in_memory_order = true;
   for (std::size_t k = 0; in_memory_order && k < sorted.size(); ++k) in_memory_order = sorted[k] == k;
+  double length[3], inverse_length[3];
+  for (int k = 0; k < 3; ++k) {
+    length[k] = box.periodic(k) ? box.length()[k] : 0.0;
+    inverse_length[k] = box.periodic(k) ? 1.0 / box.length()[k] : 0.0;
+  }
 #endif
 #pragma omp parallel
   {
@@ -185,8 +206,14 @@ void list_within(std::span<const Vec3> queries, std::span<const Vec3> from, cons
         cells.for_each_candidate_range(xi, [&](std::uint32_t begin, std::uint32_t end) {
 #if FOISPH_LIST_AVX512
           if (in_memory_order) {
-            within_range_avx512(from.data()->data(), begin, end, queries.data() + i, static_cast<int>(group), radius2,
-                                skip, dst, n_found);
+            const double* from_x = from.data()->data();
+            const int nq = static_cast<int>(group);
+            if (periodic)
+              within_range_avx512<true>(from_x, begin, end, queries.data() + i, nq, radius2, length, inverse_length,
+                                        skip, dst, n_found);
+            else
+              within_range_avx512<false>(from_x, begin, end, queries.data() + i, nq, radius2, length, inverse_length,
+                                         skip, dst, n_found);
             return;
           }
 #endif

@@ -171,13 +171,15 @@ ParticleSet particles_at(const std::vector<Vec3>& x, double h) {
 }
 
 /// Every row of `list` against a brute-force search over P's current
-/// positions (the order build left them in), exact.
-void expect_rows_match_brute_force(const ParticleSet& P, const NeighbourList& list, double radius) {
+/// positions (the order build left them in; separations by minimum image
+/// in `box`), exact.
+void expect_rows_match_brute_force(const ParticleSet& P, const NeighbourList& list, double radius,
+                                   const PeriodicBox& box = {}) {
   std::size_t n_brute = 0;
   for (std::size_t i = 0; i < P.size(); ++i) {
     std::vector<std::uint32_t> brute;
     for (std::size_t j = 0; j < P.size(); ++j)
-      if (j != i && (P.x[j] - P.x[i]).norm() < radius) brute.push_back(static_cast<std::uint32_t>(j));
+      if (j != i && box.minimum_image(P.x[j] - P.x[i]).norm() < radius) brute.push_back(static_cast<std::uint32_t>(j));
     const auto nb = list.neighbours(i);
     ASSERT_EQ(std::vector<std::uint32_t>(nb.begin(), nb.end()), brute) << "particle " << i;
     n_brute += brute.size();
@@ -207,6 +209,19 @@ TEST(NeighbourList, ListLongerThanItsFirstReservationAndShorterAfterIt) {
   expect_rows_match_brute_force(P, list, radius);
 }
 
+/// An nx x ny x nz lattice of `pitch` from the origin, each point moved by
+/// up to 0.1 pitch per axis (uniform, seeded).
+std::vector<Vec3> jittered_lattice(int nx, int ny, int nz, double pitch, unsigned seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> jitter(-0.1 * pitch, 0.1 * pitch);
+  std::vector<Vec3> x;
+  for (int i = 0; i < nx; ++i)
+    for (int j = 0; j < ny; ++j)
+      for (int k = 0; k < nz; ++k)
+        x.emplace_back(i * pitch + jitter(rng), j * pitch + jitter(rng), k * pitch + jitter(rng));
+  return x;
+}
+
 TEST(NeighbourList, JitteredLatticeAtABirdsDensity) {
   // The vector search tests the consecutive points of one cell together
   // (groups of up to eight sharing their candidates). At a bird's density
@@ -214,14 +229,7 @@ TEST(NeighbourList, JitteredLatticeAtABirdsDensity) {
   // the list radius) most points lie in a group of several; every row must
   // still be exactly the brute-force row, in memory order.
   const double pitch = 1e-3, h = 1.3 * pitch, skin = 0.4 * h;
-  std::mt19937_64 rng(11);
-  std::uniform_real_distribution<double> jitter(-0.1 * pitch, 0.1 * pitch);
-  std::vector<Vec3> x;
-  for (int i = 0; i < 14; ++i)
-    for (int j = 0; j < 12; ++j)
-      for (int k = 0; k < 10; ++k)
-        x.emplace_back(i * pitch + jitter(rng), j * pitch + jitter(rng), k * pitch + jitter(rng));
-  ParticleSet P = particles_at(x, h);
+  ParticleSet P = particles_at(jittered_lattice(14, 12, 10, pitch, 11), h);
   NeighbourList list;
   list.build(P, skin);
   const double radius = Kernel3D::kSupport * h + skin;
@@ -233,6 +241,36 @@ TEST(NeighbourList, JitteredLatticeAtABirdsDensity) {
   std::size_t grouped = 0;
   for (std::size_t i = 1; i < P.size(); ++i) grouped += cells.cell_index(P.x[i]) == cells.cell_index(P.x[i - 1]);
   EXPECT_GT(grouped, P.size() / 2);
+}
+
+TEST(NeighbourList, JitteredLatticeInAPeriodicBox) {
+  // The same search across periodic faces (a shock tube's box): x and z
+  // periodic, z only 7 pitches wide (four cells of half the list radius,
+  // fewer than the five a point's block spans, so every z cell is a
+  // candidate once), and a few points outside the box, as they are after
+  // crossing a face between two builds. Every row must be exactly the
+  // brute-force row by minimum image, in memory order, with pairs through
+  // both faces among them.
+  const double pitch = 1e-3, h = 1.3 * pitch, skin = 0.4 * h;
+  const PeriodicBox box(Vec3(-0.5 * pitch, -0.5 * pitch, -0.5 * pitch), Vec3(13.5 * pitch, 11.5 * pitch, 6.5 * pitch),
+                        {true, false, true});
+  std::vector<Vec3> x = jittered_lattice(14, 12, 7, pitch, 12);
+  for (std::size_t i = 0; i < x.size(); i += 37) x[i].x() += box.length().x();  // outside, past the top face
+  for (std::size_t i = 5; i < x.size(); i += 41) x[i].z() -= box.length().z();  // outside, below the bottom face
+  ParticleSet P = particles_at(x, h);
+  NeighbourList list;
+  list.set_periodic_box(box);
+  list.build(P, skin);
+  const double radius = Kernel3D::kSupport * h + skin;
+  expect_rows_match_brute_force(P, list, radius, box);
+  std::size_t through_x = 0, through_z = 0;
+  for (std::size_t i = 0; i < P.size(); ++i)
+    for (const std::uint32_t j : list.neighbours(i)) {
+      through_x += std::abs(P.x[j].x() - P.x[i].x()) > 0.5 * box.length().x();
+      through_z += std::abs(P.x[j].z() - P.x[i].z()) > 0.5 * box.length().z();
+    }
+  EXPECT_GT(through_x, P.size());  // not vacuous: many pairs are images
+  EXPECT_GT(through_z, P.size());
 }
 
 TEST(NeighbourList, RestoreRepeatsTheListOfTheLastBuild) {
