@@ -6,16 +6,13 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "shells/element_kinematics.h"
 #include "shells/mesh.h"
 
 namespace foisph::shells {
 namespace {
 
 using Eigen::Vector3d;
-
-constexpr double kXi[4] = {-1.0, 1.0, 1.0, -1.0};
-constexpr double kEta[4] = {-1.0, -1.0, 1.0, 1.0};
-constexpr double kHg[4] = {1.0, -1.0, 1.0, -1.0};
 
 /// Gauss-Lobatto points and weights on [-1, 1], n = 2..7.
 void lobatto(int n, std::vector<double>& z, std::vector<double>& w) {
@@ -57,26 +54,6 @@ void lobatto(int n, std::vector<double>& z, std::vector<double>& w) {
       break;
     }
   }
-}
-
-/// Co-rotational element frame (Belytschko-Lin-Tsay 1984): e3 normal to the
-/// diagonals, e1 along the mean of edges 1-2 and 4-3 projected on the plane.
-struct Frame {
-  Vector3d e1, e2, e3, centre;
-  double area;
-};
-
-Frame element_frame(const Vector3d X[4]) {
-  Frame fr;
-  const Vector3d n = (X[2] - X[0]).cross(X[3] - X[1]);
-  const double nn = n.norm();
-  fr.area = 0.5 * nn;
-  fr.e3 = n / nn;
-  const Vector3d a = X[1] + X[2] - X[0] - X[3];
-  fr.e1 = (a - a.dot(fr.e3) * fr.e3).normalized();
-  fr.e2 = fr.e3.cross(fr.e1);
-  fr.centre = 0.25 * (X[0] + X[1] + X[2] + X[3]);
-  return fr;
 }
 
 double effective_strain(double exx, double eyy, double gxy) {
@@ -130,130 +107,94 @@ double ShellModel::update_layer(const Law& law, const Layer& L, PointState& st, 
 }
 
 // ---------------------------------------------------------------------------
-// Element operators at one configuration: co-rotational frame, local
-// coordinates, and per in-plane point the membrane/bending derivatives
-// Bx, By, the transverse-shear operator Bs and the weight W.
+// Elements (one, or four in lanes): strain increments on the mid-step
+// configuration x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} (Hughes & Winget 1980:
+// a rigid rotation increment then gives exactly zero strain), stress
+// update, nodal forces from the end-of-step configuration (local, then
+// global). The kinematics run in lanes (shells/element_kinematics.h); the
+// material update of each in-plane point runs per element
+// (point_resultants), where its branches are.
 
-namespace {
-struct PointOps {
-  double Bx[4], By[4];
-  double Bs[2][4][3];  ///< gamma_xz (row 0), gamma_yz (row 1) from (w, theta_x, theta_y) of node I
-  double W;
-};
-struct ElementOps {
-  Frame fr;
-  double xl[4], yl[4];
-  PointOps gp[4];
-};
-
-/// kFull: 2x2 Gauss with MITC4 transverse shear (Dvorkin & Bathe 1984);
-/// else one point with the Belytschko-Tsay shear at the centre.
-template <bool kFull>
-void element_ops(const Vector3d X[4], ElementOps& op) {
-  op.fr = element_frame(X);
-  for (int I = 0; I < 4; ++I) {
-    const Vector3d d = X[I] - op.fr.centre;
-    op.xl[I] = d.dot(op.fr.e1);
-    op.yl[I] = d.dot(op.fr.e2);
-  }
-  const double* xl = op.xl;
-  const double* yl = op.yl;
-  constexpr int n_gp = kFull ? 4 : 1;
-  const double g = 1.0 / std::sqrt(3.0);
-  for (int q = 0; q < n_gp; ++q) {
-    PointOps& P = op.gp[q];
-    const double r = kFull ? g * kXi[q] : 0.0, s = kFull ? g * kEta[q] : 0.0;
-    double dNr[4], dNs[4], N[4];
-    for (int I = 0; I < 4; ++I) {
-      dNr[I] = 0.25 * kXi[I] * (1 + kEta[I] * s);
-      dNs[I] = 0.25 * kEta[I] * (1 + kXi[I] * r);
-      N[I] = 0.25 * (1 + kXi[I] * r) * (1 + kEta[I] * s);
-    }
-    double J[2][2] = {{0, 0}, {0, 0}};
-    for (int I = 0; I < 4; ++I) {
-      J[0][0] += dNr[I] * xl[I];
-      J[0][1] += dNr[I] * yl[I];
-      J[1][0] += dNs[I] * xl[I];
-      J[1][1] += dNs[I] * yl[I];
-    }
-    const double det = J[0][0] * J[1][1] - J[0][1] * J[1][0];
-    const double iJ[2][2] = {{J[1][1] / det, -J[0][1] / det}, {-J[1][0] / det, J[0][0] / det}};
-    P.W = (kFull ? 1.0 : 4.0) * det;
-    for (int I = 0; I < 4; ++I) {
-      P.Bx[I] = iJ[0][0] * dNr[I] + iJ[0][1] * dNs[I];
-      P.By[I] = iJ[1][0] * dNr[I] + iJ[1][1] * dNs[I];
-    }
-    for (auto& row : P.Bs)
-      for (auto& node : row) node[0] = node[1] = node[2] = 0.0;
-    if constexpr (kFull) {
-      // covariant shear at the edge midpoints A (s=-1, nodes 0-1), C (s=+1, 3-2),
-      // D (r=-1, 0-3), B (r=+1, 1-2): g = (w_b - w_a)/2 + (psi_a + psi_b)/2 . (x_b - x_a)/2,
-      // psi = (ty, -tx); interpolated linearly and mapped by J^-1.
-      double Gr[4][3] = {}, Gs[4][3] = {};
-      auto edge = [&](double G[4][3], int a, int b, double wgt) {
-        const double dx = 0.5 * (xl[b] - xl[a]), dy = 0.5 * (yl[b] - yl[a]);
-        G[a][0] += -0.5 * wgt;
-        G[b][0] += 0.5 * wgt;
-        for (int n : {a, b}) {
-          G[n][2] += 0.5 * dx * wgt;   // ty * dx
-          G[n][1] += -0.5 * dy * wgt;  // -tx * dy
-        }
-      };
-      edge(Gr, 0, 1, 0.5 * (1 - s));
-      edge(Gr, 3, 2, 0.5 * (1 + s));
-      edge(Gs, 0, 3, 0.5 * (1 - r));
-      edge(Gs, 1, 2, 0.5 * (1 + r));
-      for (int I = 0; I < 4; ++I)
-        for (int k = 0; k < 3; ++k) {
-          P.Bs[0][I][k] = iJ[0][0] * Gr[I][k] + iJ[0][1] * Gs[I][k];
-          P.Bs[1][I][k] = iJ[1][0] * Gr[I][k] + iJ[1][1] * Gs[I][k];
-        }
-    } else {
-      for (int I = 0; I < 4; ++I) {
-        P.Bs[0][I][0] = P.Bx[I];
-        P.Bs[0][I][2] = N[I];
-        P.Bs[1][I][0] = P.By[I];
-        P.Bs[1][I][1] = -N[I];
+template <class Law>
+double ShellModel::point_resultants(const Law& law, const Section& S, int e, int q, double dt, const double em[3],
+                                    const double kc[3], const double gs[2], double Nr[3], double Mr[3], double Q[2],
+                                    std::uint8_t& flags) {
+  for (int c = 0; c < 3; ++c) Nr[c] = Mr[c] = 0.0;
+  Q[0] = Q[1] = 0.0;
+  PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
+  constexpr bool kPlies = std::is_same_v<Law, LaminateLaw>;
+  double wz_energy = 0.0;
+  // An intact laminate point that cannot fail this step: resultants from
+  // the section stiffness (shells/elastic_point.h). One that leaves the
+  // bound first stores its plies' stresses, then takes the ply update.
+  ElasticPoint* fast = nullptr;
+  if constexpr (kPlies) {
+    if (!elastic_.empty()) {
+      fast = &elastic_[static_cast<std::size_t>(e) * n_gp_ + q];
+      if (fast->live) {
+        if (elastic_step(S.elastic, *fast, em, kc, gs, Nr, Mr, Q, wz_energy)) return wz_energy;
+        elastic_store(S.batch, *fast, pts);
       }
     }
   }
+  // Plies in one vector pass where the section allows (shells/ply_batch.h);
+  // a ply it flags, and every layer otherwise, by the one-layer update.
+  const bool batched = kPlies && S.batch.usable;
+  PlyBatchResult batch;
+  if (batched) update_ply_batch(S.batch, pts, em, kc, gs, batch);
+  for (std::size_t k = 0; k < S.layers.size(); ++k) {
+    const Layer& L = S.layers[k];
+    double so[5], w;
+    if (batched && !batch.redo[k]) {
+      batch.store(static_cast<int>(k), pts[k]);
+      w = batch.work[k];
+      for (int c = 0; c < 5; ++c) so[c] = batch.so[c][k];
+    } else {
+      const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
+      w = update_layer(law, L, pts[k], de, dt, so);
+    }
+    wz_energy += L.w * w;
+    flags |= pts[k].flags;
+    for (int c = 0; c < 3; ++c) {
+      Nr[c] += L.w * so[c];
+      Mr[c] += L.w * L.z * so[c];
+    }
+    Q[1] += L.w * so[3];
+    Q[0] += L.w * so[4];
+  }
+  if (fast) elastic_restart(S.elastic, pts, static_cast<int>(S.layers.size()), Nr, Mr, Q, *fast);
+  return wz_energy;
 }
 
-/// Nodal forces and moments (local frame) of one in-plane point's resultants.
-void add_point_forces(const PointOps& P, const double Nr[3], const double Mr[3], const double Q[2], double fl[4][3],
-                      double ml[4][2]) {
-  const double W = P.W;
-  for (int I = 0; I < 4; ++I) {
-    fl[I][0] += W * (Nr[0] * P.Bx[I] + Nr[2] * P.By[I]);
-    fl[I][1] += W * (Nr[1] * P.By[I] + Nr[2] * P.Bx[I]);
-    fl[I][2] += W * (Q[0] * P.Bs[0][I][0] + Q[1] * P.Bs[1][I][0]);
-    ml[I][0] += W * (-Mr[1] * P.By[I] - Mr[2] * P.Bx[I] + Q[0] * P.Bs[0][I][1] + Q[1] * P.Bs[1][I][1]);
-    ml[I][1] += W * (Mr[0] * P.Bx[I] + Mr[2] * P.By[I] + Q[0] * P.Bs[0][I][2] + Q[1] * P.Bs[1][I][2]);
+template <class Law, bool kFull, class T>
+void ShellModel::element_forces(const int* elements, double dt, const Law& law, const Section& S) {
+  using namespace kinematics;
+  constexpr int n_lanes = kLanes<T>;
+  Vec3<T> X[4], V[4], Wn[4];
+  for (int l = 0; l < n_lanes; ++l) {
+    const auto& cn = conn_[elements[l]];
+    for (int I = 0; I < 4; ++I) {
+      const Vector3d &x = x_[cn[I]], &v = v_[cn[I]], &w = w_[cn[I]];
+      set_lane(X[I].x, l, x.x());
+      set_lane(X[I].y, l, x.y());
+      set_lane(X[I].z, l, x.z());
+      set_lane(V[I].x, l, v.x());
+      set_lane(V[I].y, l, v.y());
+      set_lane(V[I].z, l, v.z());
+      set_lane(Wn[I].x, l, w.x());
+      set_lane(Wn[I].y, l, w.y());
+      set_lane(Wn[I].z, l, w.z());
+    }
   }
-}
-}  // namespace
-
-// ---------------------------------------------------------------------------
-// One element: strain increments on the mid-step configuration
-// x^{n+1/2} = x^{n+1} - dt/2 v^{n+1/2} (Hughes & Winget 1980: a rigid
-// rotation increment then gives exactly zero strain), stress update,
-// nodal forces from the end-of-step configuration (local, then global).
-
-template <class Law, bool kFull>
-void ShellModel::element_forces(int e, double dt, const Law& law, const Section& S) {
-  const auto& cn = conn_[e];
-  Vector3d X[4], Xm[4];
-  for (int I = 0; I < 4; ++I) {
-    X[I] = x_[cn[I]];
-    Xm[I] = X[I] - 0.5 * dt * v_[cn[I]];
-  }
-  ElementOps end, mid;
+  Vec3<T> Xm[4];
+  for (int I = 0; I < 4; ++I) Xm[I] = X[I] - (0.5 * dt) * V[I];
+  ElementOps<T> end, mid;
   element_ops<kFull>(X, end);
   if (dt > 0.0)
     element_ops<kFull>(Xm, mid);
   else
     mid = end;
-  const Frame& fr = end.fr;
+  const Frame<T>& fr = end.fr;
   // Velocities in the mid frame (strain) and the end frame (hourglass).
   // The fully integrated element's Gauss points see the in-plane velocity
   // that a turn about an in-plane axis gives a warped (twisted) element's
@@ -263,40 +204,40 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
   // velocities and rotations alike (a rigid motion: objective rates are
   // unchanged). The one-point element needs none: its centre derivatives
   // are orthogonal to the warp pattern.
-  Vector3d spin_mid = Vector3d::Zero(), centre_mid = Vector3d::Zero();
+  Vec3<T> spin_mid{}, centre_mid{};
   if constexpr (kFull) {
-    double w1 = 0.0, w2 = 0.0;
+    T w1{}, w2{};
     for (int q = 0; q < 4; ++q)
       for (int I = 0; I < 4; ++I) {
-        const double v3 = v_[cn[I]].dot(mid.fr.e3);
+        const T v3 = dot(V[I], mid.fr.e3);
         w1 += 0.25 * mid.gp[q].By[I] * v3;
         w2 -= 0.25 * mid.gp[q].Bx[I] * v3;
       }
     spin_mid = w1 * mid.fr.e1 + w2 * mid.fr.e2;
     centre_mid = 0.25 * (Xm[0] + Xm[1] + Xm[2] + Xm[3]);
   }
-  double vm[4][3], wm[4][2], wl[4][2];
+  T vm[4][3], wm[4][2], wl[4][2];
   for (int I = 0; I < 4; ++I) {
-    const Vector3d v = v_[cn[I]] - spin_mid.cross(Xm[I] - centre_mid);
-    const Vector3d w = w_[cn[I]] - spin_mid;
-    vm[I][0] = v.dot(mid.fr.e1);
-    vm[I][1] = v.dot(mid.fr.e2);
-    vm[I][2] = v.dot(mid.fr.e3);
-    wm[I][0] = w.dot(mid.fr.e1);
-    wm[I][1] = w.dot(mid.fr.e2);
-    wl[I][0] = w_[cn[I]].dot(fr.e1);
-    wl[I][1] = w_[cn[I]].dot(fr.e2);
+    const Vec3<T> v = V[I] - cross(spin_mid, Xm[I] - centre_mid);
+    const Vec3<T> w = Wn[I] - spin_mid;
+    vm[I][0] = dot(v, mid.fr.e1);
+    vm[I][1] = dot(v, mid.fr.e2);
+    vm[I][2] = dot(v, mid.fr.e3);
+    wm[I][0] = dot(w, mid.fr.e1);
+    wm[I][1] = dot(w, mid.fr.e2);
+    wl[I][0] = dot(Wn[I], fr.e1);
+    wl[I][1] = dot(Wn[I], fr.e2);
   }
-  double fl[4][3] = {}, ml[4][2] = {};
-  double dW_int = 0.0, dW_hg = 0.0;
-  double strain_inc[6] = {};
-  std::uint8_t flags = 0;
+  T fl[4][3] = {}, ml[4][2] = {};
+  T dW_int{}, dW_hg{};
+  T strain_inc[6] = {};
+  std::uint8_t flags[n_lanes] = {};
 
   constexpr int n_gp = kFull ? 4 : 1;
   for (int q = 0; q < n_gp; ++q) {
-    const PointOps& M = mid.gp[q];
+    const PointOps<T>& M = mid.gp[q];
     // strain increments of the mid-surface: membrane, curvature, shear
-    double em[3] = {}, kc[3] = {}, gs[2] = {};
+    T em[3] = {}, kc[3] = {}, gs[2] = {};
     for (int I = 0; I < 4; ++I) {
       em[0] += M.Bx[I] * vm[I][0];
       em[1] += M.By[I] * vm[I][1];
@@ -310,59 +251,26 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     for (int k = 0; k < 3; ++k) {
       em[k] *= dt;
       kc[k] *= dt;
-      strain_inc[k] += em[k] / n_gp;
-      strain_inc[3 + k] += kc[k] / n_gp;
+      strain_inc[k] += em[k] / static_cast<double>(n_gp);
+      strain_inc[3 + k] += kc[k] / static_cast<double>(n_gp);
     }
     gs[0] *= dt;
     gs[1] *= dt;
-    // through-thickness integration -> resultants
-    double Nr[3] = {}, Mr[3] = {}, Q[2] = {};
-    PointState* pts = &points_[(static_cast<std::size_t>(e) * n_gp_ + q) * n_z_];
-    constexpr bool kPlies = std::is_same_v<Law, LaminateLaw>;
-    double wz_energy = 0.0;
-    // An intact laminate point that cannot fail this step: resultants from
-    // the section stiffness (shells/elastic_point.h). One that leaves the
-    // bound first stores its plies' stresses, then takes the ply update.
-    ElasticPoint* fast = nullptr;
-    if constexpr (kPlies) {
-      if (!elastic_.empty()) {
-        fast = &elastic_[static_cast<std::size_t>(e) * n_gp_ + q];
-        if (fast->live) {
-          if (elastic_step(S.elastic, *fast, em, kc, gs, Nr, Mr, Q, wz_energy)) {
-            dW_int += M.W * wz_energy;
-            add_point_forces(end.gp[q], Nr, Mr, Q, fl, ml);
-            continue;
-          }
-          elastic_store(S.batch, *fast, pts);
-        }
-      }
-    }
-    // Plies in one vector pass where the section allows (shells/ply_batch.h);
-    // a ply it flags, and every layer otherwise, by the one-layer update.
-    const bool batched = kPlies && S.batch.usable;
-    PlyBatchResult batch;
-    if (batched) update_ply_batch(S.batch, pts, em, kc, gs, batch);
-    for (std::size_t k = 0; k < S.layers.size(); ++k) {
-      const Layer& L = S.layers[k];
-      double so[5], w;
-      if (batched && !batch.redo[k]) {
-        batch.store(static_cast<int>(k), pts[k]);
-        w = batch.work[k];
-        for (int c = 0; c < 5; ++c) so[c] = batch.so[c][k];
-      } else {
-        const double de[5] = {em[0] + L.z * kc[0], em[1] + L.z * kc[1], em[2] + L.z * kc[2], gs[1], gs[0]};
-        w = update_layer(law, L, pts[k], de, dt, so);
-      }
-      wz_energy += L.w * w;
-      flags |= pts[k].flags;
+    // through-thickness integration -> resultants, element by element
+    T Nr[3], Mr[3], Q[2], wz_energy;
+    for (int l = 0; l < n_lanes; ++l) {
+      const double em_l[3] = {lane(em[0], l), lane(em[1], l), lane(em[2], l)};
+      const double kc_l[3] = {lane(kc[0], l), lane(kc[1], l), lane(kc[2], l)};
+      const double gs_l[2] = {lane(gs[0], l), lane(gs[1], l)};
+      double Nr_l[3], Mr_l[3], Q_l[2];
+      set_lane(wz_energy, l, point_resultants(law, S, elements[l], q, dt, em_l, kc_l, gs_l, Nr_l, Mr_l, Q_l, flags[l]));
       for (int c = 0; c < 3; ++c) {
-        Nr[c] += L.w * so[c];
-        Mr[c] += L.w * L.z * so[c];
+        set_lane(Nr[c], l, Nr_l[c]);
+        set_lane(Mr[c], l, Mr_l[c]);
       }
-      Q[1] += L.w * so[3];
-      Q[0] += L.w * so[4];
+      set_lane(Q[0], l, Q_l[0]);
+      set_lane(Q[1], l, Q_l[1]);
     }
-    if (fast) elastic_restart(S.elastic, pts, static_cast<int>(S.layers.size()), Nr, Mr, Q, *fast);
     dW_int += M.W * wz_energy;
     add_point_forces(end.gp[q], Nr, Mr, Q, fl, ml);
   }
@@ -370,12 +278,12 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
   if constexpr (!kFull) {
     // Hourglass (Flanagan & Belytschko 1981 projection; Belytschko-Tsay
     // membrane, out-of-plane and rotational modes).
-    double hx = 0.0, hy = 0.0;
+    T hx{}, hy{};
     for (int I = 0; I < 4; ++I) {
       hx += kHg[I] * end.xl[I];
       hy += kHg[I] * end.yl[I];
     }
-    double gam[4];
+    T gam[4];
     for (int I = 0; I < 4; ++I) gam[I] = 0.25 * (kHg[I] - hx * end.gp[0].Bx[I] - hy * end.gp[0].By[I]);
     // The projection removes rigid motion of a flat element only: a warped
     // (twisted) element turning about an in-plane axis shows its warp as an
@@ -386,55 +294,58 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     // for a flat element that changes nothing (gamma is orthogonal to
     // linear fields). The nodal rotations are not used: their drilling part
     // has no stiffness.
-    double w1 = 0.0, w2 = 0.0;
+    T w1{}, w2{};
     for (int I = 0; I < 4; ++I) {
-      const double v3 = v_[cn[I]].dot(fr.e3);
+      const T v3 = dot(V[I], fr.e3);
       w1 += end.gp[0].By[I] * v3;
       w2 -= end.gp[0].Bx[I] * v3;
     }
-    const Vector3d spin = w1 * fr.e1 + w2 * fr.e2;
-    const Vector3d centre = 0.25 * (X[0] + X[1] + X[2] + X[3]);
-    double qd[5] = {};
+    const Vec3<T> spin = w1 * fr.e1 + w2 * fr.e2;
+    const Vec3<T> centre = 0.25 * (X[0] + X[1] + X[2] + X[3]);
+    T qd[5] = {};
     for (int I = 0; I < 4; ++I) {
-      const Vector3d v = v_[cn[I]] - spin.cross(X[I] - centre);
-      qd[0] += gam[I] * v.dot(fr.e1);
-      qd[1] += gam[I] * v.dot(fr.e2);
-      qd[2] += gam[I] * v.dot(fr.e3);
+      const Vec3<T> v = V[I] - cross(spin, X[I] - centre);
+      qd[0] += gam[I] * dot(v, fr.e1);
+      qd[1] += gam[I] * dot(v, fr.e2);
+      qd[2] += gam[I] * dot(v, fr.e3);
       qd[3] += gam[I] * wl[I][0];
       qd[4] += gam[I] * wl[I][1];
     }
-    const double t = S.thickness, A = fr.area, Q = hg_coef_;
-    double Qh[5];
+    const double t = S.thickness, Qc = hg_coef_;
+    const T A = fr.area;
+    T Qh[5];
     if (hourglass_ == HourglassControl::viscous) {
-      // Q is the fraction of critical damping of each one-element hourglass
-      // mode (membrane, out-of-plane w, rotation), each with its own
-      // frequency: r_m = 4 Q rho c t sqrt(A), r_w = 4 Q rho c t^2,
-      // r_theta = Q rho c t^2 A / 2. c is the bar wave speed of the section
-      // for the membrane modes; the out-of-plane and rotation modes are
-      // twist-like, so they use the twisting modulus 2 (1 + nu) G (= E for
-      // a metal, much less than E1 for a ply).
+      // Qc is the fraction of critical damping of each one-element
+      // hourglass mode (membrane, out-of-plane w, rotation), each with its
+      // own frequency: r_m = 4 Qc rho c t sqrt(A), r_w = 4 Qc rho c t^2,
+      // r_theta = Qc rho c t^2 A / 2. c is the bar wave speed of the
+      // section for the membrane modes; the out-of-plane and rotation modes
+      // are twist-like, so they use the twisting modulus 2 (1 + nu) G (= E
+      // for a metal, much less than E1 for a ply).
       const double rho = S.areal_density / t;
       const double c = std::sqrt(S.E_hg / rho), cb = std::sqrt(S.E_hg_twist / rho);
-      const double rm = 4.0 * Q * rho * c * t * std::sqrt(A);
-      const double rw = 4.0 * Q * rho * cb * t * t;
-      const double rt = 0.5 * Q * rho * cb * t * t * A;
-      const double rr[5] = {rm, rm, rw, rt, rt};
+      const T rm = 4.0 * Qc * rho * c * t * sqrt_of(A);
+      const T rw = T{} + 4.0 * Qc * rho * cb * t * t;
+      const T rt = 0.5 * Qc * rho * cb * t * t * A;
+      const T rr[5] = {rm, rm, rw, rt, rt};
       for (int k = 0; k < 5; ++k) {
         Qh[k] = rr[k] * qd[k];
         dW_hg += Qh[k] * qd[k] * dt;
       }
     } else {
-      // k = Q x (stiffness of the matching physical mode): membrane 4 E t,
+      // k = Qc x (stiffness of the matching physical mode): membrane 4 E t,
       // out-of-plane 4 E t^3 / A, rotation E t^3 / 3.
-      const double km = 4.0 * Q * S.E_hg * t;
-      const double kb = Q * S.E_hg_twist * t * t * t;
-      const double kk[5] = {km, km, 4.0 * kb / A, kb / 3.0, kb / 3.0};
-      auto& H = hg_[e];
+      const double km = 4.0 * Qc * S.E_hg * t;
+      const double kb = Qc * S.E_hg_twist * t * t * t;
+      const T kk[5] = {T{} + km, T{} + km, 4.0 * kb / A, T{} + kb / 3.0, T{} + kb / 3.0};
       for (int k = 0; k < 5; ++k) {
-        const double old = H[k];
-        H[k] += kk[k] * qd[k] * dt;
-        Qh[k] = H[k];
-        dW_hg += 0.5 * (old + H[k]) * qd[k] * dt;
+        T H;
+        for (int l = 0; l < n_lanes; ++l) set_lane(H, l, hg_[elements[l]][k]);
+        const T old = H;
+        H += kk[k] * qd[k] * dt;
+        Qh[k] = H;
+        dW_hg += 0.5 * (old + H) * qd[k] * dt;
+        for (int l = 0; l < n_lanes; ++l) hg_[elements[l]][k] = lane(H, l);
       }
     }
     for (int I = 0; I < 4; ++I) {
@@ -446,15 +357,23 @@ void ShellModel::element_forces(int e, double dt, const Law& law, const Section&
     }
   }
 
-  auto& out = fe_[e];
+  Vec3<T> force[4], moment[4];
   for (int I = 0; I < 4; ++I) {
-    out[I] = -(fl[I][0] * fr.e1 + fl[I][1] * fr.e2 + fl[I][2] * fr.e3);
-    out[4 + I] = -(ml[I][0] * fr.e1 + ml[I][1] * fr.e2);
+    force[I] = -(fl[I][0] * fr.e1 + fl[I][1] * fr.e2 + fl[I][2] * fr.e3);
+    moment[I] = -(ml[I][0] * fr.e1 + ml[I][1] * fr.e2);
   }
-  de_int_[e] = dW_int;
-  de_hg_[e] = dW_hg;
-  elem_flags_[e] = flags;
-  for (int k = 0; k < 6; ++k) strain_[e][k] += strain_inc[k];
+  for (int l = 0; l < n_lanes; ++l) {
+    const int e = elements[l];
+    auto& out = fe_[e];
+    for (int I = 0; I < 4; ++I) {
+      out[I] = Vector3d(lane(force[I].x, l), lane(force[I].y, l), lane(force[I].z, l));
+      out[4 + I] = Vector3d(lane(moment[I].x, l), lane(moment[I].y, l), lane(moment[I].z, l));
+    }
+    de_int_[e] = lane(dW_int, l);
+    de_hg_[e] = lane(dW_hg, l);
+    elem_flags_[e] = flags[l];
+    for (int k = 0; k < 6; ++k) strain_[e][k] += lane(strain_inc[k], l);
+  }
 }
 
 // ---------------------------------------------------------------------------
@@ -466,22 +385,40 @@ void ShellModel::compute_forces(double dt) {
   for (const Section& S : sections_) {
     auto run = [&](const auto& law) {
       using L = std::decay_t<decltype(law)>;
+      using kinematics::Lanes4;
       const bool full = formulation_ == ElementFormulation::full_2x2;
-      const int n = static_cast<int>(S.elements.size());
+      // The section's live elements, four to a batch; the remainder (and
+      // every element when batches are off) one at a time.
+      std::vector<int>& live = live_scratch_;
+      live.clear();
+      for (int e : S.elements)
+        if (elem_active_[e]) live.push_back(e);
+      const int n = static_cast<int>(live.size());
+      const int n_batches = element_batches_ ? n / 4 : 0;
+      const int n_tasks = n_batches + (n - 4 * n_batches);
       // The element loop's work is elements x layers x in-plane points: a
       // 480-element blade of 36 plies is worth the threads, a 480-element
       // single-layer plate is not.
-      const long long work = static_cast<long long>(n) * static_cast<long long>(S.layers.size()) * n_gp_;
+      const long long work =
+          static_cast<long long>(S.elements.size()) * static_cast<long long>(S.layers.size()) * n_gp_;
       const bool parallel = work >= 4LL * parallel_min_;
 #pragma omp parallel for schedule(static) if (parallel)
-      for (int k = 0; k < n; ++k) {
-        const int e = S.elements[k];
-        if (!elem_active_[e]) continue;
-        if (full)
-          element_forces<L, true>(e, dt, law, S);
-        else
-          element_forces<L, false>(e, dt, law, S);
-        erode_flag_[e] = should_erode(e, nullptr, nullptr) ? 1 : 0;
+      for (int task = 0; task < n_tasks; ++task) {
+        const bool four = task < n_batches;
+        const int* elements = four ? &live[4 * task] : &live[4 * n_batches + (task - n_batches)];
+        if (four) {
+          if (full)
+            element_forces<L, true, Lanes4>(elements, dt, law, S);
+          else
+            element_forces<L, false, Lanes4>(elements, dt, law, S);
+        } else {
+          if (full)
+            element_forces<L, true, double>(elements, dt, law, S);
+          else
+            element_forces<L, false, double>(elements, dt, law, S);
+        }
+        for (int l = 0; l < (four ? 4 : 1); ++l)
+          erode_flag_[elements[l]] = should_erode(elements[l], nullptr, nullptr) ? 1 : 0;
       }
     };
     if (S.laminate)
@@ -722,11 +659,17 @@ int ShellModel::nearest_node(const Eigen::Vector3d& p) const {
   return best;
 }
 
-Eigen::Vector3d ShellModel::element_normal(int e) const {
-  Vector3d X[4];
-  for (int I = 0; I < 4; ++I) X[I] = x_[conn_[e][I]];
-  return element_frame(X).e3;
+namespace {
+/// The co-rotational frame of the element with nodes cn at positions x.
+kinematics::Frame<double> frame_of(const std::vector<Vector3d>& x, const std::array<int, 4>& cn) {
+  kinematics::Vec3<double> X[4];
+  for (int I = 0; I < 4; ++I) X[I] = {x[cn[I]].x(), x[cn[I]].y(), x[cn[I]].z()};
+  return kinematics::element_frame(X);
 }
+Vector3d to_eigen(const kinematics::Vec3<double>& a) { return {a.x, a.y, a.z}; }
+}  // namespace
+
+Eigen::Vector3d ShellModel::element_normal(int e) const { return to_eigen(frame_of(x_, conn_[e]).e3); }
 
 double ShellModel::element_length(int e) const {
   const auto& cn = conn_[e];
@@ -799,13 +742,11 @@ Eigen::Matrix3d ShellModel::element_stress_global(int e) const {
   }
   Eigen::Matrix3d sl;
   sl << avg[0], avg[2], avg[4], avg[2], avg[1], avg[3], avg[4], avg[3], 0.0;
-  Vector3d X[4];
-  for (int I = 0; I < 4; ++I) X[I] = x_[conn_[e][I]];
-  const Frame fr = element_frame(X);
+  const kinematics::Frame<double> fr = frame_of(x_, conn_[e]);
   Eigen::Matrix3d R;
-  R.col(0) = fr.e1;
-  R.col(1) = fr.e2;
-  R.col(2) = fr.e3;
+  R.col(0) = to_eigen(fr.e1);
+  R.col(1) = to_eigen(fr.e2);
+  R.col(2) = to_eigen(fr.e3);
   return R * sl * R.transpose();
 }
 

@@ -157,6 +157,9 @@ class ShellModel {
   /// on, the results are the same up to rounding; the switch is for checking
   /// that and for timing it.
   void set_elastic_fast_path(bool on);
+  /// Element kinematics four elements at a time (default) or one at a
+  /// time; both give the same forces (tests/shells/test_element_batches.cpp).
+  void set_element_batches(bool on) { element_batches_ = on; }
   /// In-plane points on the fast path for the next step.
   int n_elastic_points() const;
   /// Memory of the fast path's point state.
@@ -190,8 +193,17 @@ class ShellModel {
   };
 
   static Section make_section(const SectionSpec& spec, const MaterialLibrary& lib, std::vector<PlyLaw>& plies);
-  template <class Law, bool kFull>
-  void element_forces(int e, double dt, const Law& law, const Section& S);
+  /// Forces of the elements elements[0 .. n), n = 1 (T = double) or 4
+  /// (T = kinematics::Lanes4, one element per lane).
+  template <class Law, bool kFull, class T>
+  void element_forces(const int* elements, double dt, const Law& law, const Section& S);
+  /// Resultants of in-plane point q of element e for its strain increments
+  /// (membrane em, curvature kc, transverse shear gs); returns the work per
+  /// unit area, ORs the point's failure flags into `flags`.
+  template <class Law>
+  double point_resultants(const Law& law, const Section& S, int e, int q, double dt, const double em[3],
+                          const double kc[3], const double gs[2], double Nr[3], double Mr[3], double Q[2],
+                          std::uint8_t& flags);
   template <class Law>
   [[gnu::always_inline]] inline double update_layer(const Law& law, const Layer& L, PointState& st, const double de[5],
                                                     double dt, double s_out[5]) const;
@@ -235,6 +247,8 @@ class ShellModel {
   std::vector<double> e_int_, e_hg_, de_int_, de_hg_, elem_mass_, elem_inertia_;
   std::vector<double> length0_;                     ///< initial characteristic length area / longest edge (Eq. 55)
   std::vector<std::array<Eigen::Vector3d, 8>> fe_;  ///< 4 forces then 4 moments, global
+  std::vector<int> live_scratch_;                   ///< a section's live elements, refilled each step
+  bool element_batches_ = true;                     ///< four elements per instruction (else one at a time)
 
   // section and formulation
   ElementFormulation formulation_ = ElementFormulation::reduced_bt;
