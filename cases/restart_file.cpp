@@ -114,8 +114,11 @@ hid_t open_restart(const std::filesystem::path& path) {
 
 // 3: shell state; 4: the energy budget's lines and powers; 5: the word-wise
 // checksum; 6: the stages' state (shells and ingestion probes) in group
-// "stages", the viscous stress as six components
-constexpr const char* kFormat = "foisph restart 8";
+// "stages", the viscous stress as six components; 7: the shells' elastic
+// fast-path state; 8: the time-step spring's gain; 9: the shell points'
+// plastic strain, damage and temperature in their own array, filled only
+// for parts with a metal section
+constexpr const char* kFormat = "foisph restart 9";
 
 /// The run scalars, by name, in one place for writing and reading.
 template <class State, class F>

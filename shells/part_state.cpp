@@ -43,17 +43,26 @@ struct Codec<std::array<Eigen::Vector3d, 8>> {
     for (std::size_t i = 0; i < 8; ++i) Codec<Eigen::Vector3d>::get(v[i], d + 3 * i);
   }
 };
+/// A point's stress and failure flags; its plastic strain, damage and
+/// temperature go in their own array (MetalPointFields), which only parts
+/// with a metal section fill: a laminate's points never change them, and
+/// they would be a third of a composite fan's restart file.
 template <>
 struct Codec<PointState> {
-  static constexpr std::size_t width = 9;
+  static constexpr std::size_t width = 6;
   static void put(const PointState& p, double* d) {
     std::copy(p.s, p.s + 5, d);
-    d[5] = p.eps_p, d[6] = p.damage, d[7] = p.T, d[8] = p.flags;
+    d[5] = p.flags;
   }
   static void get(PointState& p, const double* d) {
     std::copy(d, d + 5, p.s);
-    p.eps_p = d[5], p.damage = d[6], p.T = d[7], p.flags = static_cast<std::uint8_t>(d[8]);
+    p.flags = static_cast<std::uint8_t>(d[5]);
   }
+};
+struct MetalPointFields {
+  static constexpr std::size_t width = 3;
+  static void put(const PointState& p, double* d) { d[0] = p.eps_p, d[1] = p.damage, d[2] = p.T; }
+  static void get(PointState& p, const double* d) { p.eps_p = d[0], p.damage = d[1], p.T = d[2]; }
 };
 
 template <>
@@ -126,8 +135,18 @@ struct PartStateAccess {
     f(m.alpha_);
   }
 
+  static bool has_metal_section(const ShellModel& m) {
+    for (const auto& S : m.sections_)
+      if (!S.laminate) return true;
+    return false;
+  }
+
   static void save(const ShellModel& m, const std::string& prefix, NamedArrays& out) {
     arrays(m, [&](const char* name, const auto& a) { out.emplace_back(prefix + name, pack(a)); });
+    std::vector<double> metal(has_metal_section(m) ? m.points_.size() * MetalPointFields::width : 0);
+    for (std::size_t i = 0; !metal.empty() && i < m.points_.size(); ++i)
+      MetalPointFields::put(m.points_[i], metal.data() + i * MetalPointFields::width);
+    out.emplace_back(prefix + "points_metal", std::move(metal));
     std::vector<double> s;
     scalars(m, [&](const double& v) { s.push_back(v); });
     s.push_back(m.hold_rotating_ ? 1.0 : 0.0);
@@ -148,6 +167,14 @@ struct PartStateAccess {
 
   static void restore(ShellModel& m, const std::string& prefix, const NamedArrays& saved) {
     arrays(m, [&](const char* name, auto& a) { unpack(find_array(saved, prefix + name), a, prefix + name); });
+    const std::vector<double>& metal = find_array(saved, prefix + "points_metal");
+    const std::size_t metal_size = has_metal_section(m) ? m.points_.size() * MetalPointFields::width : 0;
+    if (metal.size() != metal_size)
+      throw std::invalid_argument("saved shell array '" + prefix + "points_metal' holds " +
+                                  std::to_string(metal.size()) + " values, the part needs " +
+                                  std::to_string(metal_size));
+    for (std::size_t i = 0; i < metal_size / MetalPointFields::width; ++i)
+      MetalPointFields::get(m.points_[i], metal.data() + i * MetalPointFields::width);
     m.refresh_element_flags();
     const std::vector<double>& s = find_array(saved, prefix + "scalars");
     std::size_t k = 0, n_scalars = 1;
