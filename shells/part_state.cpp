@@ -89,11 +89,15 @@ std::vector<double> pack(const std::vector<T>& items) {
   return d;
 }
 
+void expect_size(const std::vector<double>& d, std::size_t need, const std::string& name) {
+  if (d.size() != need)
+    throw std::invalid_argument("saved shell array '" + name + "' holds " + std::to_string(d.size()) +
+                                " values, the part needs " + std::to_string(need));
+}
+
 template <class T>
 void unpack(const std::vector<double>& d, std::vector<T>& items, const std::string& name) {
-  if (d.size() != items.size() * Codec<T>::width)
-    throw std::invalid_argument("saved shell array '" + name + "' holds " + std::to_string(d.size()) +
-                                " values, the part needs " + std::to_string(items.size() * Codec<T>::width));
+  expect_size(d, items.size() * Codec<T>::width, name);
   for (std::size_t i = 0; i < items.size(); ++i) Codec<T>::get(items[i], d.data() + i * Codec<T>::width);
 }
 
@@ -169,10 +173,7 @@ struct PartStateAccess {
     arrays(m, [&](const char* name, auto& a) { unpack(find_array(saved, prefix + name), a, prefix + name); });
     const std::vector<double>& metal = find_array(saved, prefix + "points_metal");
     const std::size_t metal_size = has_metal_section(m) ? m.points_.size() * MetalPointFields::width : 0;
-    if (metal.size() != metal_size)
-      throw std::invalid_argument("saved shell array '" + prefix + "points_metal' holds " +
-                                  std::to_string(metal.size()) + " values, the part needs " +
-                                  std::to_string(metal_size));
+    expect_size(metal, metal_size, prefix + "points_metal");
     for (std::size_t i = 0; i < metal_size / MetalPointFields::width; ++i)
       MetalPointFields::get(m.points_[i], metal.data() + i * MetalPointFields::width);
     m.refresh_element_flags();
