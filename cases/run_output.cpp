@@ -50,6 +50,7 @@ void RunOutput::begin(const Simulation& sim) {
   if (resume_snapshots_ > 0) {  // continuing: next snapshot after the restart time
     if (const ShellStage* shells = sim.shells()) shells->resume_snapshots(dir_, resume_snapshots_);
     last_snapshot_time_ = sim.time();
+    restart_step_ = sim.steps();  // restart.h5 holds this state
     // The sum after_step makes, interval by interval (not interval times a
     // count, which may round the other way), so snapshots fall on the steps
     // of the uninterrupted run.
@@ -128,19 +129,41 @@ void RunOutput::after_step(const Simulation& sim) {
   if (on_step) on_step(sim);
   write_history_rows(sim);
   if (sim.steps() % 200 == 0) flush_history();
-  const double interval = sim.scene().output.snapshot_interval;
-  if (interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9)) {
-    write_snapshot(sim);
-    schedule_snapshot_after(sim.time(), interval);
+  if (write_snapshot_if_due(sim)) {
     flush_history();
-    write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, scene_identity, snapshots_->count());
+    if (++snapshots_since_restart_ >= static_cast<std::size_t>(sim.scene().output.restart_every)) write_restart(sim);
   }
+}
+
+bool RunOutput::write_snapshot_if_due(const Simulation& sim) {
+  const double interval = sim.scene().output.snapshot_interval;
+  if (!(interval > 0.0 && sim.time() >= next_snapshot_time_ * (1.0 - 1e-9))) return false;
+  write_snapshot(sim);
+  schedule_snapshot_after(sim.time(), interval);
+  return true;
+}
+
+void RunOutput::write_restart(const Simulation& sim) {
+  cases::write_restart(dir_ / "restart.h5", sim, scene_path, scene_overrides, scene_identity, snapshots_->count());
+  snapshots_since_restart_ = 0;
+  restart_step_ = sim.steps();
 }
 
 void RunOutput::finish(const Simulation& sim, const std::string& status, const std::string& reason) {
   if (history_) {
     write_history_rows(sim);
     flush_history();
+  }
+  // A sound state (the end, or an interrupt between steps; not a tripped
+  // guard's) is written as a restart, so a stop loses nothing and a finished
+  // run can be continued to a later end_time. An interrupt can come on a
+  // step that reached a snapshot time before after_step saw it: that
+  // snapshot is written first, as the uninterrupted run writes it. The
+  // restart counts the snapshots before the final one below, which is off
+  // the schedule and is dropped when the run is continued.
+  if (snapshots_ && status != "aborted") {
+    write_snapshot_if_due(sim);
+    if (sim.steps() != restart_step_) write_restart(sim);
   }
   if (snapshots_ && sim.time() != last_snapshot_time_) write_snapshot(sim);
   for (std::size_t k = 0; k < sim.probes().size(); ++k) {

@@ -1,4 +1,5 @@
 #pragma once
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <functional>
@@ -20,7 +21,8 @@ class ParticleSnapshotWriter;
 /// The files of one run directory (architecture.md "Output"):
 ///   summary.json  - the run's figures, written at the end (also on abort);
 ///   history.csv   - one row per `history_every` steps;
-///   particles.h5 + particles.xdmf - snapshots at the scene's interval.
+///   particles.h5 + particles.xdmf - snapshots at the scene's interval;
+///   restart.h5    - the state a continued run starts from (write_restart).
 /// history.csv is written to history.csv.tmp and renamed into place at the
 /// start of the run, then grows (flushed every 200 steps and at every
 /// snapshot); every other file is written to a temporary file that is
@@ -36,8 +38,9 @@ class RunOutput {
   explicit RunOutput(std::filesystem::path directory, std::size_t resume_snapshots = 0);
 
   /// Where the scene came from and what it was; stored in restart.h5
-  /// (written at every snapshot interval) so `foisph run --restart DIR`
-  /// can continue the run and refuse a changed scene.
+  /// (written at every output.restart_every-th snapshot, at the end and at
+  /// an interrupt) so `foisph run --restart DIR` can continue the run and
+  /// refuse a changed scene.
   std::string scene_path;
   std::vector<std::string> scene_overrides;
   SceneIdentity scene_identity;
@@ -61,7 +64,11 @@ class RunOutput {
   void write_history_header(const Simulation& sim);
   void write_history_rows(const Simulation& sim);
   void write_snapshot(const Simulation& sim);
+  /// The snapshot of a step that reached the next snapshot time; false if none was due.
+  bool write_snapshot_if_due(const Simulation& sim);
   void flush_history();
+  /// restart.h5 of the current state, counting the snapshots written so far.
+  void write_restart(const Simulation& sim);
   /// Moves the next snapshot time past `time`, one interval at a time.
   void schedule_snapshot_after(double time, double interval);
 
@@ -72,6 +79,8 @@ class RunOutput {
   double next_snapshot_time_ = 0.0;
   double last_snapshot_time_ = -1.0;
   std::size_t resume_snapshots_ = 0;
+  std::size_t snapshots_since_restart_ = 0;
+  std::uint64_t restart_step_ = ~std::uint64_t{0};  ///< step of the state restart.h5 holds; none yet
 };
 
 /// Writes `json` to `path` through a temporary file, synced and renamed.

@@ -44,6 +44,9 @@ struct OutputSettings {
   double filter_cutoff = 0.0;                                          ///< Hz; 0 = no filtered peak in the summary
   double peak_window = 10e-6;                                          ///< s; window for the averaged peak force
   bool plots = true;                                                   ///< write PNG plots when matplotlib is present
+  /// restart.h5 at every N-th snapshot (>= 1); also at the end and at an
+  /// interrupt, so N only sets what a crash (SIGKILL, power loss) loses.
+  int restart_every = 1;
 };
 
 // The tables each module declares and reads, under the names the loop uses.

@@ -70,7 +70,9 @@ const schema::ParameterSchema& output_schema() {
         .real("filter_cutoff", D::frequency, d.filter_cutoff, Range::non_negative(),
               "low-pass cutoff for the filtered peak force; 0 = none")
         .real("peak_window", D::time, d.peak_window, Range::positive(), "window for the averaged peak force")
-        .boolean("plots", d.plots, "write PNG plots when matplotlib is present");
+        .boolean("plots", d.plots, "write PNG plots when matplotlib is present")
+        .integer("restart_every", d.restart_every, Range::closed(1, 1e9),
+                 "write restart.h5 at every N-th snapshot (and at the end and at an interrupt)");
     return p;
   }();
   return s;
@@ -127,6 +129,7 @@ OutputSettings read_output(const toml::table& t, const schema::SceneSource& src)
   s.filter_cutoff = r.real("filter_cutoff");
   s.peak_window = r.real("peak_window");
   s.plots = r.boolean("plots");
+  s.restart_every = static_cast<int>(r.integer("restart_every"));
   return s;
 }
 

@@ -19,7 +19,7 @@ endif()
 if(TARGET foisph)
   foisph_test(test_restart LABEL unit THREADS 2
     SOURCES test_restart.cpp
-    LIBS nlohmann_json::nlohmann_json foisph_particles_h5
+    LIBS nlohmann_json::nlohmann_json foisph_particles_h5 foisph_cases
     TIMEOUT 300)
   target_compile_definitions(test_restart PRIVATE FOISPH_EXE="$<TARGET_FILE:foisph>")
   add_dependencies(test_restart foisph)

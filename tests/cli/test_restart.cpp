@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "cases/restart_file.h"
 #include "short_run.h"
 #include "tests/ideal_gas_scene.h"
 #include "tools/particles_h5.h"
@@ -65,11 +66,13 @@ struct TempDir {
   ~TempDir() { fs::remove_all(path); }
 };
 
-/// Starts the short run into `cut`, stops it with `signal` once its first
-/// restart point exists and returns the exit code. full_wall_s: the wall
-/// time of the same run uninterrupted, which sets how long to let it go on.
-int stop_after_first_restart_point(const fs::path& cut, int signal, double full_wall_s) {
-  const pid_t pid = spawn(with({kScene}, with(kShort, {"--out", cut.string()})));
+/// Starts the short run into `cut` (with `more` options), stops it with
+/// `signal` once its first restart point exists and returns the exit code.
+/// full_wall_s: the wall time of the same run uninterrupted, which sets how
+/// long to let it go on.
+int stop_after_first_restart_point(const fs::path& cut, int signal, double full_wall_s,
+                                   const std::vector<std::string>& more = {}) {
+  const pid_t pid = spawn(with({kScene}, with(kShort, with(more, {"--out", cut.string()}))));
   // Interrupt once the first restart point (0.1 ms of 0.6) exists.
   for (int i = 0; i < 60000 && !fs::exists(cut / "restart.h5"); ++i)
     std::this_thread::sleep_for(std::chrono::milliseconds(1));
@@ -79,6 +82,14 @@ int stop_after_first_restart_point(const fs::path& cut, int signal, double full_
   std::this_thread::sleep_for(std::chrono::duration<double>(0.1 * full_wall_s));
   kill(pid, signal);
   return wait_exit(pid);
+}
+
+/// The times of a run's particle snapshots, in order.
+std::vector<double> snapshot_times(const fs::path& dir) {
+  const foisph::tools::ParticleFile file((dir / "particles.h5").string());
+  std::vector<double> times;
+  for (const std::string& name : file.snapshot_names()) times.push_back(file.read(name).time);
+  return times;
 }
 
 }  // namespace
@@ -91,6 +102,8 @@ TEST(Restart, ContinuedRunMatchesUninterruptedRun) {
   ASSERT_TRUE(fs::exists(part / "restart.h5"));
   ASSERT_EQ(run({"--restart", part.string(), "--set", "run.end_time=0.0006", "--threads", "2", "--quiet"}), 0);
   expect_same_run(full, part);
+  // The shorter run's final snapshot (0.35 ms, off the schedule) is dropped.
+  EXPECT_EQ(snapshot_times(full), snapshot_times(part));
 }
 
 // A fully periodic box of ideal gas (rho, p) = (1, 1) spinning about z at
@@ -168,8 +181,42 @@ TEST(Restart, SigintLeavesARestartableRun) {
   const json s = summary(cut);
   EXPECT_EQ(s["status"], "interrupted");
   EXPECT_TRUE(fs::exists(cut / "history.csv"));
+  // The stopped state is the restart: no step since the last snapshot
+  // point is lost.
+  const foisph::cases::RestartData stopped = foisph::cases::read_restart(cut / "restart.h5");
+  EXPECT_EQ(stopped.state.steps, s["steps"].get<std::uint64_t>());
+  EXPECT_EQ(stopped.state.time, s["sim_time_s"].get<double>());
   ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);
   expect_same_run(full, cut);
+  EXPECT_EQ(snapshot_times(full), snapshot_times(cut));
+}
+
+// output.restart_every = 3: restart.h5 at every third snapshot point and at
+// the end. A run killed after its first restart point continues from a
+// state three snapshot intervals in (or six, if the kill came later) and
+// repeats, snapshots included, the run that wrote a restart at every
+// snapshot, bit for bit: how often restarts are written changes nothing
+// else.
+TEST(Restart, EveryThirdSnapshotPointAndAtTheEnd) {
+  TempDir tmp;
+  const fs::path every = tmp.path / "every", third = tmp.path / "third", cut = tmp.path / "cut";
+  const std::vector<std::string> every_third{"--set", "output.restart_every=3"};
+  ASSERT_EQ(run(with({kScene}, with(kShort, {"--out", every.string()}))), 0);
+  ASSERT_EQ(run(with({kScene}, with(kShort, with(every_third, {"--out", third.string()})))), 0);
+  expect_same_run(every, third);
+  const foisph::cases::RestartData end = foisph::cases::read_restart(third / "restart.h5");
+  EXPECT_EQ(end.state.steps, summary(third)["steps"].get<std::uint64_t>());
+
+  const int code = stop_after_first_restart_point(cut, SIGKILL, summary(every)["wall_s"].get<double>(), every_third);
+  if (code == 0) GTEST_SKIP() << "the run finished before the kill arrived";
+  ASSERT_EQ(code, 128 + SIGKILL);
+  const foisph::cases::RestartData killed = foisph::cases::read_restart(cut / "restart.h5");
+  // Snapshot 0 is the initial state; restarts come with snapshots 3, 6, ...
+  EXPECT_EQ((killed.snapshots - 1) % 3, 0u) << killed.snapshots << " snapshots";
+  EXPECT_GT(killed.snapshots, 1u);
+  ASSERT_EQ(run({"--restart", cut.string(), "--threads", "2", "--quiet"}), 0);
+  expect_same_run(every, cut);
+  EXPECT_EQ(snapshot_times(every), snapshot_times(cut));
 }
 
 TEST(Restart, SigkillContinuesFromTheLastRestartPoint) {
