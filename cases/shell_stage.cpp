@@ -6,6 +6,8 @@
 #include "shells/mesh.h"
 #include "shells/scene_parts.h"
 
+#include <omp.h>
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -72,17 +74,30 @@ int ShellStage::find(const std::string& name) const {
   return -1;
 }
 
+bool ShellStage::parts_in_parallel() const {
+  return parts_.size() >= 2 * static_cast<std::size_t>(omp_get_max_threads());
+}
+
+// With enough parts to share out (a fan's 18 blades) the threads take whole
+// parts, and each part's own loops run on the thread that has it (nested
+// regions get one thread): one parallel region a step instead of one per
+// part and loop, and the parts' serial loops (sums, erosion, node updates)
+// run side by side. A part's arithmetic is the same either way.
 void ShellStage::kick(double dt) {
-  for (auto& p : parts_) p.kick(dt);
+#pragma omp parallel for schedule(dynamic, 1) if (parts_in_parallel())
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k].kick(dt);
 }
 
 void ShellStage::drift(double dt) {
-  for (auto& p : parts_) p.drift(dt);
+#pragma omp parallel for schedule(dynamic, 1) if (parts_in_parallel())
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k].drift(dt);
 }
 
 void ShellStage::evaluate(sph::ParticleSet&, const RunState& state) {
   // The first evaluation (before any step) has no strain increment.
-  for (auto& p : parts_) p.compute_forces(forces_initialised_ ? state.dt : 0.0);
+  const double dt = forces_initialised_ ? state.dt : 0.0;
+#pragma omp parallel for schedule(dynamic, 1) if (parts_in_parallel())
+  for (std::size_t k = 0; k < parts_.size(); ++k) parts_[k].compute_forces(dt);
   forces_initialised_ = true;
 }
 

@@ -91,6 +91,8 @@ class ShellStage : public Stage {
   void write_snapshot(const std::filesystem::path& directory, double time, std::uint64_t step) const;
 
  private:
+  /// Whether the parts, rather than each part's loops, share the threads.
+  bool parts_in_parallel() const;
   /// The XDMF description of one snapshot of every part.
   std::vector<XdmfGrid> snapshot_grids() const;
   double dt_factor_ = 1.0;

@@ -3,6 +3,8 @@
 // time step (docs/physics.md §2, Eq. 55-56) and the stage's allocation.
 #include <gtest/gtest.h>
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -260,6 +262,41 @@ TEST(ShellScene, BladeCountMakesOnePartAndOneContactPerBlade) {
     EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].master, b.part.name);
     EXPECT_EQ(s.contacts[static_cast<std::size_t>(k)].penalty.penalty_scale, 0.2);
   }
+}
+
+// With at least twice as many parts as threads the threads take whole parts
+// (ShellStage::evaluate, kick, drift), each part's loops then on one
+// thread; a part's arithmetic is the same whichever thread has it. A row of
+// six blades (at 2 threads: parts shared out; at 1: one after another) that
+// the bird strikes: the same contact force history and node positions, bit
+// for bit.
+TEST(ShellScene, BladeRowSharedOutByPartsMatchesOneThread) {
+  std::string text = kBase + kBladeRow;
+  text.replace(text.find("count = 3"), 9, "count = 6");
+  text.replace(text.find("end_time = \"20 us\""), 18, "end_time = \"0.3 ms\"");
+  text.replace(text.find("position = [0.0, 0.0, 0.02]"), 27, "position = [0.52, 0.0, 0.07]");
+  struct Result {
+    std::vector<std::vector<double>> shell_force;
+    std::vector<std::vector<Eigen::Vector3d>> nodes;
+  };
+  auto run = [&](int threads) {
+    omp_set_num_threads(threads);
+    cases::Simulation sim(cases::load_scene_from_string(text, "test.toml"));
+    sim.run();
+    Result r{sim.history().shell_force, {}};
+    for (std::size_t k = 0; k < sim.shells()->n_parts(); ++k) {
+      const auto x = sim.shells()->part(k).positions();
+      r.nodes.emplace_back(x.begin(), x.end());
+    }
+    return r;
+  };
+  const Result one = run(1), two = run(2);
+  ASSERT_EQ(one.shell_force.size(), 6u);
+  double peak = 0.0;
+  for (const auto& series : one.shell_force) peak = std::max(peak, *std::max_element(series.begin(), series.end()));
+  ASSERT_GT(peak, 0.0) << "the bird must reach a blade";
+  EXPECT_EQ(one.shell_force, two.shell_force);
+  for (std::size_t k = 0; k < one.nodes.size(); ++k) EXPECT_EQ(one.nodes[k], two.nodes[k]) << "part " << k;
 }
 
 TEST(ShellScene, BladeCountIsRefusedOnPlatesAndRadialMustBeNormalToAxis) {
